@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.20)
+project(demdfn VERSION 0.1.0 LANGUAGES CXX)
+
+set(DEMDFN_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(DEMDFN_TOP_LEVEL ON)
+endif()
+option(DEMDFN_BUILD_TESTS "Build the GoogleTest suite" ${DEMDFN_TOP_LEVEL})
+option(DEMDFN_BUILD_BENCH "Build the Google Benchmark targets" ${DEMDFN_TOP_LEVEL})
+option(DEMDFN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+find_package(OpenMP REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(demdfn_warnings INTERFACE)
+target_compile_options(demdfn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion)
+if(DEMDFN_SANITIZE)
+  target_compile_options(demdfn_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(demdfn_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+# One library holds every component; new source files under src/ are picked up automatically.
+file(GLOB_RECURSE DEMDFN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(demdfn_lib STATIC ${DEMDFN_SOURCES})
+add_library(demdfn::lib ALIAS demdfn_lib)
+target_include_directories(demdfn_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(demdfn_lib
+  PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE tomlplusplus::tomlplusplus demdfn_warnings)
+target_compile_definitions(demdfn_lib PUBLIC DEMDFN_VERSION="${PROJECT_VERSION}")
+
+# The command-line program: one file per subcommand group, each registering itself in main.cpp.
+file(GLOB DEMDFN_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/demdfn/*.cpp)
+add_executable(demdfn ${DEMDFN_APP_SOURCES})
+target_include_directories(demdfn PRIVATE ${PROJECT_SOURCE_DIR}/apps/demdfn)
+target_link_libraries(demdfn PRIVATE demdfn::lib CLI11::CLI11 demdfn_warnings)
+install(TARGETS demdfn RUNTIME DESTINATION bin)
+
+if(DEMDFN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DEMDFN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+// Subcommand groups of the demdfn program. Each file registers its subcommands on the
+// application; the callbacks parse options, call the library, and report errors as
+// demdfn::Error (printed by main, exit code 1).
+#pragma once
+#include <CLI/CLI.hpp>
+
+namespace demdfn::cli {
+
+void add_run_commands(CLI::App& app);  // run, validate
+
+}  // namespace demdfn::cli

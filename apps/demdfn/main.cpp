@@ -1,0 +1,29 @@
+// demdfn: coupled DEM-DFN modelling of fractured rock in 2D.
+#include <fmt/core.h>
+
+#include <CLI/CLI.hpp>
+#include <exception>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"demdfn " DEMDFN_VERSION
+               ": coupled DEM-DFN modelling of fractured rock in 2D (bonded disks, discrete "
+               "fracture networks, coordination-number crack inversion)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(DEMDFN_VERSION));
+  demdfn::cli::add_run_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const demdfn::Error& e) {
+    fmt::print(stderr, "demdfn: error: {}\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "demdfn: internal error: {}\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,50 @@
+// Bond store: the parallel bonds of the intact rock, created once from the packing.
+// A bond is never erased: failure flips its state in place (as LAMMPS BPM does), so bond
+// indices stay stable for outputs, checkpoints and crack events.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/incidence.hpp"
+
+namespace demdfn {
+
+enum class BondState : std::uint8_t {
+  intact = 0,
+  broken_tension = 1,  // failed on sigma = Fn/A + |M| rbar / I >= sigma_c
+  broken_shear = 2,    // failed on tau = |Fs|/A >= c + sigma_n tan(phi)
+  removed = 3,         // crossed by a fracture at insertion (a joint pair)
+};
+
+const char* to_string(BondState state);
+
+struct BondStore {
+  std::vector<std::int32_t> i, j;
+  // geometry and stiffness, fixed at creation
+  std::vector<double> rest_length;  // centre distance when bonded, m
+  std::vector<double> kn, ks;       // per-link normal and shear stiffness, N/m
+  std::vector<double> kb;           // rotational stiffness kn_bar * I, N m / rad
+  std::vector<double> area;         // A = 2 rbar t, m^2
+  std::vector<double> bond_radius;  // rbar, m
+  std::vector<double> second_moment;  // I = 2 rbar^3 t / 3, m^4
+  std::vector<double> tensile_strength, cohesion;  // per bond (scatter), Pa
+  double tan_friction = 0.0;        // tan(phi) of the shear envelope
+  // state: normal force (tension positive), shear force on i along t, moment on i
+  std::vector<double> fn, fs, moment;
+  std::vector<BondState> state;
+  // per-step results of the force stage: force on particle i (j gets the opposite), torques
+  std::vector<double> force_x, force_y, torque_i, torque_j;
+
+  Incidence incidence;
+
+  std::size_t size() const { return i.size(); }
+  std::size_t intact_count() const;
+  void add(std::int32_t a, std::int32_t b, double rest, double kn_link, double ks_link,
+           double kb_link, double area_value, double radius_value, double second_moment_value,
+           double sigma_c, double c);
+  // Rebuilds the particle -> bond table (after creation or after loading a state).
+  void build_incidence(std::size_t particle_count);
+};
+
+}  // namespace demdfn

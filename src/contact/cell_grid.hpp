@@ -1,0 +1,69 @@
+// Uniform cell grid with counting-sort binning. Used to find all pairs of disks whose
+// centres are closer than a cut-off (contact detection, bond creation, measurements).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <algorithm>
+#include <vector>
+
+namespace demdfn {
+
+class CellGrid {
+ public:
+  // Bins points (x[k], y[k]) into square cells of side >= cell_size.
+  void build(const std::vector<double>& x, const std::vector<double>& y, double cell_size);
+
+  // Calls visit(a, b) once for every pair a < b with |p_a - p_b| < cutoff(a, b) where the
+  // cut-off never exceeds the cell size. Pairs are visited in increasing (a, b) order of a,
+  // and for each a in increasing b.
+  template <class Cutoff, class Visit>
+  void for_each_pair(const std::vector<double>& x, const std::vector<double>& y, Cutoff cutoff,
+                     Visit visit) const;
+
+  // Indices of points within `radius` of (px, py), in increasing index order.
+  void query_disc(const std::vector<double>& x, const std::vector<double>& y, double px,
+                  double py, double radius, std::vector<std::uint32_t>& out) const;
+
+  double cell_size() const { return cell_; }
+
+ private:
+  std::size_t cell_of(double px, double py) const;
+
+  double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
+  std::int64_t nx_ = 1, ny_ = 1;
+  std::vector<std::uint32_t> start_;    // per cell, into order_
+  std::vector<std::uint32_t> order_;    // point indices sorted by cell, then index
+  std::vector<std::uint32_t> cell_id_;  // per point
+};
+
+template <class Cutoff, class Visit>
+void CellGrid::for_each_pair(const std::vector<double>& x, const std::vector<double>& y,
+                             Cutoff cutoff, Visit visit) const {
+  const std::size_t n = x.size();
+  std::vector<std::uint32_t> partners;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::int64_t c = cell_id_[a];
+    const std::int64_t cx = c % nx_, cy = c / nx_;
+    partners.clear();
+    for (std::int64_t dy = -1; dy <= 1; ++dy) {
+      const std::int64_t yy = cy + dy;
+      if (yy < 0 || yy >= ny_) continue;
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const std::int64_t xx = cx + dx;
+        if (xx < 0 || xx >= nx_) continue;
+        const std::size_t cell = static_cast<std::size_t>(yy * nx_ + xx);
+        for (std::uint32_t s = start_[cell]; s < start_[cell + 1]; ++s) {
+          const std::uint32_t b = order_[s];
+          if (b <= a) continue;
+          const double ddx = x[b] - x[a], ddy = y[b] - y[a];
+          const double cut = cutoff(a, b);
+          if (ddx * ddx + ddy * ddy < cut * cut) partners.push_back(b);
+        }
+      }
+    }
+    std::sort(partners.begin(), partners.end());
+    for (std::uint32_t b : partners) visit(a, b);
+  }
+}
+
+}  // namespace demdfn

@@ -1,0 +1,44 @@
+#include "contact/contact_list.hpp"
+
+namespace demdfn {
+
+std::size_t ContactList::touching_count() const {
+  std::size_t n = 0;
+  for (double f : fn) n += (f > 0.0);
+  return n;
+}
+
+void ContactList::clear() {
+  i.clear();
+  j.clear();
+  kind.clear();
+  kn.clear();
+  ks.clear();
+  friction.clear();
+  fs.clear();
+  fn.clear();
+  slip_work.clear();
+  force_x.clear();
+  force_y.clear();
+  torque_i.clear();
+  torque_j.clear();
+}
+
+void ContactList::push(std::int32_t a, std::int32_t b, ContactKind k, double kn_pair,
+                       double ks_pair, double mu) {
+  i.push_back(a);
+  j.push_back(b);
+  kind.push_back(k);
+  kn.push_back(kn_pair);
+  ks.push_back(ks_pair);
+  friction.push_back(mu);
+  fs.push_back(0.0);
+  fn.push_back(0.0);
+  slip_work.push_back(0.0);
+  force_x.push_back(0.0);
+  force_y.push_back(0.0);
+  torque_i.push_back(0.0);
+  torque_j.push_back(0.0);
+}
+
+}  // namespace demdfn

@@ -1,0 +1,36 @@
+// Unbonded disk-disk contacts: a Verlet list of candidate pairs (centre distance below
+// r_i + r_j + skin, no intact bond between them) with the shear-force history of each pair.
+// The list is rebuilt only when something moved more than half the skin or a bond broke;
+// history is carried over by merging the old and new lists, both sorted by (i, j).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/incidence.hpp"
+
+namespace demdfn {
+
+enum class ContactKind : std::uint8_t {
+  regular = 0,  // counted by the default coordination number
+  joint = 1,    // pair whose link was removed by a fracture (frictional joint law)
+};
+
+struct ContactList {
+  std::vector<std::int32_t> i, j;
+  std::vector<ContactKind> kind;
+  std::vector<double> kn, ks, friction;  // per pair, fixed for the life of the pair
+  std::vector<double> fs;                // shear force on i along t (history)
+  std::vector<double> fn;                // normal force (compression positive), 0 when apart
+  std::vector<double> slip_work;         // friction work dissipated by this pair, J
+  std::vector<double> force_x, force_y, torque_i, torque_j;  // per-step results
+  Incidence incidence;
+
+  std::size_t size() const { return i.size(); }
+  std::size_t touching_count() const;
+  void clear();
+  void push(std::int32_t a, std::int32_t b, ContactKind k, double kn_pair, double ks_pair,
+            double mu);
+};
+
+}  // namespace demdfn

@@ -1,0 +1,110 @@
+// Typed run configuration. A TOML file is parsed once into these structs (config_parser);
+// nothing downstream reads TOML. All values are SI (m, kg, s, N, Pa); angles in degrees
+// where the key name says so.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/vec2.hpp"
+
+namespace demdfn {
+
+struct SampleConfig {
+  enum class Shape { rectangle, disc };
+  Shape shape = Shape::rectangle;
+  double width = 0.1;      // rectangle, m
+  double height = 0.1;     // rectangle, m
+  double diameter = 0.1;   // disc, m
+  double thickness = 1.0;  // out-of-plane thickness t, m (PFC2D default 1 m)
+};
+
+struct PackingConfig {
+  enum class Kind { hexagonal, square, polydisperse };
+  Kind kind = Kind::hexagonal;
+  double radius = 0.5e-3;      // regular packings: the radius; polydisperse: the mean radius
+  double radius_ratio = 1.66;  // polydisperse: r_max / r_min (radii uniform in [r_min, r_max])
+  std::uint64_t seed = 1;      // polydisperse placement
+  // Bonds are created between particles whose gap is below this fraction of the mean radius.
+  double bond_gap_tolerance = 1e-3;
+};
+
+// Stiffness given either as an effective modulus and ratio ("deformability method":
+// kn = E*A/L, A = 2 r t, L = r_i + r_j) or directly.
+struct StiffnessInput {
+  std::optional<double> modulus;          // E_c or E*, Pa
+  std::optional<double> stiffness_ratio;  // kn/ks
+  std::optional<double> normal;           // bonds: Pa/m (per unit area); contacts: N/m
+  std::optional<double> shear;            // same units as normal
+};
+
+struct BondConfig {
+  bool enabled = true;
+  StiffnessInput stiffness;          // default: modulus 20 GPa, kn/ks 2.5
+  double tensile_strength = 20e6;    // sigma_c, Pa
+  double cohesion = 40e6;            // c, Pa
+  double friction_angle_deg = 0.0;   // phi of the shear strength envelope, degrees
+  double radius_multiplier = 1.0;    // lambda: bond radius = lambda * min(r_i, r_j)
+  enum class Scatter { none, weibull, normal };
+  Scatter strength_scatter = Scatter::none;
+  double weibull_modulus = 10.0;     // shape of the Weibull scatter (mean kept)
+  double coefficient_of_variation = 0.1;  // normal scatter: sd / mean (truncated at 0)
+  std::uint64_t scatter_seed = 1;
+};
+
+struct ContactConfig {
+  StiffnessInput stiffness;  // default: modulus 20 GPa, kn/ks 2.5
+  double friction = 0.5;     // Coulomb coefficient mu
+};
+
+struct MaterialConfig {
+  double density = 2650.0;  // kg/m^3
+  ContactConfig contact;
+  BondConfig bond;
+};
+
+struct WallConfig {
+  std::string name;
+  Vec2 p1, p2;        // end points; the wall pushes disks on both sides
+  Vec2 velocity;      // prescribed, m/s
+  double friction = 0.0;
+};
+
+// Particles whose centre lies in the band [y_min, y_max] (and x in [x_min, x_max]) move
+// at a prescribed velocity: the grips of a direct tension test.
+struct GripConfig {
+  std::string name;
+  double x_min = -1e300, x_max = 1e300;
+  double y_min = 0.0, y_max = 0.0;
+  Vec2 velocity;
+};
+
+struct SolverConfig {
+  std::uint64_t steps = 1000;
+  double damping = 0.7;          // local non-viscous damping alpha
+  double safety = 0.8;           // fraction of the critical time step
+  std::optional<double> time_step;  // s; absent: automatic
+  double skin = 0.1;             // neighbour-list skin as a fraction of the mean radius
+  int threads = 0;               // 0: OpenMP default
+  bool density_scaling = false;  // scale masses so that the time step is `time_step`
+  std::uint64_t guard_interval = 100;  // steps between divergence checks
+};
+
+struct OutputConfig {
+  std::uint64_t vtk_interval = 0;       // steps between VTK frames; 0: first and last only
+  std::uint64_t progress_interval = 0;  // steps between progress lines; 0: automatic
+};
+
+struct Config {
+  std::string source;  // file the config was read from (for messages)
+  SampleConfig sample;
+  PackingConfig packing;
+  MaterialConfig material;
+  std::vector<WallConfig> walls;
+  std::vector<GripConfig> grips;
+  SolverConfig solver;
+  OutputConfig output;
+};
+
+}  // namespace demdfn

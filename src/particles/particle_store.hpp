@@ -1,0 +1,34 @@
+// Particle store: one array per field (structure of arrays), hot fields first.
+// Rigid disks of radius r and thickness t: m = rho*pi*r^2*t, I = m*r^2/2.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace demdfn {
+
+// Type I: regular particle; type II: joint particle (a link of it was removed by a fracture).
+enum class ParticleType : std::uint8_t { regular = 1, joint = 2 };
+
+struct ParticleStore {
+  // hot: state and forces, touched every step
+  std::vector<double> x, y, theta;
+  std::vector<double> vx, vy, omega;
+  std::vector<double> fx, fy, torque;
+  std::vector<double> radius, inv_mass, inv_inertia;
+  // cold: bookkeeping
+  std::vector<double> mass, inertia;
+  std::vector<std::uint8_t> fixed;  // 1: velocity prescribed (grip band), forces do not move it
+  std::vector<ParticleType> type;
+  std::vector<std::int32_t> group;  // user group id (grip band index, ...), -1 none
+
+  std::size_t size() const { return x.size(); }
+
+  // Adds a disk at rest; returns its index.
+  std::size_t add(double px, double py, double r, double density, double thickness);
+  void clear_forces();
+  // Total mass, for diagnostics.
+  double total_mass() const;
+};
+
+}  // namespace demdfn

@@ -1,0 +1,538 @@
+#include "solver/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "bonds/parallel_bond_law.hpp"
+#include "contact/cell_grid.hpp"
+#include "contact/linear_contact_law.hpp"
+#include "core/error.hpp"
+#include "core/hash.hpp"
+
+namespace demdfn {
+
+double ContactStiffness::kn(double ri, double rj, double t) const {
+  return by_modulus ? modulus * 2.0 * std::min(ri, rj) * t / (ri + rj) : normal;
+}
+
+double ContactStiffness::kn_wall(double /*r*/, double t) const {
+  return by_modulus ? modulus * 2.0 * t : normal;
+}
+
+std::uint64_t Model::pair_key(std::int32_t a, std::int32_t b) {
+  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
+  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
+  return (lo << 32) | hi;
+}
+
+bool Model::is_joint_pair(std::int32_t a, std::int32_t b) const {
+  return std::binary_search(joint_pairs.begin(), joint_pairs.end(), pair_key(a, b));
+}
+
+bool Model::bonded_intact(std::int32_t a, std::int32_t b) const {
+  const auto& inc = bonds.incidence;
+  for (std::uint32_t e = inc.offsets[a]; e < inc.offsets[a + 1]; ++e) {
+    const std::uint32_t k = inc.entries[e] >> 1;
+    if (bonds.state[k] != BondState::intact) continue;
+    if (bonds.i[k] == b || bonds.j[k] == b) return true;
+  }
+  return false;
+}
+
+double Model::mean_radius() const {
+  if (particles.size() == 0) return 0.0;
+  double s = 0.0;
+  for (double r : particles.radius) s += r;
+  return s / static_cast<double>(particles.size());
+}
+
+void Model::rebuild_contacts() {
+  const std::size_t n = particles.size();
+  if (bonds.incidence.offsets.size() != n + 1) bonds.build_incidence(n);
+  double rmax = 0.0;
+  for (double r : particles.radius) rmax = std::max(rmax, r);
+
+  // Disk-disk candidates: every pair within r_i + r_j + skin that has no intact bond.
+  ContactList fresh;
+  if (n > 0) {
+    CellGrid grid;
+    grid.build(particles.x, particles.y, 2.0 * rmax + skin);
+    const auto& r = particles.radius;
+    grid.for_each_pair(
+        particles.x, particles.y,
+        [&](std::size_t a, std::size_t b) { return r[a] + r[b] + skin; },
+        [&](std::size_t a, std::size_t b) {
+          const auto ia = static_cast<std::int32_t>(a), ib = static_cast<std::int32_t>(b);
+          if (bonded_intact(ia, ib)) return;
+          const bool joint = is_joint_pair(ia, ib);
+          const double kn = contact_stiffness.kn(r[a], r[b], thickness);
+          fresh.push(ia, ib, joint ? ContactKind::joint : ContactKind::regular, kn,
+                     contact_stiffness.ks_from(kn), joint ? joint_friction : contact_friction);
+        });
+  }
+  // Carry the shear history of pairs present in both lists (both sorted by (i, j)).
+  std::size_t o = 0;
+  for (std::size_t k = 0; k < fresh.size(); ++k) {
+    const std::uint64_t key = pair_key(fresh.i[k], fresh.j[k]);
+    while (o < contacts.size() && pair_key(contacts.i[o], contacts.j[o]) < key) {
+      friction_work_retired += contacts.slip_work[o];
+      ++o;
+    }
+    if (o < contacts.size() && pair_key(contacts.i[o], contacts.j[o]) == key) {
+      fresh.fs[k] = contacts.fs[o];
+      fresh.fn[k] = contacts.fn[o];
+      fresh.slip_work[k] = contacts.slip_work[o];
+      ++o;
+    }
+  }
+  for (; o < contacts.size(); ++o) friction_work_retired += contacts.slip_work[o];
+  contacts = std::move(fresh);
+  contacts.incidence.build(n, contacts.i, contacts.j);
+
+  // Disk-wall candidates, with history carried the same way (sorted by (wall, particle)).
+  WallContactList fresh_walls;
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    const Wall& wall = walls[w];
+    for (std::size_t p = 0; p < n; ++p) {
+      const Vec2 q{particles.x[p], particles.y[p]};
+      const double d = norm(q - closest_point_on_segment(wall.p1, wall.p2, q));
+      if (d < particles.radius[p] + skin) {
+        const double kn = contact_stiffness.kn_wall(particles.radius[p], thickness);
+        fresh_walls.push(static_cast<std::int32_t>(w), static_cast<std::int32_t>(p), kn,
+                         contact_stiffness.ks_from(kn), wall.friction);
+      }
+    }
+  }
+  o = 0;
+  auto wkey = [](const WallContactList& l, std::size_t k) {
+    return (static_cast<std::uint64_t>(l.wall[k]) << 32) | static_cast<std::uint64_t>(l.particle[k]);
+  };
+  for (std::size_t k = 0; k < fresh_walls.size(); ++k) {
+    while (o < wall_contacts.size() && wkey(wall_contacts, o) < wkey(fresh_walls, k)) {
+      friction_work_retired += wall_contacts.slip_work[o];
+      ++o;
+    }
+    if (o < wall_contacts.size() && wkey(wall_contacts, o) == wkey(fresh_walls, k)) {
+      fresh_walls.fs[k] = wall_contacts.fs[o];
+      fresh_walls.fn[k] = wall_contacts.fn[o];
+      fresh_walls.slip_work[k] = wall_contacts.slip_work[o];
+      ++o;
+    }
+  }
+  for (; o < wall_contacts.size(); ++o) friction_work_retired += wall_contacts.slip_work[o];
+  wall_contacts = std::move(fresh_walls);
+  std::vector<std::int32_t> none(wall_contacts.size(), -1);
+  wall_contacts.incidence.build(n, wall_contacts.particle, none);
+
+  x_ref_ = particles.x;
+  y_ref_ = particles.y;
+  for (Wall& w : walls) w.moved_since_rebuild = {};
+  max_displacement_ = 0.0;
+  rebuild_needed_ = false;
+  ++rebuild_count_;
+}
+
+void Model::bond_forces() {
+  const std::size_t m = bonds.size();
+  const double dt = time_step;
+  const ParallelBondLaw law{bond_tan_friction};
+  const double* x = particles.x.data();
+  const double* y = particles.y.data();
+  const double* vx = particles.vx.data();
+  const double* vy = particles.vy.data();
+  const double* om = particles.omega.data();
+  const double* r = particles.radius.data();
+  std::uint64_t broken = 0;
+#pragma omp parallel for schedule(static) reduction(+ : broken)
+  for (std::size_t k = 0; k < m; ++k) {
+    if (bonds.state[k] != BondState::intact) {
+      bonds.force_x[k] = bonds.force_y[k] = bonds.torque_i[k] = bonds.torque_j[k] = 0.0;
+      continue;
+    }
+    const std::int32_t a = bonds.i[k], b = bonds.j[k];
+    const double dx = x[b] - x[a], dy = y[b] - y[a];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double nx = dx / d, ny = dy / d;
+    const double half_gap = 0.5 * (d - r[a] - r[b]);
+    BondKinematics q;
+    q.nx = nx;
+    q.ny = ny;
+    q.distance = d;
+    q.arm_i = r[a] + half_gap;
+    q.arm_j = r[b] + half_gap;
+    q.shear_increment =
+        ((vx[b] - vx[a]) * -ny + (vy[b] - vy[a]) * nx - om[b] * q.arm_j - om[a] * q.arm_i) * dt;
+    q.rotation_increment = (om[b] - om[a]) * dt;
+    ParallelBondLaw::update_forces(bonds, k, q);
+    const BondState s = law.failure(bonds, k);
+    if (s != BondState::intact) {
+      bonds.state[k] = s;
+      ++broken;
+      bonds.force_x[k] = bonds.force_y[k] = bonds.torque_i[k] = bonds.torque_j[k] = 0.0;
+      continue;
+    }
+    const double fn = bonds.fn[k], fs = bonds.fs[k];
+    bonds.force_x[k] = fn * nx - fs * ny;
+    bonds.force_y[k] = fn * ny + fs * nx;
+    bonds.torque_i[k] = q.arm_i * fs + bonds.moment[k];
+    bonds.torque_j[k] = q.arm_j * fs - bonds.moment[k];
+  }
+  broken_this_step_ = broken;
+}
+
+void Model::record_breaks() {
+  if (broken_this_step_ == 0) return;
+  // Bonds that broke this step still hold their final forces; states are final.
+  for (std::size_t k = 0; k < bonds.size(); ++k) {
+    const BondState s = bonds.state[k];
+    if (s == BondState::intact || s == BondState::removed) continue;
+    if (bonds.fn[k] == 0.0 && bonds.fs[k] == 0.0 && bonds.moment[k] == 0.0) continue;
+    const std::int32_t a = bonds.i[k], b = bonds.j[k];
+    const double ra = particles.radius[a], rb = particles.radius[b];
+    const double dx = particles.x[b] - particles.x[a], dy = particles.y[b] - particles.y[a];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double s_mid = (ra + 0.5 * (d - ra - rb)) / d;
+    CrackEvent e;
+    e.step = step_count;
+    e.time = time;
+    e.x = particles.x[a] + s_mid * dx;
+    e.y = particles.y[a] + s_mid * dy;
+    e.bond = static_cast<std::uint32_t>(k);
+    e.mode = s;
+    cracks.push_back(e);
+    bond_break_energy += bonds.fn[k] * bonds.fn[k] / (2.0 * bonds.kn[k]) +
+                         bonds.fs[k] * bonds.fs[k] / (2.0 * bonds.ks[k]) +
+                         bonds.moment[k] * bonds.moment[k] / (2.0 * bonds.kb[k]);
+    bonds.fn[k] = bonds.fs[k] = bonds.moment[k] = 0.0;
+  }
+  rebuild_needed_ = true;  // the broken pairs become contact candidates
+}
+
+void Model::disk_contact_forces() {
+  const std::size_t m = contacts.size();
+  const double dt = time_step;
+  const double* x = particles.x.data();
+  const double* y = particles.y.data();
+  const double* vx = particles.vx.data();
+  const double* vy = particles.vy.data();
+  const double* om = particles.omega.data();
+  const double* r = particles.radius.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::int32_t a = contacts.i[k], b = contacts.j[k];
+    const double dx = x[b] - x[a], dy = y[b] - y[a];
+    const double d2 = dx * dx + dy * dy;
+    const double rsum = r[a] + r[b];
+    if (d2 >= rsum * rsum) {
+      contacts.fn[k] = contacts.fs[k] = 0.0;
+      contacts.force_x[k] = contacts.force_y[k] = contacts.torque_i[k] = contacts.torque_j[k] = 0.0;
+      continue;
+    }
+    const double d = std::sqrt(d2);
+    const double nx = dx / d, ny = dy / d;
+    const double overlap = rsum - d;
+    const double arm_a = r[a] - 0.5 * overlap, arm_b = r[b] - 0.5 * overlap;
+    const double dus =
+        ((vx[b] - vx[a]) * -ny + (vy[b] - vy[a]) * nx - om[b] * arm_b - om[a] * arm_a) * dt;
+    const LinearContactResult c = linear_contact(overlap, contacts.kn[k], contacts.ks[k],
+                                                 contacts.friction[k], contacts.fs[k], dus);
+    contacts.fn[k] = c.fn;
+    contacts.fs[k] = c.fs;
+    contacts.slip_work[k] += c.slip_work;
+    // Compression pushes i away from j (along -n).
+    contacts.force_x[k] = -c.fn * nx - c.fs * ny;
+    contacts.force_y[k] = -c.fn * ny + c.fs * nx;
+    contacts.torque_i[k] = arm_a * c.fs;
+    contacts.torque_j[k] = arm_b * c.fs;
+  }
+}
+
+void Model::wall_contact_forces() {
+  const std::size_t m = wall_contacts.size();
+  const double dt = time_step;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Wall& w = walls[wall_contacts.wall[k]];
+    const std::int32_t p = wall_contacts.particle[k];
+    const Vec2 q{particles.x[p], particles.y[p]};
+    const Vec2 c = closest_point_on_segment(w.p1, w.p2, q);
+    const Vec2 to_wall = c - q;
+    const double d = norm(to_wall);
+    const double overlap = particles.radius[p] - d;
+    if (overlap <= 0.0 || d <= 0.0) {
+      wall_contacts.fn[k] = wall_contacts.fs[k] = 0.0;
+      wall_contacts.force_x[k] = wall_contacts.force_y[k] = wall_contacts.torque[k] = 0.0;
+      continue;
+    }
+    const double nx = to_wall.x / d, ny = to_wall.y / d;  // particle -> wall
+    const double tx = -ny, ty = nx;
+    const double vcx = particles.vx[p] - particles.omega[p] * d * ny;
+    const double vcy = particles.vy[p] + particles.omega[p] * d * nx;
+    const double dus = ((w.velocity.x - vcx) * tx + (w.velocity.y - vcy) * ty) * dt;
+    const LinearContactResult res = linear_contact(overlap, wall_contacts.kn[k], wall_contacts.ks[k],
+                                                   wall_contacts.friction[k], wall_contacts.fs[k], dus);
+    wall_contacts.fn[k] = res.fn;
+    wall_contacts.fs[k] = res.fs;
+    wall_contacts.slip_work[k] += res.slip_work;
+    wall_contacts.force_x[k] = -res.fn * nx + res.fs * tx;
+    wall_contacts.force_y[k] = -res.fn * ny + res.fs * ty;
+    wall_contacts.torque[k] = d * res.fs;
+  }
+  // Reaction on each wall, summed in list order.
+  for (Wall& w : walls) w.force = {};
+  for (std::size_t k = 0; k < m; ++k) {
+    Wall& w = walls[wall_contacts.wall[k]];
+    w.force.x -= wall_contacts.force_x[k];
+    w.force.y -= wall_contacts.force_y[k];
+  }
+}
+
+void Model::gather_forces() {
+  const std::size_t n = particles.size();
+  const auto& bi = bonds.incidence;
+  const auto& ci = contacts.incidence;
+  const auto& wi = wall_contacts.incidence;
+#pragma omp parallel for schedule(static)
+  for (std::size_t p = 0; p < n; ++p) {
+    double fx = 0.0, fy = 0.0, tq = 0.0;
+    for (std::uint32_t e = bi.offsets[p]; e < bi.offsets[p + 1]; ++e) {
+      const std::uint32_t k = bi.entries[e] >> 1;
+      if (bi.entries[e] & 1u) {
+        fx -= bonds.force_x[k];
+        fy -= bonds.force_y[k];
+        tq += bonds.torque_j[k];
+      } else {
+        fx += bonds.force_x[k];
+        fy += bonds.force_y[k];
+        tq += bonds.torque_i[k];
+      }
+    }
+    for (std::uint32_t e = ci.offsets[p]; e < ci.offsets[p + 1]; ++e) {
+      const std::uint32_t k = ci.entries[e] >> 1;
+      if (ci.entries[e] & 1u) {
+        fx -= contacts.force_x[k];
+        fy -= contacts.force_y[k];
+        tq += contacts.torque_j[k];
+      } else {
+        fx += contacts.force_x[k];
+        fy += contacts.force_y[k];
+        tq += contacts.torque_i[k];
+      }
+    }
+    for (std::uint32_t e = wi.offsets[p]; e < wi.offsets[p + 1]; ++e) {
+      const std::uint32_t k = wi.entries[e] >> 1;
+      fx += wall_contacts.force_x[k];
+      fy += wall_contacts.force_y[k];
+      tq += wall_contacts.torque[k];
+    }
+    particles.fx[p] = fx;
+    particles.fy[p] = fy;
+    particles.torque[p] = tq;
+  }
+}
+
+void Model::grip_reactions() {
+  for (Grip& g : grips) g.force_x = g.force_y = 0.0;
+  if (grips.empty()) return;
+  const std::size_t n = particles.size();
+  for (std::size_t p = 0; p < n; ++p) {
+    const std::int32_t g = particles.group[p];
+    if (!particles.fixed[p] || g < 0 || g >= static_cast<std::int32_t>(grips.size())) continue;
+    // The disks of the band push on the grip with the opposite of the force they receive.
+    grips[g].force_x -= particles.fx[p];
+    grips[g].force_y -= particles.fy[p];
+  }
+}
+
+void Model::compute_forces() {
+  if (rebuild_needed_) rebuild_contacts();
+  bond_forces();
+  record_breaks();
+  disk_contact_forces();
+  wall_contact_forces();
+  gather_forces();
+  grip_reactions();
+}
+
+void Model::move_particles() {
+  const std::size_t n = particles.size();
+  const double dt = time_step;
+  const double alpha = damping;
+  double* x = particles.x.data();
+  double* y = particles.y.data();
+  double* th = particles.theta.data();
+  double* vx = particles.vx.data();
+  double* vy = particles.vy.data();
+  double* om = particles.omega.data();
+  const double* fx = particles.fx.data();
+  const double* fy = particles.fy.data();
+  const double* tq = particles.torque.data();
+  const double* im = particles.inv_mass.data();
+  const double* ii = particles.inv_inertia.data();
+  const double* r = particles.radius.data();
+  const std::uint8_t* fixed = particles.fixed.data();
+  double* dwork = damping_work.data();
+  const double* xr = x_ref_.data();
+  const double* yr = y_ref_.data();
+  double max_disp2 = 0.0;
+  double max_ratio = 0.0;
+  // Local non-viscous damping (PFC): F_d = -alpha |F| sign(v) per degree of freedom,
+  // with v the mid-step velocity carried from the previous step.
+  auto damped = [alpha](double f, double v) {
+    return f - alpha * std::abs(f) * (v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0));
+  };
+#pragma omp parallel for schedule(static) reduction(max : max_disp2, max_ratio)
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!fixed[p]) {
+      const double gx = damped(fx[p], vx[p]);
+      const double gy = damped(fy[p], vy[p]);
+      const double gt = damped(tq[p], om[p]);
+      const double vx_new = vx[p] + gx * im[p] * dt;
+      const double vy_new = vy[p] + gy * im[p] * dt;
+      const double om_new = om[p] + gt * ii[p] * dt;
+      // Work of the damping forces over the step, with the step's mean velocity.
+      dwork[p] -= ((gx - fx[p]) * (vx[p] + vx_new) + (gy - fy[p]) * (vy[p] + vy_new) +
+                   (gt - tq[p]) * (om[p] + om_new)) *
+                  0.5 * dt;
+      vx[p] = vx_new;
+      vy[p] = vy_new;
+      om[p] = om_new;
+    }
+    x[p] += vx[p] * dt;
+    y[p] += vy[p] * dt;
+    th[p] += om[p] * dt;
+    const double ddx = x[p] - xr[p], ddy = y[p] - yr[p];
+    max_disp2 = std::max(max_disp2, ddx * ddx + ddy * ddy);
+    const double ratio = std::sqrt(vx[p] * vx[p] + vy[p] * vy[p]) * dt / r[p];
+    // NaN compares false: make it the largest ratio so the guard sees it.
+    max_ratio = std::max(max_ratio, std::isnan(ratio) ? std::numeric_limits<double>::infinity() : ratio);
+  }
+  max_displacement_ = std::sqrt(max_disp2);
+  last_max_step_ratio_ = max_ratio;
+}
+
+void Model::move_walls() {
+  const double dt = time_step;
+  double wall_move = 0.0;
+  for (Wall& w : walls) {
+    const Vec2 d = dt * w.velocity;
+    w.work_done -= dot(w.force, d);
+    w.p1 = w.p1 + d;
+    w.p2 = w.p2 + d;
+    w.moved_since_rebuild = w.moved_since_rebuild + d;
+    wall_move = std::max(wall_move, norm(w.moved_since_rebuild));
+  }
+  for (Grip& g : grips) g.work_done -= (g.force_x * g.vx + g.force_y * g.vy) * dt;
+  if (max_displacement_ + wall_move > 0.5 * skin) rebuild_needed_ = true;
+}
+
+void Model::step() {
+  if (damping_work.size() != particles.size()) damping_work.assign(particles.size(), 0.0);
+  if (!(time_step > 0.0)) throw Error("model: time step is not set (must be positive)");
+  compute_forces();
+  move_particles();
+  move_walls();
+  time += time_step;
+  ++step_count;
+}
+
+void Model::run(std::uint64_t n) {
+  for (std::uint64_t s = 0; s < n; ++s) step();
+}
+
+namespace {
+
+// Sum of f(k) for k in [0, n) in fixed blocks: the same bits for any thread count.
+template <class F>
+double fixed_order_sum(std::size_t n, F f) {
+  constexpr std::size_t block = 4096;
+  const std::size_t blocks = (n + block - 1) / block;
+  std::vector<double> partial(blocks, 0.0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < blocks; ++b) {
+    double s = 0.0;
+    const std::size_t end = std::min(n, (b + 1) * block);
+    for (std::size_t k = b * block; k < end; ++k) s += f(k);
+    partial[b] = s;
+  }
+  double total = 0.0;
+  for (double s : partial) total += s;
+  return total;
+}
+
+}  // namespace
+
+EnergyLedger Model::energy() const {
+  EnergyLedger e;
+  const auto& P = particles;
+  e.kinetic = fixed_order_sum(P.size(), [&](std::size_t p) {
+    return 0.5 * (P.mass[p] * (P.vx[p] * P.vx[p] + P.vy[p] * P.vy[p]) +
+                  P.inertia[p] * P.omega[p] * P.omega[p]);
+  });
+  const auto& B = bonds;
+  e.bond_strain = fixed_order_sum(B.size(), [&](std::size_t k) {
+    if (B.state[k] != BondState::intact) return 0.0;
+    return B.fn[k] * B.fn[k] / (2.0 * B.kn[k]) + B.fs[k] * B.fs[k] / (2.0 * B.ks[k]) +
+           B.moment[k] * B.moment[k] / (2.0 * B.kb[k]);
+  });
+  const auto& C = contacts;
+  e.contact_strain = fixed_order_sum(C.size(), [&](std::size_t k) {
+    return C.fn[k] * C.fn[k] / (2.0 * C.kn[k]) + C.fs[k] * C.fs[k] / (2.0 * C.ks[k]);
+  });
+  const auto& W = wall_contacts;
+  for (std::size_t k = 0; k < W.size(); ++k)
+    e.contact_strain += W.fn[k] * W.fn[k] / (2.0 * W.kn[k]) + W.fs[k] * W.fs[k] / (2.0 * W.ks[k]);
+  e.damping_dissipated =
+      fixed_order_sum(damping_work.size(), [&](std::size_t p) { return damping_work[p]; });
+  double slip = friction_work_retired;
+  for (double s : C.slip_work) slip += s;
+  for (double s : W.slip_work) slip += s;
+  e.friction_dissipated = slip;
+  e.bond_break_released = bond_break_energy;
+  for (const Wall& w : walls) e.boundary_work += w.work_done;
+  for (const Grip& g : grips) e.boundary_work += g.work_done;
+  return e;
+}
+
+double Model::unbalanced_force_ratio() const {
+  const auto& P = particles;
+  std::size_t free_count = 0;
+  for (std::uint8_t f : P.fixed) free_count += (f == 0);
+  const double unbalanced = fixed_order_sum(P.size(), [&](std::size_t p) {
+    return P.fixed[p] ? 0.0 : std::hypot(P.fx[p], P.fy[p]);
+  });
+  const auto& B = bonds;
+  std::size_t active = 0;
+  double interaction = fixed_order_sum(B.size(), [&](std::size_t k) {
+    return B.state[k] == BondState::intact ? std::hypot(B.force_x[k], B.force_y[k]) : 0.0;
+  });
+  active += B.intact_count();
+  const auto& C = contacts;
+  for (std::size_t k = 0; k < C.size(); ++k)
+    if (C.fn[k] > 0.0) {
+      interaction += std::hypot(C.force_x[k], C.force_y[k]);
+      ++active;
+    }
+  if (free_count == 0 || active == 0 || interaction <= 0.0) return 0.0;
+  return (unbalanced / static_cast<double>(free_count)) / (interaction / static_cast<double>(active));
+}
+
+std::uint64_t Model::state_hash() const {
+  Fnv1a h;
+  h.add(particles.x);
+  h.add(particles.y);
+  h.add(particles.theta);
+  h.add(particles.vx);
+  h.add(particles.vy);
+  h.add(particles.omega);
+  h.add(bonds.fn);
+  h.add(bonds.fs);
+  h.add(bonds.moment);
+  h.add(contacts.fs);
+  h.add(contacts.fn);
+  h.add(damping_work);
+  h.add_value(step_count);
+  return h.value();
+}
+
+}  // namespace demdfn

@@ -1,0 +1,131 @@
+// The DEM model: every store and parameter one time step needs, and the step itself.
+// One step (see ARCHITECTURE.md) is a fixed list of stages:
+//   rebuild contacts if needed -> bond forces (+failure) -> disk contacts -> wall contacts
+//   -> gather per particle -> motion with local damping -> walls move -> bookkeeping.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bonds/bond_store.hpp"
+#include "contact/contact_list.hpp"
+#include "contact/wall.hpp"
+#include "particles/particle_store.hpp"
+
+namespace demdfn {
+
+struct CrackEvent {
+  std::uint64_t step = 0;
+  double time = 0.0;
+  double x = 0.0, y = 0.0;  // bond mid-point
+  std::uint32_t bond = 0;
+  BondState mode = BondState::broken_tension;
+};
+
+// Contact stiffness either from an effective modulus (kn = E* 2 rmin t / L) or constant.
+struct ContactStiffness {
+  bool by_modulus = true;
+  double modulus = 20e9;  // Pa
+  double ratio = 2.5;     // kn/ks
+  double normal = 0.0;    // N/m, when !by_modulus
+  double shear = 0.0;     // N/m, when !by_modulus
+  double kn(double ri, double rj, double thickness) const;  // disk-disk
+  double kn_wall(double r, double thickness) const;          // disk-wall (L = r)
+  double ks_from(double kn_value) const { return by_modulus ? kn_value / ratio : shear; }
+};
+
+struct Grip {
+  std::string name;
+  double vx = 0.0, vy = 0.0;
+  double force_x = 0.0, force_y = 0.0;  // reaction: force the disks of the band exert on it
+  double work_done = 0.0;               // work done by the grip on the sample, J
+};
+
+struct EnergyLedger {
+  double kinetic = 0.0;
+  double bond_strain = 0.0;
+  double contact_strain = 0.0;
+  double damping_dissipated = 0.0;
+  double friction_dissipated = 0.0;
+  double bond_break_released = 0.0;  // strain energy of bonds at the moment they broke
+  double boundary_work = 0.0;        // done by walls and grips on the sample
+  double total_mechanical() const { return kinetic + bond_strain + contact_strain; }
+};
+
+class Model {
+ public:
+  ParticleStore particles;
+  BondStore bonds;
+  ContactList contacts;
+  WallContactList wall_contacts;
+  std::vector<Wall> walls;
+  std::vector<Grip> grips;
+  std::vector<CrackEvent> cracks;
+  // Joint pairs (links removed by a fracture), keys (min << 32 | max), sorted.
+  std::vector<std::uint64_t> joint_pairs;
+
+  // parameters
+  double thickness = 1.0;
+  double damping = 0.7;
+  double skin = 0.0;  // absolute, m
+  double time_step = 0.0;
+  double contact_friction = 0.5;
+  double joint_friction = 0.5;
+  double wall_friction_default = 0.0;
+  ContactStiffness contact_stiffness;
+  double bond_tan_friction = 0.0;
+
+  // clock
+  std::uint64_t step_count = 0;
+  double time = 0.0;
+
+  // Advances n steps.
+  void run(std::uint64_t n);
+  void step();
+
+  // Forces the contact lists to be rebuilt before the next force evaluation.
+  void request_rebuild() { rebuild_needed_ = true; }
+  // Rebuilds contact lists now (called by step() when needed; public for measurements).
+  void rebuild_contacts();
+  // Computes forces for the current positions without moving anything.
+  void compute_forces();
+
+  // Diagnostics, computed on demand with fixed-order sums (thread-count independent).
+  EnergyLedger energy() const;
+  double unbalanced_force_ratio() const;
+  double mean_radius() const;
+  // Largest |v| dt / r seen in the last step, and the particle it belongs to.
+  double last_max_step_ratio() const { return last_max_step_ratio_; }
+
+  // Per-particle accumulated damping work (J); part of the saved state.
+  std::vector<double> damping_work;
+  double friction_work_retired = 0.0;  // slip work of contact pairs that left the list
+  double bond_break_energy = 0.0;
+
+  std::size_t rebuild_count() const { return rebuild_count_; }
+  bool is_joint_pair(std::int32_t a, std::int32_t b) const;
+  static std::uint64_t pair_key(std::int32_t a, std::int32_t b);
+
+  // Fingerprint of the dynamic state (positions, velocities, bond and contact forces).
+  std::uint64_t state_hash() const;
+
+ private:
+  void bond_forces();
+  void disk_contact_forces();
+  void wall_contact_forces();
+  void gather_forces();
+  void grip_reactions();
+  void move_particles();
+  void move_walls();
+  bool bonded_intact(std::int32_t a, std::int32_t b) const;
+  void record_breaks();
+
+  bool rebuild_needed_ = true;
+  std::size_t rebuild_count_ = 0;
+  std::vector<double> x_ref_, y_ref_;  // positions at the last rebuild
+  double max_displacement_ = 0.0;
+  double last_max_step_ratio_ = 0.0;
+  std::uint64_t broken_this_step_ = 0;
+};
+
+}  // namespace demdfn

@@ -1,0 +1,14 @@
+#include <gtest/gtest.h>
+
+#include "core/incidence.hpp"
+
+namespace demdfn {
+
+TEST(Incidence, EntriesSortedPerParticleAndTwoSided) {
+  Incidence inc;
+  inc.build(3, {0, 1, 0}, {1, 2, -1});
+  ASSERT_EQ(inc.offsets, (std::vector<std::uint32_t>{0, 2, 4, 5}));
+  EXPECT_EQ(inc.entries, (std::vector<std::uint32_t>{0, 4, 1, 2, 3}));
+}
+
+}  // namespace demdfn
