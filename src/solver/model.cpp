@@ -427,9 +427,14 @@ void Model::move_walls() {
 }
 
 void Model::step() {
-  if (damping_work.size() != particles.size()) damping_work.assign(particles.size(), 0.0);
-  if (!(time_step > 0.0)) throw Error("model: time step is not set (must be positive)");
   compute_forces();
+  advance();
+}
+
+void Model::advance() {
+  if (damping_work.size() != particles.size()) damping_work.assign(particles.size(), 0.0);
+  if (x_ref_.size() != particles.size()) rebuild_contacts();
+  if (!(time_step > 0.0)) throw Error("model: time step is not set (must be positive)");
   move_particles();
   move_walls();
   time += time_step;

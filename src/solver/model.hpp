@@ -89,6 +89,9 @@ class Model {
   void rebuild_contacts();
   // Computes forces for the current positions without moving anything.
   void compute_forces();
+  // Moves disks and walls with the forces in the particle store and advances the clock:
+  // step() is compute_forces() then advance(); callers may add external loads in between.
+  void advance();
 
   // Diagnostics, computed on demand with fixed-order sums (thread-count independent).
   EnergyLedger energy() const;
