@@ -31,8 +31,8 @@ Interior measure_interior(const Model& m, const std::vector<double>& x0,
     if (w == 0.0) continue;
     const double lx = P.x[B.j[k]] - P.x[B.i[k]], ly = P.y[B.j[k]] - P.y[B.i[k]];
     // Tension positive: sigma = sum f_i (x) l / A with f_i the bond force on i, l = x_j - x_i.
-    sum_xx += w * B.force_x[k] * lx;
-    sum_yy += w * B.force_y[k] * ly;
+    sum_xx += w * B.force[k].fx * lx;
+    sum_yy += w * B.force[k].fy * ly;
   }
   const double r = P.radius[0];
   const double area = static_cast<double>(members) * 2.0 * std::sqrt(3.0) * r * r * m.thickness;

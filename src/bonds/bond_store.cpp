@@ -36,10 +36,10 @@ void BondStore::add(std::int32_t a, std::int32_t b, double rest, double kn_link,
   fs.push_back(0.0);
   moment.push_back(0.0);
   state.push_back(BondState::intact);
-  force_x.push_back(0.0);
-  force_y.push_back(0.0);
-  torque_i.push_back(0.0);
-  torque_j.push_back(0.0);
+  tension_limit.push_back(sigma_c * area_value);
+  moment_factor.push_back(radius_value * area_value / second_moment_value);
+  shear_limit.push_back(c * area_value);
+  force.emplace_back();
 }
 
 void BondStore::build_incidence(std::size_t particle_count) {

@@ -10,6 +10,12 @@
 
 namespace demdfn {
 
+// Result of one pairwise interaction in one step: force on i (j receives the opposite) and
+// the torques on i and j. Stored together so that the per-particle gather reads one line.
+struct PairForce {
+  double fx = 0.0, fy = 0.0, torque_i = 0.0, torque_j = 0.0;
+};
+
 enum class BondState : std::uint8_t {
   intact = 0,
   broken_tension = 1,  // failed on sigma = Fn/A + |M| rbar / I >= sigma_c
@@ -30,11 +36,17 @@ struct BondStore {
   std::vector<double> second_moment;  // I = 2 rbar^3 t / 3, m^4
   std::vector<double> tensile_strength, cohesion;  // per bond (scatter), Pa
   double tan_friction = 0.0;        // tan(phi) of the shear envelope
+  // Failure limits in force units, derived from the above at creation (hot loop, no division):
+  // tension when fn + |M| * moment_factor >= tension_limit; shear when
+  // |fs| >= shear_limit - fn * tan_friction.
+  std::vector<double> tension_limit;  // sigma_c * A, N
+  std::vector<double> moment_factor;  // rbar * A / I, 1/m
+  std::vector<double> shear_limit;    // c * A, N
   // state: normal force (tension positive), shear force on i along t, moment on i
   std::vector<double> fn, fs, moment;
   std::vector<BondState> state;
-  // per-step results of the force stage: force on particle i (j gets the opposite), torques
-  std::vector<double> force_x, force_y, torque_i, torque_j;
+  // per-step results of the force stage
+  std::vector<PairForce> force;
 
   Incidence incidence;
 

@@ -18,10 +18,7 @@ void ContactList::clear() {
   fs.clear();
   fn.clear();
   slip_work.clear();
-  force_x.clear();
-  force_y.clear();
-  torque_i.clear();
-  torque_j.clear();
+  force.clear();
 }
 
 void ContactList::push(std::int32_t a, std::int32_t b, ContactKind k, double kn_pair,
@@ -35,10 +32,7 @@ void ContactList::push(std::int32_t a, std::int32_t b, ContactKind k, double kn_
   fs.push_back(0.0);
   fn.push_back(0.0);
   slip_work.push_back(0.0);
-  force_x.push_back(0.0);
-  force_y.push_back(0.0);
-  torque_i.push_back(0.0);
-  torque_j.push_back(0.0);
+  force.emplace_back();
 }
 
 }  // namespace demdfn

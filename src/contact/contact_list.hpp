@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bonds/bond_store.hpp"
 #include "core/incidence.hpp"
 
 namespace demdfn {
@@ -23,7 +24,7 @@ struct ContactList {
   std::vector<double> fs;                // shear force on i along t (history)
   std::vector<double> fn;                // normal force (compression positive), 0 when apart
   std::vector<double> slip_work;         // friction work dissipated by this pair, J
-  std::vector<double> force_x, force_y, torque_i, torque_j;  // per-step results
+  std::vector<PairForce> force;          // per-step results
   Incidence incidence;
 
   std::size_t size() const { return i.size(); }

@@ -136,47 +136,57 @@ void Model::rebuild_contacts() {
 void Model::bond_forces() {
   const std::size_t m = bonds.size();
   const double dt = time_step;
-  const ParallelBondLaw law{bond_tan_friction};
+  const double tan_phi = bonds.tan_friction;
   const double* x = particles.x.data();
   const double* y = particles.y.data();
   const double* vx = particles.vx.data();
   const double* vy = particles.vy.data();
   const double* om = particles.omega.data();
   const double* r = particles.radius.data();
+  const std::int32_t* bi = bonds.i.data();
+  const std::int32_t* bj = bonds.j.data();
+  const double* rest = bonds.rest_length.data();
+  const double* kn = bonds.kn.data();
+  const double* ks = bonds.ks.data();
+  const double* kb = bonds.kb.data();
+  const double* t_lim = bonds.tension_limit.data();
+  const double* m_fac = bonds.moment_factor.data();
+  const double* s_lim = bonds.shear_limit.data();
+  double* fn_arr = bonds.fn.data();
+  double* fs_arr = bonds.fs.data();
+  double* mo_arr = bonds.moment.data();
+  BondState* state = bonds.state.data();
+  PairForce* out = bonds.force.data();
   std::uint64_t broken = 0;
 #pragma omp parallel for schedule(static) reduction(+ : broken)
   for (std::size_t k = 0; k < m; ++k) {
-    if (bonds.state[k] != BondState::intact) {
-      bonds.force_x[k] = bonds.force_y[k] = bonds.torque_i[k] = bonds.torque_j[k] = 0.0;
+    if (state[k] != BondState::intact) {
+      out[k] = PairForce{};
       continue;
     }
-    const std::int32_t a = bonds.i[k], b = bonds.j[k];
+    const std::int32_t a = bi[k], b = bj[k];
     const double dx = x[b] - x[a], dy = y[b] - y[a];
     const double d = std::sqrt(dx * dx + dy * dy);
-    const double nx = dx / d, ny = dy / d;
+    const double inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;
+    // Arms from the centres to the bond's mid-plane; the shear acts there.
     const double half_gap = 0.5 * (d - r[a] - r[b]);
-    BondKinematics q;
-    q.nx = nx;
-    q.ny = ny;
-    q.distance = d;
-    q.arm_i = r[a] + half_gap;
-    q.arm_j = r[b] + half_gap;
-    q.shear_increment =
-        ((vx[b] - vx[a]) * -ny + (vy[b] - vy[a]) * nx - om[b] * q.arm_j - om[a] * q.arm_i) * dt;
-    q.rotation_increment = (om[b] - om[a]) * dt;
-    ParallelBondLaw::update_forces(bonds, k, q);
-    const BondState s = law.failure(bonds, k);
-    if (s != BondState::intact) {
-      bonds.state[k] = s;
+    const double arm_a = r[a] + half_gap, arm_b = r[b] + half_gap;
+    const double slide =
+        ((vy[b] - vy[a]) * nx - (vx[b] - vx[a]) * ny - om[b] * arm_b - om[a] * arm_a) * dt;
+    const ParallelBondForces f = parallel_bond_update(kn[k], ks[k], kb[k], d - rest[k], fs_arr[k],
+                                                      mo_arr[k], slide, (om[b] - om[a]) * dt);
+    fn_arr[k] = f.fn;
+    fs_arr[k] = f.fs;
+    mo_arr[k] = f.moment;
+    state[k] = parallel_bond_failure(f, t_lim[k], m_fac[k], s_lim[k], tan_phi);
+    if (state[k] != BondState::intact) {
       ++broken;
-      bonds.force_x[k] = bonds.force_y[k] = bonds.torque_i[k] = bonds.torque_j[k] = 0.0;
+      out[k] = PairForce{};
       continue;
     }
-    const double fn = bonds.fn[k], fs = bonds.fs[k];
-    bonds.force_x[k] = fn * nx - fs * ny;
-    bonds.force_y[k] = fn * ny + fs * nx;
-    bonds.torque_i[k] = q.arm_i * fs + bonds.moment[k];
-    bonds.torque_j[k] = q.arm_j * fs - bonds.moment[k];
+    out[k] = PairForce{f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, arm_a * f.fs + f.moment,
+                       arm_b * f.fs - f.moment};
   }
   broken_this_step_ = broken;
 }
@@ -218,6 +228,7 @@ void Model::disk_contact_forces() {
   const double* vy = particles.vy.data();
   const double* om = particles.omega.data();
   const double* r = particles.radius.data();
+  PairForce* out = contacts.force.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < m; ++k) {
     const std::int32_t a = contacts.i[k], b = contacts.j[k];
@@ -225,26 +236,23 @@ void Model::disk_contact_forces() {
     const double d2 = dx * dx + dy * dy;
     const double rsum = r[a] + r[b];
     if (d2 >= rsum * rsum) {
-      contacts.fn[k] = contacts.fs[k] = 0.0;
-      contacts.force_x[k] = contacts.force_y[k] = contacts.torque_i[k] = contacts.torque_j[k] = 0.0;
+      contacts.fn[k] = contacts.fs[k] = 0.0;  // apart: the shear history is lost
+      out[k] = PairForce{};
       continue;
     }
     const double d = std::sqrt(d2);
     const double nx = dx / d, ny = dy / d;
     const double overlap = rsum - d;
     const double arm_a = r[a] - 0.5 * overlap, arm_b = r[b] - 0.5 * overlap;
-    const double dus =
-        ((vx[b] - vx[a]) * -ny + (vy[b] - vy[a]) * nx - om[b] * arm_b - om[a] * arm_a) * dt;
+    const double slide =
+        ((vy[b] - vy[a]) * nx - (vx[b] - vx[a]) * ny - om[b] * arm_b - om[a] * arm_a) * dt;
     const LinearContactResult c = linear_contact(overlap, contacts.kn[k], contacts.ks[k],
-                                                 contacts.friction[k], contacts.fs[k], dus);
+                                                 contacts.friction[k], contacts.fs[k], slide);
     contacts.fn[k] = c.fn;
     contacts.fs[k] = c.fs;
     contacts.slip_work[k] += c.slip_work;
     // Compression pushes i away from j (along -n).
-    contacts.force_x[k] = -c.fn * nx - c.fs * ny;
-    contacts.force_y[k] = -c.fn * ny + c.fs * nx;
-    contacts.torque_i[k] = arm_a * c.fs;
-    contacts.torque_j[k] = arm_b * c.fs;
+    out[k] = PairForce{-c.fn * nx - c.fs * ny, -c.fn * ny + c.fs * nx, arm_a * c.fs, arm_b * c.fs};
   }
 }
 
@@ -287,47 +295,45 @@ void Model::wall_contact_forces() {
   }
 }
 
+namespace {
+
+// Adds the pair forces of one particle's incidence entries in their fixed order.
+inline void accumulate(const Incidence& inc, const PairForce* f, std::size_t p, double& fx,
+                       double& fy, double& tq) {
+  for (std::uint32_t e = inc.offsets[p]; e < inc.offsets[p + 1]; ++e) {
+    const std::uint32_t entry = inc.entries[e];
+    const PairForce& g = f[entry >> 1];
+    const double sign = (entry & 1u) ? -1.0 : 1.0;
+    fx += sign * g.fx;
+    fy += sign * g.fy;
+    tq += (entry & 1u) ? g.torque_j : g.torque_i;
+  }
+}
+
+}  // namespace
+
 void Model::gather_forces() {
   const std::size_t n = particles.size();
-  const auto& bi = bonds.incidence;
-  const auto& ci = contacts.incidence;
+  const PairForce* bf = bonds.force.data();
+  const PairForce* cf = contacts.force.data();
   const auto& wi = wall_contacts.incidence;
+  double* out_fx = particles.fx.data();
+  double* out_fy = particles.fy.data();
+  double* out_tq = particles.torque.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t p = 0; p < n; ++p) {
     double fx = 0.0, fy = 0.0, tq = 0.0;
-    for (std::uint32_t e = bi.offsets[p]; e < bi.offsets[p + 1]; ++e) {
-      const std::uint32_t k = bi.entries[e] >> 1;
-      if (bi.entries[e] & 1u) {
-        fx -= bonds.force_x[k];
-        fy -= bonds.force_y[k];
-        tq += bonds.torque_j[k];
-      } else {
-        fx += bonds.force_x[k];
-        fy += bonds.force_y[k];
-        tq += bonds.torque_i[k];
-      }
-    }
-    for (std::uint32_t e = ci.offsets[p]; e < ci.offsets[p + 1]; ++e) {
-      const std::uint32_t k = ci.entries[e] >> 1;
-      if (ci.entries[e] & 1u) {
-        fx -= contacts.force_x[k];
-        fy -= contacts.force_y[k];
-        tq += contacts.torque_j[k];
-      } else {
-        fx += contacts.force_x[k];
-        fy += contacts.force_y[k];
-        tq += contacts.torque_i[k];
-      }
-    }
+    accumulate(bonds.incidence, bf, p, fx, fy, tq);
+    accumulate(contacts.incidence, cf, p, fx, fy, tq);
     for (std::uint32_t e = wi.offsets[p]; e < wi.offsets[p + 1]; ++e) {
       const std::uint32_t k = wi.entries[e] >> 1;
       fx += wall_contacts.force_x[k];
       fy += wall_contacts.force_y[k];
       tq += wall_contacts.torque[k];
     }
-    particles.fx[p] = fx;
-    particles.fy[p] = fy;
-    particles.torque[p] = tq;
+    out_fx[p] = fx;
+    out_fy[p] = fy;
+    out_tq[p] = tq;
   }
 }
 
@@ -375,13 +381,13 @@ void Model::move_particles() {
   const double* xr = x_ref_.data();
   const double* yr = y_ref_.data();
   double max_disp2 = 0.0;
-  double max_ratio = 0.0;
+  double max_ratio2 = 0.0;
   // Local non-viscous damping (PFC): F_d = -alpha |F| sign(v) per degree of freedom,
   // with v the mid-step velocity carried from the previous step.
   auto damped = [alpha](double f, double v) {
-    return f - alpha * std::abs(f) * (v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0));
+    return f - alpha * std::abs(f) * static_cast<double>((v > 0.0) - (v < 0.0));
   };
-#pragma omp parallel for schedule(static) reduction(max : max_disp2, max_ratio)
+#pragma omp parallel for schedule(static) reduction(max : max_disp2, max_ratio2)
   for (std::size_t p = 0; p < n; ++p) {
     if (!fixed[p]) {
       const double gx = damped(fx[p], vx[p]);
@@ -403,12 +409,12 @@ void Model::move_particles() {
     th[p] += om[p] * dt;
     const double ddx = x[p] - xr[p], ddy = y[p] - yr[p];
     max_disp2 = std::max(max_disp2, ddx * ddx + ddy * ddy);
-    const double ratio = std::sqrt(vx[p] * vx[p] + vy[p] * vy[p]) * dt / r[p];
+    const double ratio2 = (vx[p] * vx[p] + vy[p] * vy[p]) * (dt * dt) / (r[p] * r[p]);
     // NaN compares false: make it the largest ratio so the guard sees it.
-    max_ratio = std::max(max_ratio, std::isnan(ratio) ? std::numeric_limits<double>::infinity() : ratio);
+    max_ratio2 = std::max(max_ratio2, ratio2 == ratio2 ? ratio2 : std::numeric_limits<double>::infinity());
   }
   max_displacement_ = std::sqrt(max_disp2);
-  last_max_step_ratio_ = max_ratio;
+  last_max_step_ratio_ = std::sqrt(max_ratio2);
 }
 
 void Model::move_walls() {
@@ -509,13 +515,13 @@ double Model::unbalanced_force_ratio() const {
   const auto& B = bonds;
   std::size_t active = 0;
   double interaction = fixed_order_sum(B.size(), [&](std::size_t k) {
-    return B.state[k] == BondState::intact ? std::hypot(B.force_x[k], B.force_y[k]) : 0.0;
+    return B.state[k] == BondState::intact ? std::hypot(B.force[k].fx, B.force[k].fy) : 0.0;
   });
   active += B.intact_count();
   const auto& C = contacts;
   for (std::size_t k = 0; k < C.size(); ++k)
     if (C.fn[k] > 0.0) {
-      interaction += std::hypot(C.force_x[k], C.force_y[k]);
+      interaction += std::hypot(C.force[k].fx, C.force[k].fy);
       ++active;
     }
   if (free_count == 0 || active == 0 || interaction <= 0.0) return 0.0;
