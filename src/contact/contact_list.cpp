@@ -15,6 +15,7 @@ void ContactList::clear() {
   kn.clear();
   ks.clear();
   friction.clear();
+  touch_distance.clear();
   fs.clear();
   fn.clear();
   slip_work.clear();
@@ -22,13 +23,14 @@ void ContactList::clear() {
 }
 
 void ContactList::push(std::int32_t a, std::int32_t b, ContactKind k, double kn_pair,
-                       double ks_pair, double mu) {
+                       double ks_pair, double mu, double touch) {
   i.push_back(a);
   j.push_back(b);
   kind.push_back(k);
   kn.push_back(kn_pair);
   ks.push_back(ks_pair);
   friction.push_back(mu);
+  touch_distance.push_back(touch);
   fs.push_back(0.0);
   fn.push_back(0.0);
   slip_work.push_back(0.0);

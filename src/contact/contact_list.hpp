@@ -21,6 +21,9 @@ struct ContactList {
   std::vector<std::int32_t> i, j;
   std::vector<ContactKind> kind;
   std::vector<double> kn, ks, friction;  // per pair, fixed for the life of the pair
+  // Centre distance below which the pair touches: r_i + r_j, or the bonded distance of a
+  // pair that was bonded while overlapping.
+  std::vector<double> touch_distance;
   std::vector<double> fs;                // shear force on i along t (history)
   std::vector<double> fn;                // normal force (compression positive), 0 when apart
   std::vector<double> slip_work;         // friction work dissipated by this pair, J
@@ -31,7 +34,7 @@ struct ContactList {
   std::size_t touching_count() const;
   void clear();
   void push(std::int32_t a, std::int32_t b, ContactKind k, double kn_pair, double ks_pair,
-            double mu);
+            double mu, double touch);
 };
 
 }  // namespace demdfn

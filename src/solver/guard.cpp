@@ -22,9 +22,6 @@ bool finite_particle(const ParticleStore& P, std::size_t p) {
 
 }  // namespace
 
-DivergenceGuard::DivergenceGuard(const Model& model)
-    : initial_energy_(model.energy().total_mechanical()) {}
-
 void DivergenceGuard::check(const Model& m) {
   const auto& P = m.particles;
   if (!std::isfinite(m.last_max_step_ratio()) || m.last_max_step_ratio() > 0.5) {
@@ -48,7 +45,12 @@ void DivergenceGuard::check(const Model& m) {
   }
   // Energy balance: mechanical energy may not exceed what was there plus the work put in.
   const EnergyLedger e = m.energy();
-  const double available = initial_energy_ + std::max(0.0, e.boundary_work);
+  if (!has_reference_) {
+    has_reference_ = true;
+    reference_energy_ = e.total_mechanical();
+    reference_work_ = e.boundary_work;
+  }
+  const double available = reference_energy_ + std::max(0.0, e.boundary_work - reference_work_);
   const double excess = e.total_mechanical() - 2.0 * available;
   const double floor = 1e-12 * std::max(1.0, m.particles.total_mass());
   if (excess > floor && excess > 2.0 * previous_excess_ && previous_excess_ > floor) {

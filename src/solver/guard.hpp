@@ -10,13 +10,16 @@ namespace demdfn {
 
 class DivergenceGuard {
  public:
-  explicit DivergenceGuard(const Model& model);
-  // Throws demdfn::Error when the model diverged. Cheap checks (finite state, step size)
-  // after every call; the energy balance is checked too.
+  // Throws demdfn::Error when the model diverged: a non-finite state, a disk moving more than
+  // half its radius in the last step, or mechanical energy above twice the reference energy
+  // plus the boundary work and still growing. The reference is the energy at the first check
+  // (after forces exist, so energy stored in initial overlaps is counted).
   void check(const Model& model);
 
  private:
-  double initial_energy_ = 0.0;
+  bool has_reference_ = false;
+  double reference_energy_ = 0.0;
+  double reference_work_ = 0.0;
   double previous_excess_ = 0.0;
 };
 

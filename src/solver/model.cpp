@@ -30,14 +30,13 @@ bool Model::is_joint_pair(std::int32_t a, std::int32_t b) const {
   return std::binary_search(joint_pairs.begin(), joint_pairs.end(), pair_key(a, b));
 }
 
-bool Model::bonded_intact(std::int32_t a, std::int32_t b) const {
+std::int64_t Model::bond_between(std::int32_t a, std::int32_t b) const {
   const auto& inc = bonds.incidence;
   for (std::uint32_t e = inc.offsets[a]; e < inc.offsets[a + 1]; ++e) {
     const std::uint32_t k = inc.entries[e] >> 1;
-    if (bonds.state[k] != BondState::intact) continue;
-    if (bonds.i[k] == b || bonds.j[k] == b) return true;
+    if (bonds.i[k] == b || bonds.j[k] == b) return k;
   }
-  return false;
+  return -1;
 }
 
 double Model::mean_radius() const {
@@ -64,11 +63,15 @@ void Model::rebuild_contacts() {
         [&](std::size_t a, std::size_t b) { return r[a] + r[b] + skin; },
         [&](std::size_t a, std::size_t b) {
           const auto ia = static_cast<std::int32_t>(a), ib = static_cast<std::int32_t>(b);
-          if (bonded_intact(ia, ib)) return;
+          const std::int64_t bond = bond_between(ia, ib);
+          if (bond >= 0 && bonds.state[bond] == BondState::intact) return;
           const bool joint = is_joint_pair(ia, ib);
           const double kn = contact_stiffness.kn(r[a], r[b], thickness);
+          // A pair bonded while overlapping was stress-free at its bonded distance: after
+          // the bond is gone it touches below that distance, so that no energy appears.
+          const double touch = bond >= 0 ? std::min(r[a] + r[b], bonds.rest_length[bond]) : r[a] + r[b];
           fresh.push(ia, ib, joint ? ContactKind::joint : ContactKind::regular, kn,
-                     contact_stiffness.ks_from(kn), joint ? joint_friction : contact_friction);
+                     contact_stiffness.ks_from(kn), joint ? joint_friction : contact_friction, touch);
         });
   }
   // Carry the shear history of pairs present in both lists (both sorted by (i, j)).
@@ -234,7 +237,7 @@ void Model::disk_contact_forces() {
     const std::int32_t a = contacts.i[k], b = contacts.j[k];
     const double dx = x[b] - x[a], dy = y[b] - y[a];
     const double d2 = dx * dx + dy * dy;
-    const double rsum = r[a] + r[b];
+    const double rsum = contacts.touch_distance[k];
     if (d2 >= rsum * rsum) {
       contacts.fn[k] = contacts.fs[k] = 0.0;  // apart: the shear history is lost
       out[k] = PairForce{};
@@ -344,9 +347,9 @@ void Model::grip_reactions() {
   for (std::size_t p = 0; p < n; ++p) {
     const std::int32_t g = particles.group[p];
     if (!particles.fixed[p] || g < 0 || g >= static_cast<std::int32_t>(grips.size())) continue;
-    // The disks of the band push on the grip with the opposite of the force they receive.
-    grips[g].force_x -= particles.fx[p];
-    grips[g].force_y -= particles.fy[p];
+    // The grip holds its disks against the force the rest of the sample exerts on them.
+    grips[g].force_x += particles.fx[p];
+    grips[g].force_y += particles.fy[p];
   }
 }
 

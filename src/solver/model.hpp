@@ -37,7 +37,7 @@ struct ContactStiffness {
 struct Grip {
   std::string name;
   double vx = 0.0, vy = 0.0;
-  double force_x = 0.0, force_y = 0.0;  // reaction: force the disks of the band exert on it
+  double force_x = 0.0, force_y = 0.0;  // force the sample exerts on the band's disks, N
   double work_done = 0.0;               // work done by the grip on the sample, J
 };
 
@@ -120,7 +120,8 @@ class Model {
   void grip_reactions();
   void move_particles();
   void move_walls();
-  bool bonded_intact(std::int32_t a, std::int32_t b) const;
+  // Index of the bond between a and b in any state, -1 when none.
+  std::int64_t bond_between(std::int32_t a, std::int32_t b) const;
   void record_breaks();
 
   bool rebuild_needed_ = true;
