@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include "core/error.hpp"
+#include "core/parallel.hpp"
 #include "model_fixtures.hpp"
 #include "solver/guard.hpp"
 
@@ -41,10 +42,13 @@ struct RunResult {
 
 RunResult run_with_threads(int threads) {
   const int saved = omp_get_max_threads();
+  const unsigned long saved_min = parallel_min();
   omp_set_num_threads(threads);
+  set_parallel_min(0);  // thread even the short loops of this small model
   Model m = busy_model();
   m.run(1500);
   omp_set_num_threads(saved);
+  set_parallel_min(saved_min);
   return {m.state_hash(), m.cracks.size(), m.rebuild_count()};
 }
 

@@ -9,6 +9,7 @@
 #include "contact/linear_contact_law.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
+#include "core/parallel.hpp"
 
 namespace demdfn {
 
@@ -161,7 +162,7 @@ void Model::bond_forces() {
   BondState* state = bonds.state.data();
   PairForce* out = bonds.force.data();
   std::uint64_t broken = 0;
-#pragma omp parallel for schedule(static) reduction(+ : broken)
+#pragma omp parallel for schedule(static) reduction(+ : broken) if (m > parallel_min())
   for (std::size_t k = 0; k < m; ++k) {
     if (state[k] != BondState::intact) {
       out[k] = PairForce{};
@@ -232,7 +233,7 @@ void Model::disk_contact_forces() {
   const double* om = particles.omega.data();
   const double* r = particles.radius.data();
   PairForce* out = contacts.force.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (m > parallel_min())
   for (std::size_t k = 0; k < m; ++k) {
     const std::int32_t a = contacts.i[k], b = contacts.j[k];
     const double dx = x[b] - x[a], dy = y[b] - y[a];
@@ -323,7 +324,7 @@ void Model::gather_forces() {
   double* out_fx = particles.fx.data();
   double* out_fy = particles.fy.data();
   double* out_tq = particles.torque.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_min())
   for (std::size_t p = 0; p < n; ++p) {
     double fx = 0.0, fy = 0.0, tq = 0.0;
     accumulate(bonds.incidence, bf, p, fx, fy, tq);
@@ -390,7 +391,7 @@ void Model::move_particles() {
   auto damped = [alpha](double f, double v) {
     return f - alpha * std::abs(f) * static_cast<double>((v > 0.0) - (v < 0.0));
   };
-#pragma omp parallel for schedule(static) reduction(max : max_disp2, max_ratio2)
+#pragma omp parallel for schedule(static) reduction(max : max_disp2, max_ratio2) if (n > parallel_min())
   for (std::size_t p = 0; p < n; ++p) {
     if (!fixed[p]) {
       const double gx = damped(fx[p], vx[p]);
@@ -462,7 +463,7 @@ double fixed_order_sum(std::size_t n, F f) {
   constexpr std::size_t block = 4096;
   const std::size_t blocks = (n + block - 1) / block;
   std::vector<double> partial(blocks, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (blocks > 1 && n > parallel_min())
   for (std::size_t b = 0; b < blocks; ++b) {
     double s = 0.0;
     const std::size_t end = std::min(n, (b + 1) * block);
