@@ -18,6 +18,8 @@ struct SampleConfig {
   double height = 0.1;     // rectangle, m
   double diameter = 0.1;   // disc, m
   double thickness = 1.0;  // out-of-plane thickness t, m (PFC2D default 1 m)
+
+  bool operator==(const SampleConfig&) const = default;
 };
 
 struct PackingConfig {
@@ -28,6 +30,8 @@ struct PackingConfig {
   std::uint64_t seed = 1;      // polydisperse placement
   // Bonds are created between particles whose gap is below this fraction of the mean radius.
   double bond_gap_tolerance = 1e-3;
+
+  bool operator==(const PackingConfig&) const = default;
 };
 
 // Stiffness given either as an effective modulus and ratio ("deformability method":
@@ -37,11 +41,13 @@ struct StiffnessInput {
   std::optional<double> stiffness_ratio;  // kn/ks
   std::optional<double> normal;           // bonds: Pa/m (per unit area); contacts: N/m
   std::optional<double> shear;            // same units as normal
+
+  bool operator==(const StiffnessInput&) const = default;
 };
 
 struct BondConfig {
   bool enabled = true;
-  StiffnessInput stiffness;          // default: modulus 20 GPa, kn/ks 2.5
+  StiffnessInput stiffness{20e9, 2.5, {}, {}};  // default: E_c = 20 GPa, kn/ks = 2.5
   double tensile_strength = 20e6;    // sigma_c, Pa
   double cohesion = 40e6;            // c, Pa
   double friction_angle_deg = 0.0;   // phi of the shear strength envelope, degrees
@@ -51,17 +57,23 @@ struct BondConfig {
   double weibull_modulus = 10.0;     // shape of the Weibull scatter (mean kept)
   double coefficient_of_variation = 0.1;  // normal scatter: sd / mean (truncated at 0)
   std::uint64_t scatter_seed = 1;
+
+  bool operator==(const BondConfig&) const = default;
 };
 
 struct ContactConfig {
-  StiffnessInput stiffness;  // default: modulus 20 GPa, kn/ks 2.5
+  StiffnessInput stiffness{20e9, 2.5, {}, {}};  // default: E* = 20 GPa, kn/ks = 2.5
   double friction = 0.5;     // Coulomb coefficient mu
+
+  bool operator==(const ContactConfig&) const = default;
 };
 
 struct MaterialConfig {
   double density = 2650.0;  // kg/m^3
   ContactConfig contact;
   BondConfig bond;
+
+  bool operator==(const MaterialConfig&) const = default;
 };
 
 struct WallConfig {
@@ -69,6 +81,8 @@ struct WallConfig {
   Vec2 p1, p2;        // end points; the wall pushes disks on both sides
   Vec2 velocity;      // prescribed, m/s
   double friction = 0.0;
+
+  bool operator==(const WallConfig&) const = default;
 };
 
 // Particles whose centre lies in the band [y_min, y_max] (and x in [x_min, x_max]) move
@@ -78,6 +92,8 @@ struct GripConfig {
   double x_min = -1e300, x_max = 1e300;
   double y_min = 0.0, y_max = 0.0;
   Vec2 velocity;
+
+  bool operator==(const GripConfig&) const = default;
 };
 
 struct SolverConfig {
@@ -89,11 +105,15 @@ struct SolverConfig {
   int threads = 0;               // 0: OpenMP default
   bool density_scaling = false;  // scale masses so that the time step is `time_step`
   std::uint64_t guard_interval = 100;  // steps between divergence checks
+
+  bool operator==(const SolverConfig&) const = default;
 };
 
 struct OutputConfig {
   std::uint64_t vtk_interval = 0;       // steps between VTK frames; 0: first and last only
   std::uint64_t progress_interval = 0;  // steps between progress lines; 0: automatic
+
+  bool operator==(const OutputConfig&) const = default;
 };
 
 struct Config {
@@ -105,6 +125,13 @@ struct Config {
   std::vector<GripConfig> grips;
   SolverConfig solver;
   OutputConfig output;
+
+  // Equal configurations describe the same run: `source` (where it was read from) is not
+  // compared, so that parse_config(to_toml(c)) == c whatever the file name.
+  bool operator==(const Config& o) const {
+    return sample == o.sample && packing == o.packing && material == o.material &&
+           walls == o.walls && grips == o.grips && solver == o.solver && output == o.output;
+  }
 };
 
 }  // namespace demdfn

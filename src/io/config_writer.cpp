@@ -1,0 +1,216 @@
+// The resolved configuration as TOML. Written by hand rather than through toml++ so that the
+// file keeps the schema's order and carries each key's unit as a comment. Floats are written
+// in their shortest form that reads back to the same double, so the round trip is exact.
+#include "io/config_writer.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <string_view>
+
+namespace demdfn {
+
+std::string_view name_of(SampleConfig::Shape shape) {
+  switch (shape) {
+    case SampleConfig::Shape::rectangle:
+      return "rectangle";
+    case SampleConfig::Shape::disc:
+      return "disc";
+  }
+  return "?";
+}
+
+std::string_view name_of(PackingConfig::Kind kind) {
+  switch (kind) {
+    case PackingConfig::Kind::hexagonal:
+      return "hexagonal";
+    case PackingConfig::Kind::square:
+      return "square";
+    case PackingConfig::Kind::polydisperse:
+      return "polydisperse";
+  }
+  return "?";
+}
+
+std::string_view name_of(BondConfig::Scatter scatter) {
+  switch (scatter) {
+    case BondConfig::Scatter::none:
+      return "none";
+    case BondConfig::Scatter::weibull:
+      return "weibull";
+    case BondConfig::Scatter::normal:
+      return "normal";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string toml_float(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  std::string s = fmt::format("{}", v);  // shortest round-trip form
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string toml_string(std::string_view text) {
+  std::string out = "\"";
+  for (char ch : text) {
+    const auto u = static_cast<unsigned char>(ch);
+    switch (ch) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (u < 0x20 || u == 0x7f) {
+          out += fmt::format("\\u{:04X}", static_cast<unsigned>(u));
+        } else {
+          out += ch;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string toml_point(Vec2 p) {
+  return fmt::format("[{}, {}]", toml_float(p.x), toml_float(p.y));
+}
+
+class Writer {
+ public:
+  void header(std::string_view line) { text_ += fmt::format("\n{}\n", line); }
+  void comment(std::string_view line) { text_ += fmt::format("# {}\n", line); }
+  void key(std::string_view name, const std::string& value, std::string_view note = {}) {
+    std::string line = fmt::format("{} = {}", name, value);
+    if (!note.empty()) line = fmt::format("{:<36} # {}", line, note);
+    text_ += line + "\n";
+  }
+  void number(std::string_view name, double v, std::string_view note = {}) {
+    key(name, toml_float(v), note);
+  }
+  void integer(std::string_view name, std::uint64_t v, std::string_view note = {}) {
+    key(name, fmt::format("{}", v), note);
+  }
+  void boolean(std::string_view name, bool v, std::string_view note = {}) {
+    key(name, v ? "true" : "false", note);
+  }
+  void name(std::string_view key_name, std::string_view v, std::string_view note = {}) {
+    key(key_name, toml_string(v), note);
+  }
+  std::string take() { return std::move(text_); }
+
+ private:
+  std::string text_;
+};
+
+void write_stiffness(Writer& w, const StiffnessInput& s, std::string_view modulus_note,
+                     std::string_view direct_unit) {
+  if (s.modulus) w.number("modulus", *s.modulus, modulus_note);
+  if (s.stiffness_ratio) w.number("stiffness_ratio", *s.stiffness_ratio, "kn/ks");
+  const std::string unit(direct_unit);
+  if (s.normal) w.number("normal_stiffness", *s.normal, unit);
+  if (s.shear) w.number("shear_stiffness", *s.shear, unit);
+}
+
+}  // namespace
+
+std::string to_toml(const Config& c) {
+  Writer w;
+  w.comment("demdfn run configuration, resolved: every key with its value, defaults filled in.");
+  if (!c.source.empty()) {
+    std::string source = c.source;
+    for (char& ch : source) {
+      if (ch == '\n' || ch == '\r') ch = ' ';
+    }
+    w.comment(fmt::format("Read from: {}", source));
+  }
+  w.comment("SI units throughout; the schema is documented in docs/config.md.");
+
+  w.header("[sample]");
+  w.name("shape", name_of(c.sample.shape), "\"rectangle\" | \"disc\"");
+  w.number("width", c.sample.width, "m (rectangle)");
+  w.number("height", c.sample.height, "m (rectangle)");
+  w.number("diameter", c.sample.diameter, "m (disc)");
+  w.number("thickness", c.sample.thickness, "m");
+
+  w.header("[packing]");
+  w.name("type", name_of(c.packing.kind), "\"hexagonal\" | \"square\" | \"polydisperse\"");
+  w.number("radius", c.packing.radius, "m (polydisperse: mean radius)");
+  w.number("radius_ratio", c.packing.radius_ratio, "r_max/r_min (polydisperse)");
+  w.integer("seed", c.packing.seed, "polydisperse placement");
+  w.number("bond_gap_tolerance", c.packing.bond_gap_tolerance, "fraction of the mean radius");
+
+  w.header("[material]");
+  w.number("density", c.material.density, "kg/m^3");
+
+  w.header("[material.contact]");
+  write_stiffness(w, c.material.contact.stiffness, "E*, Pa", "N/m");
+  w.number("friction", c.material.contact.friction, "Coulomb coefficient");
+
+  const BondConfig& b = c.material.bond;
+  w.header("[material.bond]");
+  w.boolean("enabled", b.enabled);
+  write_stiffness(w, b.stiffness, "E_c, Pa", "Pa/m (per unit area)");
+  w.number("tensile_strength", b.tensile_strength, "Pa");
+  w.number("cohesion", b.cohesion, "Pa");
+  w.number("friction_angle", b.friction_angle_deg, "degrees");
+  w.number("radius_multiplier", b.radius_multiplier, "bond radius / min(r_i, r_j)");
+  w.name("strength_scatter", name_of(b.strength_scatter), "\"none\" | \"weibull\" | \"normal\"");
+  w.number("weibull_modulus", b.weibull_modulus);
+  w.number("coefficient_of_variation", b.coefficient_of_variation, "normal scatter: sd/mean");
+  w.integer("scatter_seed", b.scatter_seed);
+
+  for (const WallConfig& wall : c.walls) {
+    w.header("[[wall]]");
+    w.name("name", wall.name);
+    w.key("p1", toml_point(wall.p1), "m");
+    w.key("p2", toml_point(wall.p2), "m");
+    w.key("velocity", toml_point(wall.velocity), "m/s");
+    w.number("friction", wall.friction, "Coulomb coefficient");
+  }
+
+  for (const GripConfig& grip : c.grips) {
+    w.header("[[grip]]");
+    w.name("name", grip.name);
+    w.number("x_min", grip.x_min, "m");
+    w.number("x_max", grip.x_max, "m");
+    w.number("y_min", grip.y_min, "m");
+    w.number("y_max", grip.y_max, "m");
+    w.key("velocity", toml_point(grip.velocity), "m/s");
+  }
+
+  const SolverConfig& s = c.solver;
+  w.header("[solver]");
+  w.integer("steps", s.steps);
+  w.number("damping", s.damping, "local damping alpha");
+  w.number("safety", s.safety, "fraction of the critical time step");
+  if (s.time_step) {
+    w.number("time_step", *s.time_step, "s");
+  } else {
+    w.comment("time_step absent: automatic (safety * critical time step)");
+  }
+  w.number("skin", s.skin, "fraction of the mean radius");
+  w.key("threads", fmt::format("{}", s.threads), "0: OpenMP default");
+  w.boolean("density_scaling", s.density_scaling);
+  w.integer("guard_interval", s.guard_interval, "steps between divergence checks");
+
+  w.header("[output]");
+  w.integer("vtk_interval", c.output.vtk_interval, "steps; 0: first and last frame only");
+  w.integer("progress_interval", c.output.progress_interval, "steps; 0: automatic");
+  return w.take();
+}
+
+}  // namespace demdfn
