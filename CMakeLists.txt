@@ -22,6 +22,17 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
+# OpenCV (core, imgproc, imgcodecs only) from Debian's libopencv-imgproc-dev and
+# libopencv-imgcodecs-dev, which ship no CMake package file: locate the pieces directly.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+foreach(module core imgproc imgcodecs)
+  find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
+  list(APPEND OPENCV_LIBRARIES ${OPENCV_${module}_LIBRARY})
+endforeach()
+add_library(demdfn_opencv INTERFACE)
+target_include_directories(demdfn_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
+target_link_libraries(demdfn_opencv INTERFACE ${OPENCV_LIBRARIES})
+
 add_library(demdfn_warnings INTERFACE)
 target_compile_options(demdfn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion)
@@ -38,7 +49,7 @@ add_library(demdfn::lib ALIAS demdfn_lib)
 target_include_directories(demdfn_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(demdfn_lib
   PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus demdfn_warnings)
+  PRIVATE tomlplusplus::tomlplusplus demdfn_opencv demdfn_warnings)
 target_compile_definitions(demdfn_lib PUBLIC DEMDFN_VERSION="${PROJECT_VERSION}")
 
 # The command-line program: one file per subcommand group, each registering itself in main.cpp.

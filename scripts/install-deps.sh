@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs demdfn's build and test dependencies from Debian's packages.
+set -euo pipefail
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends \
+  build-essential cmake ninja-build git \
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libomp-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev \
+  libopencv-imgproc-dev libopencv-imgcodecs-dev \
+  python3 python3-vtk9 >/dev/null
