@@ -112,6 +112,11 @@ class Model {
   // Fingerprint of the dynamic state (positions, velocities, bond and contact forces).
   std::uint64_t state_hash() const;
 
+  // Complete state, parameters included, for checkpoints (model_state.cpp): a loaded model
+  // continues bit for bit as the saved one would have.
+  void save(class BinaryWriter& out) const;
+  void load(class BinaryReader& in);
+
  private:
   void bond_forces();
   void disk_contact_forces();

@@ -1,0 +1,81 @@
+// Minimal binary serialisation of plain values and vectors of trivially copyable types,
+// used by checkpoints. Reading past the end throws demdfn::Error instead of reading garbage.
+#pragma once
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace demdfn {
+
+class BinaryWriter {
+ public:
+  template <class T>
+  void value(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto* p = reinterpret_cast<const unsigned char*>(&v);
+    bytes_.insert(bytes_.end(), p, p + sizeof(T));
+  }
+  template <class T>
+  void vector(const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    value<std::uint64_t>(v.size());
+    const auto* p = reinterpret_cast<const unsigned char*>(v.data());
+    bytes_.insert(bytes_.end(), p, p + v.size() * sizeof(T));
+  }
+  void string(const std::string& s) {
+    value<std::uint64_t>(s.size());
+    bytes_.insert(bytes_.end(), s.begin(), s.end());
+  }
+  const std::vector<unsigned char>& bytes() const { return bytes_; }
+
+ private:
+  std::vector<unsigned char> bytes_;
+};
+
+class BinaryReader {
+ public:
+  BinaryReader(const unsigned char* data, std::size_t size) : data_(data), size_(size) {}
+  template <class T>
+  T value() {
+    static_assert(std::is_trivially_copyable_v<T>);
+    T v;
+    take(&v, sizeof(T));
+    return v;
+  }
+  template <class T>
+  void value(T& v) {
+    v = value<T>();
+  }
+  template <class T>
+  void vector(std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    const auto n = value<std::uint64_t>();
+    if (n > (size_ - pos_) / (sizeof(T) > 0 ? sizeof(T) : 1))
+      throw Error("checkpoint: truncated or corrupt data (array longer than the file)");
+    v.resize(n);
+    take(v.data(), n * sizeof(T));
+  }
+  void string(std::string& s) {
+    const auto n = value<std::uint64_t>();
+    if (n > size_ - pos_) throw Error("checkpoint: truncated or corrupt data (string)");
+    s.assign(reinterpret_cast<const char*>(data_ + pos_), n);
+    pos_ += n;
+  }
+  bool at_end() const { return pos_ == size_; }
+
+ private:
+  void take(void* out, std::size_t n) {
+    if (n > size_ - pos_) throw Error("checkpoint: truncated or corrupt data");
+    std::memcpy(out, data_ + pos_, n);
+    pos_ += n;
+  }
+  const unsigned char* data_;
+  std::size_t size_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace demdfn
