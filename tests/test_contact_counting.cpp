@@ -14,10 +14,11 @@
 namespace demdfn {
 namespace {
 
+// Bonds made when the disks just touched (rest length r_a + r_b), so that a pair whose bond is
+// gone touches exactly when the disks overlap.
 void add_bond(Model& m, std::int32_t a, std::int32_t b, BondState state) {
-  const double dx = m.particles.x[b] - m.particles.x[a];
-  const double dy = m.particles.y[b] - m.particles.y[a];
-  m.bonds.add(a, b, std::hypot(dx, dy), 1e6, 4e5, 1.0, 2.0, 1.0, 0.5, 1e6, 2e6);
+  const double rest = m.particles.radius[a] + m.particles.radius[b];
+  m.bonds.add(a, b, rest, 1e6, 4e5, 1.0, 2.0, 1.0, 0.5, 1e6, 2e6);
   m.bonds.state.back() = state;
 }
 

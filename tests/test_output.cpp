@@ -143,8 +143,10 @@ Model test_model() {
   }
   P.fixed[6] = 1;
   P.group[6] = 0;
+  // Bonds made when the disks just touched (rest length r_a + r_b): a pair whose bond is gone
+  // then touches exactly when the disks overlap (Model::touch_distance).
   auto bond = [&](int a, int b) {
-    const double d = std::hypot(P.x[b] - P.x[a], P.y[b] - P.y[a]);
+    const double d = P.radius[a] + P.radius[b];
     const double rb = 0.5e-3;
     m.bonds.add(a, b, d, 1e7 + a, 4e6 + b, 3.0, 2 * rb, rb, 2.0 / 3.0 * rb * rb * rb,
                 20e6 + a * 1e5, 40e6 + b * 1e5);

@@ -94,16 +94,18 @@ std::vector<TouchingPair> touching_pairs(const Model& model) {
   CellGrid grid;
   grid.build(P.x, P.y, 2.0 * rmax);
   const auto& r = P.radius;
-  // The grid keeps pairs with dx*dx + dy*dy < (r_a + r_b)^2, dx = x_b - x_a, as the force law.
+  // Candidates within r_a + r_b (an upper bound of the touch distance); a pair touches when
+  // its centre distance is below Model::touch_distance, the rule of the contact force law.
   grid.for_each_pair(
       P.x, P.y, [&](std::size_t a, std::size_t b) { return r[a] + r[b]; },
       [&](std::size_t a, std::size_t b) {
-        const double dx = P.x[b] - P.x[a], dy = P.y[b] - P.y[a];
-        const double overlap = r[a] + r[b] - std::sqrt(dx * dx + dy * dy);
-        if (!(overlap > 0.0)) return;
         const auto ia = static_cast<std::int32_t>(a), ib = static_cast<std::int32_t>(b);
         const std::uint64_t key = key_of(ia, ib);
         if (contains(bonded, key)) return;
+        const double dx = P.x[b] - P.x[a], dy = P.y[b] - P.y[a];
+        const double touch = model.touch_distance(ia, ib, model.bond_between(ia, ib));
+        const double overlap = touch - std::sqrt(dx * dx + dy * dy);
+        if (!(overlap > 0.0)) return;
         out.push_back(
             {ia, ib, contains(joints, key) ? ContactKind::joint : ContactKind::regular, overlap});
       });

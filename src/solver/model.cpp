@@ -40,6 +40,11 @@ std::int64_t Model::bond_between(std::int32_t a, std::int32_t b) const {
   return -1;
 }
 
+double Model::touch_distance(std::int32_t a, std::int32_t b, std::int64_t bond) const {
+  const double sum = particles.radius[a] + particles.radius[b];
+  return bond >= 0 ? std::min(sum, bonds.rest_length[bond]) : sum;
+}
+
 double Model::mean_radius() const {
   if (particles.size() == 0) return 0.0;
   double s = 0.0;
@@ -68,9 +73,7 @@ void Model::rebuild_contacts() {
           if (bond >= 0 && bonds.state[bond] == BondState::intact) return;
           const bool joint = is_joint_pair(ia, ib);
           const double kn = contact_stiffness.kn(r[a], r[b], thickness);
-          // A pair bonded while overlapping was stress-free at its bonded distance: after
-          // the bond is gone it touches below that distance, so that no energy appears.
-          const double touch = bond >= 0 ? std::min(r[a] + r[b], bonds.rest_length[bond]) : r[a] + r[b];
+          const double touch = touch_distance(ia, ib, bond);
           fresh.push(ia, ib, joint ? ContactKind::joint : ContactKind::regular, kn,
                      contact_stiffness.ks_from(kn), joint ? joint_friction : contact_friction, touch);
         });

@@ -107,6 +107,12 @@ class Model {
 
   std::size_t rebuild_count() const { return rebuild_count_; }
   bool is_joint_pair(std::int32_t a, std::int32_t b) const;
+  // Index of the bond between a and b in any state, -1 when none.
+  std::int64_t bond_between(std::int32_t a, std::int32_t b) const;
+  // Centre distance below which an unbonded pair touches: r_a + r_b, or the bonded distance
+  // of a pair whose (no longer intact) bond was made while the disks overlapped, so that
+  // losing a bond releases no energy that the bond did not hold.
+  double touch_distance(std::int32_t a, std::int32_t b, std::int64_t bond) const;
   static std::uint64_t pair_key(std::int32_t a, std::int32_t b);
 
   // Fingerprint of the dynamic state (positions, velocities, bond and contact forces).
@@ -125,8 +131,6 @@ class Model {
   void grip_reactions();
   void move_particles();
   void move_walls();
-  // Index of the bond between a and b in any state, -1 when none.
-  std::int64_t bond_between(std::int32_t a, std::int32_t b) const;
   void record_breaks();
 
   bool rebuild_needed_ = true;
