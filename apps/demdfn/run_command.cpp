@@ -1,10 +1,79 @@
 // `demdfn run` and `demdfn validate`.
+#include <fmt/core.h>
+
+#include <atomic>
+#include <csignal>
+
 #include "commands.hpp"
+#include "core/error.hpp"
+#include "io/config_parser.hpp"
+#include "job/run_job.hpp"
 
 namespace demdfn::cli {
 
+namespace {
+
+std::atomic<bool> stop_signal{false};
+extern "C" void on_stop_signal(int) { stop_signal.store(true); }
+
+void report(const RunJobResult& r, const std::string& folder) {
+  if (r.status == RunJobStatus::stopped) {
+    fmt::print(stderr, "stopped at step {}; checkpoint written. Continue with: demdfn run --resume {}\n",
+               r.steps, folder);
+    return;
+  }
+  fmt::print("finished: {} steps; outputs in {}\n", r.steps, folder);
+}
+
+}  // namespace
+
 void add_run_commands(CLI::App& app) {
-  app.add_subcommand("validate", "check a run configuration file");
+  auto* validate = app.add_subcommand("validate", "check a run configuration file and exit");
+  auto validate_file = std::make_shared<std::string>();
+  validate->add_option("config", *validate_file, "TOML run configuration")->required();
+  validate->callback([validate_file]() {
+    load_config_file(*validate_file);
+    fmt::print("{}: valid\n", *validate_file);
+  });
+
+  auto* run = app.add_subcommand("run", "run one model from a TOML configuration file");
+  struct Options {
+    std::string config, out = "out", resume;
+    int threads = 0;
+    std::uint64_t checkpoint_every = 0;
+    double time_limit = 0.0;
+    bool quiet = false;
+  };
+  auto o = std::make_shared<Options>();
+  run->add_option("config", o->config, "TOML run configuration (not with --resume)");
+  run->add_option("--out,-o", o->out, "output folder (created; default ./out)");
+  run->add_option("--resume", o->resume, "continue the stopped run in this output folder");
+  run->add_option("--threads,-j", o->threads, "OpenMP threads (default: solver.threads, then all cores)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--checkpoint-every", o->checkpoint_every,
+                  "steps between checkpoints (default: every 10 % of the run, at least 1000 steps)");
+  run->add_option("--time-limit", o->time_limit,
+                  "wall-clock seconds after which the run checkpoints and stops")
+      ->check(CLI::NonNegativeNumber);
+  run->add_flag("--quiet,-q", o->quiet, "no progress lines");
+  run->callback([o]() {
+    if (o->config.empty() == o->resume.empty())
+      throw Error("run: give either a config file or --resume FOLDER (not both)");
+    RunJobOptions options;
+    options.threads = o->threads;
+    options.checkpoint_interval = o->checkpoint_every;
+    options.time_limit_seconds = o->time_limit;
+    options.progress = !o->quiet;
+    options.stop_requested = []() { return stop_signal.load(); };
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    if (!o->resume.empty()) {
+      report(resume_job(o->resume, options), o->resume);
+    } else {
+      options.out = o->out;
+      report(run_job(load_config_file(o->config), options), o->out);
+    }
+  });
 }
 
 }  // namespace demdfn::cli

@@ -1,0 +1,240 @@
+#include "job/run_job.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/parallel.hpp"
+#include "io/binary_stream.hpp"
+#include "io/checkpoint.hpp"
+#include "io/config_parser.hpp"
+#include "io/config_writer.hpp"
+#include "io/csv_writer.hpp"
+#include "io/state_tables.hpp"
+#include "io/summary.hpp"
+#include "io/vtk_writer.hpp"
+#include "measure/contact_counting.hpp"
+#include "solver/model_builder.hpp"
+#include "solver/runner.hpp"
+
+namespace demdfn {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kConfigFile = "config.toml";
+constexpr const char* kCheckpointFile = "checkpoint.bin";
+
+// Appends timestamped lines to out/log.txt.
+class RunLog {
+ public:
+  explicit RunLog(const fs::path& path) : out_(path, std::ios::app) {
+    if (!out_) throw Error(fmt::format("cannot write log file '{}'", path.string()));
+  }
+  void line(const std::string& text) {
+    out_ << text << '\n';
+    out_.flush();
+  }
+
+ private:
+  std::ofstream out_;
+};
+
+std::string format_duration(double seconds) {
+  if (!(seconds >= 0.0) || seconds > 1e7) return "--";
+  const auto s = static_cast<long>(seconds + 0.5);
+  return s >= 3600 ? fmt::format("{}h{:02}m", s / 3600, (s / 60) % 60)
+                   : fmt::format("{}m{:02}s", s / 60, s % 60);
+}
+
+std::string progress_line(const RunProgress& p) {
+  const double pct = p.target > 0 ? 100.0 * static_cast<double>(p.step) / static_cast<double>(p.target) : 100.0;
+  return fmt::format("step {}/{} ({:5.1f} %)  t = {:.4g} s  {:.0f} steps/s  ETA {}  unbalanced {:.2e}  cracks {}",
+                     p.step, p.target, pct, p.simulated_time, p.steps_per_second,
+                     format_duration(p.eta_seconds), p.unbalanced_force_ratio, p.cracks);
+}
+
+struct Job {
+  Config config;
+  std::string config_text;         // resolved TOML, written to the run folder
+  std::uint64_t config_print = 0;  // fingerprint of the resolved values (not of where they came from)
+  fs::path out;
+  Model model;
+  PvdSeries series;
+  BuildReport build;
+
+  Job(Config c, fs::path folder) : config(std::move(c)), out(std::move(folder)), series(out) {
+    config_text = to_toml(config);
+    Config anonymous = config;
+    anonymous.source.clear();
+    config_print = fingerprint(to_toml(anonymous));
+  }
+
+  void save_checkpoint() const {
+    BinaryWriter w;
+    model.save(w);
+    w.value(build);
+    const auto streams = series.streams();
+    w.value<std::uint64_t>(streams.size());
+    for (const std::string& s : streams) {
+      w.string(s);
+      const auto& entries = series.entries(s);
+      w.value<std::uint64_t>(entries.size());
+      for (const auto& e : entries) {
+        w.value(e.time);
+        w.string(e.file);
+      }
+    }
+    CheckpointHeader h;
+    h.config_fingerprint = config_print;
+    h.step = model.step_count;
+    write_checkpoint((out / kCheckpointFile).string(), h, w.bytes());
+  }
+
+  void load_checkpoint() {
+    const auto bytes = read_checkpoint((out / kCheckpointFile).string(), config_print);
+    BinaryReader r(bytes.data(), bytes.size());
+    model.load(r);
+    r.value(build);
+    const auto streams = r.value<std::uint64_t>();
+    for (std::uint64_t k = 0; k < streams; ++k) {
+      std::string stream;
+      r.string(stream);
+      const auto n = r.value<std::uint64_t>();
+      for (std::uint64_t e = 0; e < n; ++e) {
+        const double time = r.value<double>();
+        std::string file;
+        r.string(file);
+        series.add(stream, time, out / file);
+      }
+    }
+    if (!r.at_end()) throw Error("checkpoint: unexpected data after the job state");
+  }
+
+  void write_frame() { write_vtk_frame(out, model, contact_counts(model), series); }
+
+  void write_final_outputs(double wall_seconds) const {
+    const auto counts = contact_counts(model);
+    write_particles_csv(out / "particles.csv", model, counts);
+    write_bonds_csv(out / "bonds.csv", model);
+    write_cracks_csv(out / "cracks.csv", model);
+    if (!model.walls.empty()) write_walls_csv(out / "walls.csv", model);
+    if (!model.grips.empty()) write_grips_csv(out / "grips.csv", model);
+    nlohmann::json summary = model_summary(model);
+    summary["config"] = kConfigFile;
+    summary["time_step"] = {{"automatic", build.automatic_time_step},
+                            {"critical_s", build.critical_time_step},
+                            {"critical_particle", build.critical_particle},
+                            {"critical_rotational", build.critical_rotational},
+                            {"safety", config.solver.safety},
+                            {"density_scaling_factor", build.density_scaling_factor}};
+    summary["wall_seconds"] = wall_seconds;
+    summary["threads"] = thread_count();
+    summary["state_hash"] = fmt::format("{:016x}", model.state_hash());
+    write_json(out / "summary.json", summary);
+  }
+};
+
+RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
+  const auto start = std::chrono::steady_clock::now();
+  RunLog log(job.out / "log.txt");
+  const bool tty = options.progress && isatty(fileno(stderr));
+  log.line(fmt::format("{} at step {} with {} thread(s): {} particles, {} bonds, time step {:.6g} s",
+                       resumed ? "resumed" : "started", job.model.step_count, thread_count(),
+                       job.model.particles.size(), job.model.bonds.size(), job.model.time_step));
+
+  RunSchedule schedule;
+  schedule.target_step = job.config.solver.steps;
+  schedule.guard_interval = job.config.solver.guard_interval;
+  schedule.frame_interval = job.config.output.vtk_interval;
+  schedule.progress_interval = job.config.output.progress_interval;
+  schedule.checkpoint_interval = options.checkpoint_interval > 0
+                                     ? options.checkpoint_interval
+                                     : std::max<std::uint64_t>(1000, schedule.target_step / 10);
+  RunCallbacks cb;
+  cb.on_frame = [&](const Model&) { job.write_frame(); };
+  cb.on_checkpoint = [&](const Model&) { job.save_checkpoint(); };
+  cb.on_progress = [&](const RunProgress& p) {
+    const std::string text = progress_line(p);
+    log.line(text);
+    if (!options.progress) return;
+    if (tty) {
+      fmt::print(stderr, "\r{}\x1b[K", text);
+      if (p.step >= p.target) fmt::print(stderr, "\n");
+    } else {
+      fmt::print(stderr, "{}\n", text);
+    }
+  };
+  cb.stop_requested = [&]() {
+    if (options.stop_requested && options.stop_requested()) return true;
+    if (options.time_limit_seconds > 0.0) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      return elapsed >= options.time_limit_seconds;
+    }
+    return false;
+  };
+
+  RunJobResult result;
+  try {
+    const RunStatus status = run_model(job.model, schedule, cb);
+    result.status = status == RunStatus::finished ? RunJobStatus::finished : RunJobStatus::stopped;
+  } catch (const Error& e) {
+    log.line(fmt::format("error: {}", e.what()));
+    throw;
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.steps = job.model.step_count;
+  result.state_hash = job.model.state_hash();
+  if (result.status == RunJobStatus::stopped) {
+    if (tty) fmt::print(stderr, "\n");
+    log.line(fmt::format("stopped at step {}; checkpoint written; continue with: demdfn run --resume {}",
+                         job.model.step_count, job.out.string()));
+    return result;
+  }
+  job.write_final_outputs(wall);
+  job.save_checkpoint();  // the final state, for measurements on the saved state
+  log.line(fmt::format("finished at step {} in {:.3g} s; state hash {:016x}", result.steps, wall,
+                       result.state_hash));
+  return result;
+}
+
+void apply_threads(const RunJobOptions& options, const Config& config) {
+  set_thread_count(options.threads > 0 ? options.threads : config.solver.threads);
+}
+
+}  // namespace
+
+RunJobResult run_job(const Config& config, const RunJobOptions& options) {
+  std::error_code ec;
+  fs::create_directories(options.out, ec);
+  if (ec) throw Error(fmt::format("cannot create output folder '{}': {}", options.out.string(), ec.message()));
+  apply_threads(options, config);
+  Job job(config, options.out);
+  write_text_file(job.out / kConfigFile, job.config_text);
+  fs::remove(job.out / "log.txt", ec);
+  fs::remove(job.out / kCheckpointFile, ec);
+  job.model = build_model(config, &job.build);
+  return execute(job, options, false);
+}
+
+RunJobResult resume_job(const fs::path& folder, RunJobOptions options) {
+  const fs::path config_path = folder / kConfigFile;
+  if (!fs::exists(config_path))
+    throw Error(fmt::format("'{}' is not a demdfn run folder (no {})", folder.string(), kConfigFile));
+  Config config = load_config_file(config_path.string());
+  options.out = folder;
+  apply_threads(options, config);
+  Job job(config, folder);
+  job.load_checkpoint();
+  if (job.model.step_count >= config.solver.steps)
+    throw Error(fmt::format("the run in '{}' is already complete (step {})", folder.string(),
+                            job.model.step_count));
+  return execute(job, options, true);
+}
+
+}  // namespace demdfn
