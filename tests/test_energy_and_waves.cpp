@@ -70,7 +70,7 @@ TEST(Waves, ChainFundamentalModeMatchesDispersionRelation) {
     m.bonds.add(k, k + 1, a, kn, ks, kn / area * inertia, area, r, inertia, 1e15, 1e15);
   }
   m.bonds.build_incidence(m.particles.size());
-  m.particles.fixed.front() = m.particles.fixed.back() = 1;
+  m.particles.fixed.front() = m.particles.fixed.back() = kFixAll;
   m.damping = 0.0;
   m.skin = 0.1 * r;
   const double mass = m.particles.mass[0];

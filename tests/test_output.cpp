@@ -141,7 +141,7 @@ Model test_model() {
     P.fx[p] = 1e-9 * (s + 0.5);
     P.fy[p] = -std::numbers::e * 1e3 * s;
   }
-  P.fixed[6] = 1;
+  P.fixed[6] = kFixAll;
   P.group[6] = 0;
   // Bonds made when the disks just touched (rest length r_a + r_b): a pair whose bond is gone
   // then touches exactly when the disks overlap (Model::touch_distance).

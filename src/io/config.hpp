@@ -92,6 +92,7 @@ struct GripConfig {
   double x_min = -1e300, x_max = 1e300;
   double y_min = 0.0, y_max = 0.0;
   Vec2 velocity;
+  bool lateral_free = false;  // true: only y is prescribed, the disks may move sideways and turn
 
   bool operator==(const GripConfig&) const = default;
 };
@@ -116,6 +117,38 @@ struct OutputConfig {
   bool operator==(const OutputConfig&) const = default;
 };
 
+// A laboratory test protocol (lab/): the platens or grips it adds, its loading and when it
+// stops. Kind none: a plain run of the walls and grips given in the config.
+struct TestConfig {
+  enum class Kind { none, tension, compression, brazilian };
+  Kind kind = Kind::none;
+  // Loading: axial strain rate (1/s) of the sample, shared equally by both platens/grips;
+  // or, when platen_velocity is given, that speed for each platen (m/s).
+  double strain_rate = 0.5;
+  std::optional<double> platen_velocity;
+  double platen_friction = 0.0;  // compression and Brazilian platens
+  double grip_thickness = 2.0;   // tension: grip band thickness, in mean particle diameters
+  bool grip_lateral_free = true;  // tension: grips prescribe only the axial velocity
+  std::uint64_t equilibration_steps = 0;  // steps with the platens at rest before loading
+  std::uint64_t ramp_steps = 2000;        // loading speed ramped up linearly over these steps
+  double max_strain = 0.0;                // stop at this axial strain; 0: no limit
+  double post_peak_fraction = 0.0;  // stop when the stress falls below this fraction of the peak
+  std::uint64_t record_interval = 20;  // steps between rows of the stress-strain curve
+  double fit_from = 0.1, fit_to = 0.5;  // modulus fit range, fractions of the peak stress
+
+  bool operator==(const TestConfig&) const = default;
+};
+
+// A measurement stage: the contact state saved (and measured) at a point of the test.
+struct StageConfig {
+  enum class Kind { initial, strain, pre_peak, peak, post_peak, end };
+  std::string name;
+  Kind kind = Kind::initial;
+  double value = 0.0;  // strain for `strain`, fraction of the peak for pre_peak / post_peak
+
+  bool operator==(const StageConfig&) const = default;
+};
+
 struct Config {
   std::string source;  // file the config was read from (for messages)
   SampleConfig sample;
@@ -125,12 +158,15 @@ struct Config {
   std::vector<GripConfig> grips;
   SolverConfig solver;
   OutputConfig output;
+  TestConfig test;
+  std::vector<StageConfig> stages;
 
   // Equal configurations describe the same run: `source` (where it was read from) is not
   // compared, so that parse_config(to_toml(c)) == c whatever the file name.
   bool operator==(const Config& o) const {
     return sample == o.sample && packing == o.packing && material == o.material &&
-           walls == o.walls && grips == o.grips && solver == o.solver && output == o.output;
+           walls == o.walls && grips == o.grips && solver == o.solver && output == o.output &&
+           test == o.test && stages == o.stages;
   }
 };
 

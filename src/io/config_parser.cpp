@@ -391,8 +391,39 @@ GripConfig parse_grip(Reader r, std::size_t index) {
   r.read("y_min", g.y_min);
   r.read("y_max", g.y_max);
   r.read("velocity", g.velocity);
+  r.read("lateral_free", g.lateral_free);
   r.reject_unknown();
   return g;
+}
+
+void parse_test(Reader r, TestConfig& t) {
+  using Kind = TestConfig::Kind;
+  r.read("type", t.kind, {Kind::none, Kind::tension, Kind::compression, Kind::brazilian});
+  r.read("strain_rate", t.strain_rate);
+  r.read("platen_velocity", t.platen_velocity);
+  r.read("platen_friction", t.platen_friction);
+  r.read("grip_thickness", t.grip_thickness);
+  r.read("grip_lateral_free", t.grip_lateral_free);
+  r.read("equilibration_steps", t.equilibration_steps);
+  r.read("ramp_steps", t.ramp_steps);
+  r.read("max_strain", t.max_strain);
+  r.read("post_peak_fraction", t.post_peak_fraction);
+  r.read("record_interval", t.record_interval);
+  r.read("fit_from", t.fit_from);
+  r.read("fit_to", t.fit_to);
+  r.reject_unknown();
+}
+
+StageConfig parse_stage(Reader r, std::size_t index) {
+  using Kind = StageConfig::Kind;
+  StageConfig st;
+  st.name = fmt::format("stage{}", index);
+  r.read("name", st.name);
+  if (!r.has("at")) r.missing("at", "when to save the state: initial, strain, pre_peak, peak, post_peak or end");
+  r.read("at", st.kind, {Kind::initial, Kind::strain, Kind::pre_peak, Kind::peak, Kind::post_peak, Kind::end});
+  r.read("value", st.value);
+  r.reject_unknown();
+  return st;
 }
 
 void parse_solver(Reader r, SolverConfig& s) {
@@ -536,6 +567,54 @@ void check_names(const Checker& c, const std::vector<std::string>& names, std::s
   }
 }
 
+void validate_test(const Checker& c, const Config& config) {
+  using Kind = TestConfig::Kind;
+  const TestConfig& t = config.test;
+  c.positive(t.strain_rate, "test.strain_rate", "1/s");
+  if (t.platen_velocity) c.positive(*t.platen_velocity, "test.platen_velocity", "m/s");
+  c.non_negative(t.platen_friction, "test.platen_friction", "Coulomb coefficient");
+  c.positive(t.grip_thickness, "test.grip_thickness", "mean particle diameters");
+  c.non_negative(t.max_strain, "test.max_strain", "strain");
+  c.in_range(t.post_peak_fraction, 0.0, 1.0, false, false, "test.post_peak_fraction",
+             "fraction of the peak stress");
+  c.require(t.record_interval >= 1, "test.record_interval",
+            [&] { return fmt::format("expected an integer >= 1 (steps), got {}", t.record_interval); });
+  c.in_range(t.fit_from, 0.0, 1.0, false, false, "test.fit_from", "fraction of the peak stress");
+  c.in_range(t.fit_to, 0.0, 1.0, true, true, "test.fit_to", "fraction of the peak stress");
+  c.require(t.fit_from < t.fit_to, "test.fit_from", [&] {
+    return fmt::format("expected fit_from < fit_to = {}, got {}", t.fit_to, t.fit_from);
+  });
+  c.toml_integer(t.equilibration_steps, "test.equilibration_steps");
+  c.toml_integer(t.ramp_steps, "test.ramp_steps");
+  c.toml_integer(t.record_interval, "test.record_interval");
+  const bool disc = config.sample.shape == SampleConfig::Shape::disc;
+  if (t.kind == Kind::brazilian)
+    c.require(disc, "test.type", [] {
+      return std::string("a Brazilian test needs a disc sample: set sample.shape = \"disc\"");
+    });
+  if (t.kind == Kind::tension || t.kind == Kind::compression)
+    c.require(!disc, "test.type", [] {
+      return std::string("tension and compression tests need a rectangular sample (sample.shape = \"rectangle\")");
+    });
+  if (t.kind != Kind::none)
+    c.require(config.walls.empty() && config.grips.empty(), "test.type", [] {
+      return std::string("a test adds its own platens or grips: remove the [[wall]] and [[grip]] tables");
+    });
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < config.stages.size(); ++i) {
+    const StageConfig& st = config.stages[i];
+    const std::string key = fmt::format("stage[{}]", i);
+    c.require(t.kind != Kind::none, key + ".at", [] {
+      return std::string("measurement stages need a test: set test.type");
+    });
+    if (st.kind == StageConfig::Kind::strain) c.positive(st.value, key + ".value", "axial strain");
+    if (st.kind == StageConfig::Kind::pre_peak || st.kind == StageConfig::Kind::post_peak)
+      c.in_range(st.value, 0.0, 1.0, true, false, key + ".value", "fraction of the peak stress");
+    names.push_back(st.name);
+  }
+  check_names(c, names, "stage");
+}
+
 void validate(const Config& config, const Checker& c) {
   const SampleConfig& sample = config.sample;
   c.positive(sample.width, "sample.width", "m");
@@ -661,6 +740,7 @@ void validate(const Config& config, const Checker& c) {
 
   c.toml_integer(config.output.vtk_interval, "output.vtk_interval");
   c.toml_integer(config.output.progress_interval, "output.progress_interval");
+  validate_test(c, config);
 }
 
 }  // namespace
@@ -687,6 +767,9 @@ Config parse_config(std::string_view toml_text, const std::string& source_name) 
     config.grips.push_back(parse_grip(grip, config.grips.size()));
   parse_solver(r.table("solver"), config.solver);
   parse_output(r.table("output"), config.output);
+  parse_test(r.table("test"), config.test);
+  for (Reader& stage : r.tables("stage"))
+    config.stages.push_back(parse_stage(stage, config.stages.size()));
   r.reject_unknown();
 
   validate(config, Checker(source_name, &context.locations));

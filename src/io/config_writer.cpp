@@ -44,6 +44,38 @@ std::string_view name_of(BondConfig::Scatter scatter) {
   return "?";
 }
 
+std::string_view name_of(TestConfig::Kind kind) {
+  switch (kind) {
+    case TestConfig::Kind::none:
+      return "none";
+    case TestConfig::Kind::tension:
+      return "tension";
+    case TestConfig::Kind::compression:
+      return "compression";
+    case TestConfig::Kind::brazilian:
+      return "brazilian";
+  }
+  return "?";
+}
+
+std::string_view name_of(StageConfig::Kind kind) {
+  switch (kind) {
+    case StageConfig::Kind::initial:
+      return "initial";
+    case StageConfig::Kind::strain:
+      return "strain";
+    case StageConfig::Kind::pre_peak:
+      return "pre_peak";
+    case StageConfig::Kind::peak:
+      return "peak";
+    case StageConfig::Kind::post_peak:
+      return "post_peak";
+    case StageConfig::Kind::end:
+      return "end";
+  }
+  return "?";
+}
+
 namespace {
 
 std::string toml_float(double v) {
@@ -190,6 +222,7 @@ std::string to_toml(const Config& c) {
     w.number("y_min", grip.y_min, "m");
     w.number("y_max", grip.y_max, "m");
     w.key("velocity", toml_point(grip.velocity), "m/s");
+    w.boolean("lateral_free", grip.lateral_free);
   }
 
   const SolverConfig& s = c.solver;
@@ -210,6 +243,34 @@ std::string to_toml(const Config& c) {
   w.header("[output]");
   w.integer("vtk_interval", c.output.vtk_interval, "steps; 0: first and last frame only");
   w.integer("progress_interval", c.output.progress_interval, "steps; 0: automatic");
+
+  const TestConfig& t = c.test;
+  w.header("[test]");
+  w.name("type", name_of(t.kind), "\"none\" | \"tension\" | \"compression\" | \"brazilian\"");
+  w.number("strain_rate", t.strain_rate, "1/s");
+  if (t.platen_velocity) {
+    w.number("platen_velocity", *t.platen_velocity, "m/s per platen (overrides strain_rate)");
+  } else {
+    w.comment("platen_velocity absent: from strain_rate");
+  }
+  w.number("platen_friction", t.platen_friction, "Coulomb coefficient");
+  w.number("grip_thickness", t.grip_thickness, "mean particle diameters");
+  w.boolean("grip_lateral_free", t.grip_lateral_free);
+  w.integer("equilibration_steps", t.equilibration_steps);
+  w.integer("ramp_steps", t.ramp_steps, "loading speed ramped up over these steps");
+  w.number("max_strain", t.max_strain, "0: no limit");
+  w.number("post_peak_fraction", t.post_peak_fraction, "0: no limit");
+  w.integer("record_interval", t.record_interval, "steps between curve rows");
+  w.number("fit_from", t.fit_from, "fraction of the peak stress");
+  w.number("fit_to", t.fit_to, "fraction of the peak stress");
+
+  for (const StageConfig& stage : c.stages) {
+    w.header("[[stage]]");
+    w.name("name", stage.name);
+    w.name("at", name_of(stage.kind),
+           "\"initial\" | \"strain\" | \"pre_peak\" | \"peak\" | \"post_peak\" | \"end\"");
+    w.number("value", stage.value, "strain, or fraction of the peak");
+  }
   return w.take();
 }
 

@@ -17,6 +17,9 @@
 #include "io/state_tables.hpp"
 #include "io/summary.hpp"
 #include "io/vtk_writer.hpp"
+#include "lab/lab_outputs.hpp"
+#include "lab/lab_test.hpp"
+#include "solver/time_step.hpp"
 #include "measure/contact_counting.hpp"
 #include "solver/model_builder.hpp"
 #include "solver/runner.hpp"
@@ -67,18 +70,59 @@ struct Job {
   Model model;
   PvdSeries series;
   BuildReport build;
+  std::unique_ptr<LabTest> lab;  // when the config has a [test]
 
   Job(Config c, fs::path folder) : config(std::move(c)), out(std::move(folder)), series(out) {
     config_text = to_toml(config);
     Config anonymous = config;
     anonymous.source.clear();
     config_print = fingerprint(to_toml(anonymous));
+    if (config.test.kind != TestConfig::Kind::none)
+      lab = std::make_unique<LabTest>(config.test, config.stages, config.sample.thickness);
+  }
+
+  // Builds the model and sets up the test (its platens may lower the critical time step).
+  void build_model_and_test() {
+    model = build_model(config, &build);
+    if (!lab) return;
+    lab->set_up(model);
+    model.rebuild_contacts();
+    if (build.automatic_time_step) {
+      const CriticalStep crit = critical_time_step(model);
+      build.critical_time_step = crit.time_step;
+      build.critical_particle = crit.particle;
+      build.critical_rotational = crit.rotational;
+      model.time_step = config.solver.safety * crit.time_step;
+    }
+  }
+
+  // Writes the contact state of a measurement stage into stages/<name>/.
+  void save_stage(const StageConfig& stage, const Model& state, const CurveRow& row) const {
+    const fs::path dir = out / "stages" / stage.name;
+    fs::create_directories(dir);
+    const auto counts = contact_counts(state);
+    write_particles_csv(dir / "particles.csv", state, counts);
+    write_bonds_csv(dir / "bonds.csv", state);
+    write_particles_vtu(dir / "particles.vtu", state, counts);
+    write_bonds_vtp(dir / "bonds.vtp", state);
+    BinaryWriter w;
+    state.save(w);
+    CheckpointHeader h;
+    h.config_fingerprint = config_print;
+    h.step = state.step_count;
+    write_checkpoint((dir / "state.bin").string(), h, w.bytes());
+    nlohmann::json j = {{"name", stage.name},         {"at", std::string(name_of(stage.kind))},
+                        {"value", stage.value},       {"step", row.step},
+                        {"time_s", row.time},         {"axial_strain", row.axial_strain},
+                        {"axial_stress_pa", row.axial_stress}, {"cracks", state.cracks.size()}};
+    write_json(dir / "stage.json", j);
   }
 
   void save_checkpoint() const {
     BinaryWriter w;
     model.save(w);
     w.value(build);
+    if (lab) lab->save(w);
     const auto streams = series.streams();
     w.value<std::uint64_t>(streams.size());
     for (const std::string& s : streams) {
@@ -101,6 +145,7 @@ struct Job {
     BinaryReader r(bytes.data(), bytes.size());
     model.load(r);
     r.value(build);
+    if (lab) lab->load(r);
     const auto streams = r.value<std::uint64_t>();
     for (std::uint64_t k = 0; k < streams; ++k) {
       std::string stream;
@@ -126,6 +171,16 @@ struct Job {
     if (!model.walls.empty()) write_walls_csv(out / "walls.csv", model);
     if (!model.grips.empty()) write_grips_csv(out / "grips.csv", model);
     nlohmann::json summary = model_summary(model);
+    if (lab) {
+      write_curve_csv(out / "stress_strain.csv", lab->curve());
+      summary["test"] = test_summary(*lab);
+      const CurveResults r = lab->results();
+      summary["youngs_modulus_pa"] = r.youngs_modulus;
+      summary["poisson_ratio"] = r.poisson_ratio;
+      summary["peak_stress_pa"] = r.peak_stress;
+      summary["strain_at_peak"] = r.strain_at_peak;
+      if (config.test.kind == TestConfig::Kind::brazilian) summary["tensile_strength_pa"] = lab->tensile_strength();
+    }
     summary["config"] = kConfigFile;
     summary["time_step"] = {{"automatic", build.automatic_time_step},
                             {"critical_s", build.critical_time_step},
@@ -158,6 +213,15 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
                                      : std::max<std::uint64_t>(1000, schedule.target_step / 10);
   RunCallbacks cb;
   cb.on_frame = [&](const Model&) { job.write_frame(); };
+  const StageCallback on_stage = [&](const StageConfig& st, const Model& state, const CurveRow& row) {
+    job.save_stage(st, state, row);
+    log.line(fmt::format("stage '{}' ({}) saved at step {}: strain {:.4g}, stress {:.4g} Pa", st.name,
+                         name_of(st.kind), row.step, row.axial_strain, row.axial_stress));
+  };
+  if (job.lab) {
+    if (!resumed) job.lab->start(job.model, on_stage);
+    cb.after_step = [&](Model& m) { return job.lab->after_step(m, on_stage); };
+  }
   cb.on_checkpoint = [&](const Model&) { job.save_checkpoint(); };
   cb.on_progress = [&](const RunProgress& p) {
     const std::string text = progress_line(p);
@@ -196,6 +260,7 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
                          job.model.step_count, job.out.string()));
     return result;
   }
+  if (job.lab) job.lab->finish(job.model, on_stage);
   job.write_final_outputs(wall);
   job.save_checkpoint();  // the final state, for measurements on the saved state
   log.line(fmt::format("finished at step {} in {:.3g} s; state hash {:016x}", result.steps, wall,
@@ -218,7 +283,7 @@ RunJobResult run_job(const Config& config, const RunJobOptions& options) {
   write_text_file(job.out / kConfigFile, job.config_text);
   fs::remove(job.out / "log.txt", ec);
   fs::remove(job.out / kCheckpointFile, ec);
-  job.model = build_model(config, &job.build);
+  job.build_model_and_test();
   return execute(job, options, false);
 }
 

@@ -7,6 +7,11 @@
 
 namespace demdfn {
 
+// Prescribed-velocity flags of ParticleStore::fixed (bit mask): a grip band holds its disks
+// velocity in y, and in x and rotation too unless its lateral motion is free.
+inline constexpr std::uint8_t kFixX = 1, kFixY = 2, kFixRotation = 4;
+inline constexpr std::uint8_t kFixAll = kFixX | kFixY | kFixRotation;
+
 // Type I: regular particle; type II: joint particle (a link of it was removed by a fracture).
 enum class ParticleType : std::uint8_t { regular = 1, joint = 2 };
 
@@ -18,7 +23,7 @@ struct ParticleStore {
   std::vector<double> radius, inv_mass, inv_inertia;
   // cold: bookkeeping
   std::vector<double> mass, inertia;
-  std::vector<std::uint8_t> fixed;  // 1: velocity prescribed (grip band), forces do not move it
+  std::vector<std::uint8_t> fixed;  // kFix* bits: velocity prescribed, forces do not change it
   std::vector<ParticleType> type;
   std::vector<std::int32_t> group;  // user group id (grip band index, ...), -1 none
 

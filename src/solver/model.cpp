@@ -396,21 +396,23 @@ void Model::move_particles() {
   };
 #pragma omp parallel for schedule(static) reduction(max : max_disp2, max_ratio2) if (n > parallel_min())
   for (std::size_t p = 0; p < n; ++p) {
-    if (!fixed[p]) {
-      const double gx = damped(fx[p], vx[p]);
-      const double gy = damped(fy[p], vy[p]);
-      const double gt = damped(tq[p], om[p]);
-      const double vx_new = vx[p] + gx * im[p] * dt;
-      const double vy_new = vy[p] + gy * im[p] * dt;
-      const double om_new = om[p] + gt * ii[p] * dt;
-      // Work of the damping forces over the step, with the step's mean velocity.
-      dwork[p] -= ((gx - fx[p]) * (vx[p] + vx_new) + (gy - fy[p]) * (vy[p] + vy_new) +
-                   (gt - tq[p]) * (om[p] + om_new)) *
-                  0.5 * dt;
-      vx[p] = vx_new;
-      vy[p] = vy_new;
-      om[p] = om_new;
-    }
+    // A prescribed degree of freedom (grip) keeps its velocity: its acceleration is masked.
+    const double free_x = (fixed[p] & kFixX) ? 0.0 : 1.0;
+    const double free_y = (fixed[p] & kFixY) ? 0.0 : 1.0;
+    const double free_r = (fixed[p] & kFixRotation) ? 0.0 : 1.0;
+    const double gx = damped(fx[p], vx[p]) * free_x;
+    const double gy = damped(fy[p], vy[p]) * free_y;
+    const double gt = damped(tq[p], om[p]) * free_r;
+    const double vx_new = vx[p] + gx * im[p] * dt;
+    const double vy_new = vy[p] + gy * im[p] * dt;
+    const double om_new = om[p] + gt * ii[p] * dt;
+    // Work of the damping forces over the step, with the step's mean velocity.
+    dwork[p] -= ((gx - fx[p] * free_x) * (vx[p] + vx_new) + (gy - fy[p] * free_y) * (vy[p] + vy_new) +
+                 (gt - tq[p] * free_r) * (om[p] + om_new)) *
+                0.5 * dt;
+    vx[p] = vx_new;
+    vy[p] = vy_new;
+    om[p] = om_new;
     x[p] += vx[p] * dt;
     y[p] += vy[p] * dt;
     th[p] += om[p] * dt;

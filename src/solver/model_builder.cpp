@@ -35,11 +35,13 @@ void apply_grips(Model& model, const std::vector<GripConfig>& grips) {
     for (std::size_t p = 0; p < P.size(); ++p) {
       if (P.fixed[p]) continue;  // a disk belongs to the first band that holds it
       if (P.y[p] < c.y_min || P.y[p] > c.y_max || P.x[p] < c.x_min || P.x[p] > c.x_max) continue;
-      P.fixed[p] = 1;
+      P.fixed[p] = c.lateral_free ? kFixY : kFixAll;
       P.group[p] = static_cast<std::int32_t>(g);
-      P.vx[p] = c.velocity.x;
+      if (!c.lateral_free) {
+        P.vx[p] = c.velocity.x;
+        P.omega[p] = 0.0;
+      }
       P.vy[p] = c.velocity.y;
-      P.omega[p] = 0.0;
       ++members;
     }
     if (members == 0)
