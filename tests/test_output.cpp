@@ -281,7 +281,7 @@ TEST(StateTables, ParticlesBondsCracksWallsGripsReadBackExactly) {
     EXPECT_EQ(pt.num(p, "fy"), P.fy[p]);
     EXPECT_EQ(pt.integer(p, "contacts"), counts[p]);
     EXPECT_EQ(pt.integer(p, "type"), p == 0 || p == 4 ? 2 : 1);
-    EXPECT_EQ(pt.integer(p, "fixed"), p == 6 ? 1 : 0);
+    EXPECT_EQ(pt.integer(p, "fixed"), p == 6 ? kFixAll : 0);
   }
   // The paper rule on this model: P0 keeps four intact spokes (0-1 broke, 0-4 was removed)
   // and touches P1; P1 keeps its rim bond to P6 and touches P0 and P2; P4's contact with P0
@@ -524,7 +524,7 @@ TEST(VtkWriter, ModelFramesReadByVtk) {
   EXPECT_EQ(pv.at("point_arrays").at("type").at("values").get<std::vector<int>>(),
             (std::vector<int>{2, 1, 1, 1, 2, 1, 1}));
   EXPECT_EQ(pv.at("point_arrays").at("fixed").at("values").get<std::vector<int>>(),
-            (std::vector<int>{0, 0, 0, 0, 0, 0, 1}));
+            (std::vector<int>{0, 0, 0, 0, 0, 0, kFixAll}));
   EXPECT_EQ(pv.at("point_arrays").at("id").at("values").get<std::vector<int>>(),
             (std::vector<int>{0, 1, 2, 3, 4, 5, 6}));
 
