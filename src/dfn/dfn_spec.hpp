@@ -1,0 +1,80 @@
+// Typed description of one [[dfn]] entry of a run configuration (and of the spec files of
+// `demdfn dfn generate`), and the function that builds its fractures. No TOML here: the parser
+// entry points take text or a path; the config parser uses dfn_spec_toml.hpp.
+//
+// [[dfn]] kinds and keys (lengths in model units, angles in degrees; docs/dfn.md):
+//   common:  kind, set, aperture, name
+//   single:  length, dip = 0, centre = [x, y] (default: domain middle), clip = false
+//   double:  arrangement = "distant" | "collinear" | "stacked", length, dip, centre, clip,
+//            gap (collinear), spacing and offset (stacked),
+//            normal_separation and along_separation (distant)
+//   baecher: exactly one of count | intensity | p20 | p21; seed = 1; length (a number for a
+//            constant, or a table {distribution, value, min, max, mean, sd, exponent});
+//            orientation table {distribution = "constant" | "uniform" | "von_mises", dip,
+//            min, max, mean, kappa} or [[dfn.sets]] {weight, id, orientation, length};
+//            truncate = true, margin = 0, max_fractures
+//   file:    path (relative to the spec file), format, scale, offset = [x, y],
+//            fit = [W, H], flip_y, skip_invalid, clip = false
+//   list:    segments = [[x1, y1, x2, y2], ...], clip = false
+// A spec file for `dfn generate` holds an optional [domain] table (rectangle = [x0, y0, x1, y1]
+// or circle = [cx, cy, r]) and one or more [[dfn]] entries.
+#pragma once
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dfn/baecher.hpp"
+#include "dfn/fracture.hpp"
+#include "dfn/fracture_io.hpp"
+#include "dfn/placements.hpp"
+#include "dfn/transform.hpp"
+
+namespace demdfn {
+
+struct DfnFileSource {
+  std::string path;  // resolved against the spec file's folder
+  std::optional<FractureFormat> format;
+  CoordinateTransform transform;
+  bool skip_invalid = false;
+};
+
+struct DfnSpec {
+  enum class Kind { single, double_cracks, baecher, file, list };
+  Kind kind = Kind::single;
+  std::string source;     // file the entry was read from
+  std::size_t line = 0;   // line of the entry
+  std::int32_t set = 0;   // set id of deterministic / file fractures without one
+  std::optional<double> aperture;  // given to every fracture of the entry
+  std::string name;                // given to every fracture of the entry
+  bool clip = false;               // truncate at the domain (baecher: see baecher.truncate)
+
+  SingleCrackParams single;
+  DoubleCrackParams double_cracks;
+  BaecherParams baecher;
+  DfnFileSource file;
+  std::vector<std::array<double, 4>> segments;
+};
+const char* to_string(DfnSpec::Kind kind);
+
+struct DfnSpecFile {
+  std::string source;
+  std::optional<Domain> domain;
+  std::vector<DfnSpec> entries;
+};
+
+// One entry given as TOML text whose top level holds the entry's keys (kind = ...).
+DfnSpec parse_dfn_spec_string(std::string_view toml_text, const std::string& source);
+// A whole spec file: optional [domain] and [[dfn]] entries (at least one).
+DfnSpecFile parse_dfn_spec_document(std::string_view toml_text, const std::string& source);
+DfnSpecFile parse_dfn_spec_file(const std::string& path);
+
+// Builds the fractures of one entry in `domain` (the result's domain, unless a file brings
+// its own and clip is false). Ids start at first_id.
+FractureSet build_fractures(const DfnSpec& spec, const Domain& domain, std::int64_t first_id = 0);
+// Builds all entries one after the other, ids consecutive across entries.
+FractureSet build_fractures(const std::vector<DfnSpec>& specs, const Domain& domain);
+
+}  // namespace demdfn
