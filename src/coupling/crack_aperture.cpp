@@ -23,7 +23,7 @@ ApertureReport measure_apertures(const Model& model, const CouplingReport& coupl
                               "not have ({} disks); was the report made for another model?",
                               p.i, p.j, ps.size()));
   const auto n = static_cast<std::int64_t>(jp.size());
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 8192)
   for (std::int64_t k = 0; k < n; ++k) {
     const JointPair& p = jp[k];
     const Vec2 b{ps.x[p.j] - ps.x[p.i], ps.y[p.j] - ps.y[p.i]};

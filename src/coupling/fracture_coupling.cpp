@@ -52,7 +52,8 @@ std::vector<JointPair> cross_links(const std::vector<Link>& links, const Segment
                                    const FractureSet& set, const ParticleStore& ps, double tol) {
   const auto n = static_cast<std::int64_t>(links.size());
   std::vector<std::uint32_t> count(links.size(), 0);
-#pragma omp parallel
+  // Small inputs run on the calling thread: starting a team costs more than the work.
+#pragma omp parallel if (n > 8192)
   {
     std::vector<Hit> hits;
 #pragma omp for schedule(dynamic, 4096)
@@ -72,7 +73,7 @@ std::vector<JointPair> cross_links(const std::vector<Link>& links, const Segment
     }
   std::vector<JointPair> out(total);
   const auto nc = static_cast<std::int64_t>(crossed.size());
-#pragma omp parallel
+#pragma omp parallel if (nc > 256)
   {
     std::vector<Hit> hits;
 #pragma omp for schedule(dynamic, 64)
