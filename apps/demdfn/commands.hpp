@@ -7,5 +7,6 @@
 namespace demdfn::cli {
 
 void add_run_commands(CLI::App& app);  // run, validate
+void add_dfn_commands(CLI::App& app);  // dfn generate | import | stats | export
 
 }  // namespace demdfn::cli

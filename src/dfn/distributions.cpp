@@ -57,28 +57,35 @@ double kept_mass(const LengthDistribution& d) {
   return hi - raw_cdf(d, d.min);
 }
 
-// k-th raw moment of a truncated exponential / log-normal by composite Simpson.
+// k-th raw moment of a truncated exponential / log-normal by composite Simpson (in ln L for
+// the log-normal, where the integrand is a smooth Gaussian bump).
 double truncated_moment(const LengthDistribution& d, int k) {
-  double b = d.max;
-  if (!(b > 0.0)) {
-    if (d.kind == LK::exponential) {
-      b = d.min + 60.0 * d.mean;
-    } else {
-      double mu, sigma;
-      lognormal_params(d.mean, d.sd, mu, sigma);
-      b = std::exp(mu + 14.0 * sigma);
+  const int n = 20000;
+  if (d.kind == LK::exponential) {
+    const double a = d.min, b = d.max > 0.0 ? d.max : d.min + 60.0 * d.mean;
+    const double h = (b - a) / n;
+    double s = 0.0;
+    for (int i = 0; i <= n; ++i) {
+      const double x = a + h * i;
+      const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
+      s += w * std::pow(x, k) * raw_pdf(d, x);
     }
+    return s * h / 3.0 / kept_mass(d);
   }
-  const double a = d.min;
-  const int n = 40000;
-  const double h = (b - a) / n;
+  double mu, sigma;
+  lognormal_params(d.mean, d.sd, mu, sigma);
+  const double ua = d.min > 0.0 ? std::max(std::log(d.min), mu - 14.0 * sigma) : mu - 14.0 * sigma;
+  const double ub = d.max > 0.0 ? std::min(std::log(d.max), mu + 14.0 * sigma) : mu + 14.0 * sigma;
+  const double h = (ub - ua) / n;
   double s = 0.0;
   for (int i = 0; i <= n; ++i) {
-    const double x = a + h * i;
+    const double u = ua + h * i;
     const double w = (i == 0 || i == n) ? 1.0 : (i % 2 ? 4.0 : 2.0);
-    s += w * std::pow(x, k) * raw_pdf(d, x);
+    const double z = (u - mu) / sigma;
+    // density of ln L is the normal density; L^k = e^(k u)
+    s += w * std::exp(k * u - 0.5 * z * z);
   }
-  return s * h / 3.0 / kept_mass(d);
+  return s * h / 3.0 / (sigma * std::sqrt(2.0 * std::numbers::pi)) / kept_mass(d);
 }
 
 // k-th raw moment of the truncated power law.

@@ -93,6 +93,9 @@ DfnStatistics compute_statistics(const FractureSet& set, const StatisticsOptions
     const double R = std::hypot(c, s) / n;
     st.orientation_resultant = R;
     st.orientation_circular_mean = axial_deg(0.5 * std::atan2(s, c) * 180.0 / std::numbers::pi);
+    // Rounding of the sums leaves values like 3e-16 or 180 - 3e-14 for a mean of zero.
+    if (st.orientation_circular_mean < 1e-9 || st.orientation_circular_mean > 180.0 - 1e-9)
+      st.orientation_circular_mean = 0.0;
     // Circular sd of the doubled angle sqrt(-2 ln R), halved back to axial degrees.
     st.orientation_circular_sd =
         R > 0.0 ? 0.5 * std::sqrt(-2.0 * std::log(R)) * 180.0 / std::numbers::pi : 90.0;

@@ -1,0 +1,364 @@
+// `demdfn dfn generate | import | stats | export`: fracture networks from the command line.
+// The callbacks only parse options and call the library; every bad value throws
+// demdfn::Error (printed by main, exit code 1).
+#include <fmt/core.h>
+
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "dfn/baecher.hpp"
+#include "dfn/dfn_spec.hpp"
+#include "dfn/fracture_io.hpp"
+#include "dfn/mauldon.hpp"
+#include "dfn/placements.hpp"
+#include "dfn/statistics.hpp"
+#include "dfn/statistics_report.hpp"
+#include "dfn/transform.hpp"
+
+namespace demdfn::cli {
+namespace {
+
+std::optional<FractureFormat> format_option(const std::string& name) {
+  if (name.empty()) return std::nullopt;
+  return parse_fracture_format(name);
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw Error(fmt::format("{}: cannot open the file for writing", path));
+  out << text;
+  if (!out.flush()) throw Error(fmt::format("{}: write error", path));
+}
+
+std::optional<Domain> domain_option(const std::vector<double>& rect,
+                                    const std::vector<double>& circle, const char* rect_name,
+                                    const char* circle_name) {
+  if (!rect.empty() && !circle.empty())
+    throw Error(fmt::format("give either {} or {}, not both", rect_name, circle_name));
+  try {
+    if (!rect.empty()) return Domain::rectangle(rect[0], rect[1], rect[2], rect[3]);
+    if (!circle.empty()) return Domain::circle({circle[0], circle[1]}, circle[2]);
+  } catch (const Error& e) {
+    throw Error(fmt::format("{}: {}", rect.empty() ? circle_name : rect_name, e.what()));
+  }
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------------------------- generate
+struct GenerateArgs {
+  std::string spec, out, kind;
+  std::optional<std::uint64_t> seed;
+  std::vector<double> domain, domain_circle;
+  // single / double
+  std::optional<double> length, dip;
+  std::vector<double> centre;
+  std::string arrangement;
+  std::optional<double> gap, spacing, offset, normal_separation, along_separation;
+  // baecher
+  std::optional<std::uint64_t> count;
+  std::optional<double> intensity, p20, p21;
+  std::string length_dist = "constant", orientation = "uniform";
+  std::optional<double> length_min, length_max, length_mean, length_sd, length_exponent;
+  std::optional<double> kappa, dip_min, dip_max, margin;
+  bool no_truncate = false;
+  std::optional<std::int32_t> set;
+};
+
+DfnSpec spec_from_options(const GenerateArgs& a) {
+  DfnSpec s;
+  s.source = "command line";
+  s.set = a.set.value_or(0);
+  auto need_length = [&](const char* what) {
+    if (!a.length) throw Error(fmt::format("--kind {} needs --length", what));
+    return *a.length;
+  };
+  if (!a.centre.empty()) {
+    s.single.centre = Vec2{a.centre[0], a.centre[1]};
+    s.double_cracks.centre = s.single.centre;
+  }
+  if (a.kind == "single") {
+    s.kind = DfnSpec::Kind::single;
+    s.single.length = need_length("single");
+    s.single.dip_deg = a.dip.value_or(0.0);
+  } else if (a.kind == "double") {
+    s.kind = DfnSpec::Kind::double_cracks;
+    DoubleCrackParams& d = s.double_cracks;
+    if (a.arrangement.empty())
+      throw Error("--kind double needs --arrangement distant|collinear|stacked");
+    d.arrangement = parse_double_arrangement(a.arrangement);
+    d.length = need_length("double");
+    d.dip_deg = a.dip.value_or(0.0);
+    d.gap = a.gap;
+    d.spacing = a.spacing;
+    d.offset = a.offset;
+    d.normal_separation = a.normal_separation;
+    d.along_separation = a.along_separation;
+    if (a.gap && d.arrangement != DoubleArrangement::collinear)
+      throw Error("--gap applies to --arrangement collinear only");
+    if ((a.spacing || a.offset) && d.arrangement != DoubleArrangement::stacked)
+      throw Error("--spacing and --offset apply to --arrangement stacked only");
+    if ((a.normal_separation || a.along_separation) && d.arrangement != DoubleArrangement::distant)
+      throw Error("--normal-separation and --along-separation apply to --arrangement distant only");
+  } else if (a.kind == "baecher") {
+    s.kind = DfnSpec::Kind::baecher;
+    BaecherParams& b = s.baecher;
+    const int stops = a.count.has_value() + a.intensity.has_value() + a.p20.has_value() +
+                      a.p21.has_value();
+    if (stops != 1)
+      throw Error("--kind baecher needs exactly one of --count, --intensity, --p20, --p21");
+    if (a.count) {
+      b.stop = BaecherParams::Stop::count;
+      b.count = *a.count;
+    } else if (a.intensity) {
+      b.stop = BaecherParams::Stop::poisson;
+      b.intensity = *a.intensity;
+    } else {
+      b.stop = a.p20 ? BaecherParams::Stop::p20 : BaecherParams::Stop::p21;
+      b.target = a.p20 ? *a.p20 : *a.p21;
+    }
+    LengthDistribution& L = b.length;
+    L.kind = parse_length_kind(a.length_dist);
+    using K = LengthDistribution::Kind;
+    auto req = [&](const std::optional<double>& v, const char* opt) {
+      if (!v) throw Error(fmt::format("--length-dist {} needs {}", a.length_dist, opt));
+      return *v;
+    };
+    switch (L.kind) {
+      case K::constant: L.value = req(a.length, "--length"); break;
+      case K::uniform:
+      case K::power_law:
+        L.min = req(a.length_min, "--length-min");
+        L.max = req(a.length_max, "--length-max");
+        if (L.kind == K::power_law) L.exponent = req(a.length_exponent, "--length-exponent");
+        break;
+      case K::exponential:
+      case K::lognormal:
+        L.mean = req(a.length_mean, "--length-mean");
+        if (L.kind == K::lognormal) L.sd = req(a.length_sd, "--length-sd");
+        L.min = a.length_min.value_or(0.0);
+        L.max = a.length_max.value_or(0.0);
+        break;
+    }
+    OrientationSet os;
+    os.orientation.kind = parse_orientation_kind(a.orientation);
+    using O = OrientationDistribution::Kind;
+    if (os.orientation.kind == O::constant) {
+      if (!a.dip) throw Error("--orientation constant needs --dip");
+      os.orientation.mean_deg = *a.dip;
+    } else if (os.orientation.kind == O::uniform) {
+      os.orientation.min_deg = a.dip_min.value_or(0.0);
+      os.orientation.max_deg = a.dip_max.value_or(180.0);
+    } else {
+      if (!a.dip || !a.kappa) throw Error("--orientation von_mises needs --dip (mean) and --kappa");
+      os.orientation.mean_deg = *a.dip;
+      os.orientation.kappa = *a.kappa;
+    }
+    b.sets.push_back(os);
+    b.truncate = !a.no_truncate;
+    b.margin = a.margin.value_or(0.0);
+    b.seed = a.seed.value_or(1);
+    b.validate("command line");
+  } else {
+    throw Error(fmt::format("unknown --kind '{}': expected single, double or baecher", a.kind));
+  }
+  return s;
+}
+
+void run_generate(const GenerateArgs& a) {
+  if (a.spec.empty() == a.kind.empty())
+    throw Error("give a spec file (demdfn dfn generate SPEC.toml --out FILE) or --kind "
+                "single|double|baecher with its options, not both");
+  std::optional<Domain> domain =
+      domain_option(a.domain, a.domain_circle, "--domain", "--domain-circle");
+  std::vector<DfnSpec> specs;
+  if (!a.spec.empty()) {
+    DfnSpecFile file = parse_dfn_spec_file(a.spec);
+    if (!domain) domain = file.domain;
+    specs = std::move(file.entries);
+    if (a.seed) {
+      std::uint64_t k = 0;
+      for (auto& s : specs)
+        if (s.kind == DfnSpec::Kind::baecher) s.baecher.seed = *a.seed + k++;
+    }
+  } else {
+    specs.push_back(spec_from_options(a));
+  }
+  if (!domain)
+    throw Error("no domain: give --domain x0 y0 x1 y1 or --domain-circle cx cy r (or a [domain] "
+                "table in the spec file)");
+  const FractureSet set = build_fractures(specs, *domain);
+  write_fractures(set, a.out);
+  fmt::print("wrote {} fractures ({} segments, total length {:.6g}) in {} to {}\n", set.size(),
+             set.segment_count(), set.total_length(), domain->describe(), a.out);
+}
+
+// ------------------------------------------------------------------------------------ import
+struct ImportArgs {
+  std::string in, out, format;
+  std::optional<double> scale;
+  std::vector<double> offset, fit;
+  bool flip_y = false, skip_invalid = false;
+};
+
+void print_import_report(const ImportReport& r) {
+  fmt::print("read {} ({}): {} records -> {} fractures, {} segments", r.source, to_string(r.format),
+             r.records, r.fractures, r.segments);
+  if (r.skipped) fmt::print(", {} skipped", r.skipped);
+  if (r.duplicate_points_removed)
+    fmt::print(", {} repeated vertices removed", r.duplicate_points_removed);
+  fmt::print("\n");
+  for (std::size_t k = 0; k < r.skipped_reasons.size() && k < 5; ++k)
+    fmt::print("  skipped: {}\n", r.skipped_reasons[k]);
+  if (r.skipped > 5) fmt::print("  ... and {} more\n", r.skipped - 5);
+}
+
+void run_import(const ImportArgs& a) {
+  ImportOptions opt;
+  opt.skip_invalid = a.skip_invalid;
+  ImportReport rep;
+  FractureSet set = read_fractures(a.in, format_option(a.format), opt, &rep);
+  print_import_report(rep);
+  CoordinateTransform t;
+  t.flip_y = a.flip_y;
+  t.scale = a.scale;
+  if (!a.offset.empty()) t.offset = {a.offset[0], a.offset[1]};
+  if (!a.fit.empty()) t.fit = std::array<double, 2>{a.fit[0], a.fit[1]};
+  if (a.scale && !a.fit.empty()) throw Error("give either --scale or --fit, not both");
+  TransformReport tr;
+  set = transform_fractures(set, t, &tr);
+  if (!t.identity())
+    fmt::print("transformed: scale {:.6g}, shift ({:.6g}, {:.6g}){}\n", tr.scale, tr.shift.x,
+               tr.shift.y, tr.flipped ? ", y flipped" : "");
+  write_fractures(set, a.out);
+  fmt::print("wrote {} fractures to {}\n", set.size(), a.out);
+}
+
+// ------------------------------------------------------------------------------------- stats
+struct StatsArgs {
+  std::string in, format, json;
+  std::vector<double> area, circle_area, circles;
+  std::size_t bins = 20, orientation_bins = 18;
+  double tolerance = 0.0;
+};
+
+void run_stats(const StatsArgs& a) {
+  if (a.circles.size() % 3 != 0)
+    throw Error("--circle takes three numbers each time: cx cy r");
+  const FractureSet set = read_fractures(a.in, format_option(a.format));
+  StatisticsOptions opt;
+  opt.area = domain_option(a.area, a.circle_area, "--area", "--circle-area");
+  opt.length_bins = a.bins;
+  opt.orientation_bins = a.orientation_bins;
+  if (!(a.tolerance >= 0.0)) throw Error("--tolerance must be >= 0");
+  opt.node_tolerance = a.tolerance;
+  const DfnStatistics st = compute_statistics(set, opt);
+  std::vector<MauldonCircle> circles;
+  for (std::size_t k = 0; k + 2 < a.circles.size(); k += 3)
+    circles.push_back({{a.circles[k], a.circles[k + 1]}, a.circles[k + 2]});
+  const auto est = mauldon_estimates(set, circles, st.area);
+  fmt::print("{}", statistics_text(st, est));
+  if (!a.json.empty()) {
+    write_text(a.json, statistics_json(st, est));
+    fmt::print("wrote {}\n", a.json);
+  }
+}
+
+// ------------------------------------------------------------------------------------ export
+struct ExportArgs {
+  std::string in, out, format, to;
+};
+
+void run_export(const ExportArgs& a) {
+  const FractureSet set = read_fractures(a.in, format_option(a.format));
+  write_fractures(set, a.out, format_option(a.to));
+  fmt::print("wrote {} fractures to {}\n", set.size(), a.out);
+}
+
+}  // namespace
+
+void add_dfn_commands(CLI::App& app) {
+  CLI::App* dfn = app.add_subcommand(
+      "dfn", "discrete fracture networks: generate, import, statistics, export");
+  dfn->require_subcommand(1);
+  const std::string formats = "csv|fracpaq|geojson|json (default: from the extension)";
+
+  auto g = std::make_shared<GenerateArgs>();
+  CLI::App* gen = dfn->add_subcommand(
+      "generate", "generate fractures from a spec file ([domain] + [[dfn]] entries) or options; "
+                  "the output format follows the extension (.csv, .json, .geojson, .vtp, .txt)");
+  gen->add_option("spec", g->spec, "TOML spec file");
+  gen->add_option("--out,-o", g->out, "output file")->required();
+  gen->add_option("--seed", g->seed, "random seed (baecher; in a spec file entry k gets seed + k)");
+  gen->add_option("--domain", g->domain, "rectangle x0 y0 x1 y1")->expected(4);
+  gen->add_option("--domain-circle", g->domain_circle, "circle cx cy r")->expected(3);
+  gen->add_option("--kind", g->kind, "single | double | baecher");
+  gen->add_option("--set", g->set, "set id of the fractures");
+  gen->add_option("--length", g->length, "crack length (single, double, constant baecher length)");
+  gen->add_option("--dip", g->dip, "dip in degrees, counter-clockwise from x (von Mises: mean)");
+  gen->add_option("--centre", g->centre, "centre x y (default: domain middle)")->expected(2);
+  gen->add_option("--arrangement", g->arrangement, "double: distant | collinear | stacked");
+  gen->add_option("--gap", g->gap, "collinear tip gap (default 0.2 L)");
+  gen->add_option("--spacing", g->spacing, "stacked normal spacing (default 0.2 L)");
+  gen->add_option("--offset", g->offset, "stacked shift along the crack (default 0)");
+  gen->add_option("--normal-separation", g->normal_separation, "distant (default D/2)");
+  gen->add_option("--along-separation", g->along_separation, "distant (default D/4)");
+  gen->add_option("--count", g->count, "baecher: number of fractures");
+  gen->add_option("--intensity", g->intensity, "baecher: Poisson centres per unit area");
+  gen->add_option("--p20", g->p20, "baecher: P20 target (fractures per unit area)");
+  gen->add_option("--p21", g->p21, "baecher: P21 target (length per unit area)");
+  gen->add_option("--length-dist", g->length_dist,
+                  "constant | uniform | exponential | lognormal | power_law");
+  gen->add_option("--length-min", g->length_min, "uniform/power law min, truncation min");
+  gen->add_option("--length-max", g->length_max, "uniform/power law max, truncation max");
+  gen->add_option("--length-mean", g->length_mean, "exponential/lognormal mean");
+  gen->add_option("--length-sd", g->length_sd, "lognormal standard deviation of the length");
+  gen->add_option("--length-exponent", g->length_exponent, "power law: density ~ L^-a");
+  gen->add_option("--orientation", g->orientation, "constant | uniform | von_mises");
+  gen->add_option("--kappa", g->kappa, "von Mises concentration");
+  gen->add_option("--dip-min", g->dip_min, "uniform orientation min (default 0)");
+  gen->add_option("--dip-max", g->dip_max, "uniform orientation max (default 180)");
+  gen->add_option("--margin", g->margin, "centres drawn in the domain grown by this margin");
+  gen->add_flag("--no-truncate", g->no_truncate, "keep fractures whole at the domain boundary");
+  gen->callback([g] { run_generate(*g); });
+
+  auto im = std::make_shared<ImportArgs>();
+  CLI::App* imp = dfn->add_subcommand("import", "read a fracture file, transform it, write it");
+  imp->add_option("file", im->in, "input file")->required();
+  imp->add_option("--out,-o", im->out, "output file (format from the extension)")->required();
+  imp->add_option("--format", im->format, formats);
+  imp->add_option("--scale", im->scale, "multiply coordinates by S");
+  imp->add_option("--offset", im->offset, "add X Y after scaling")->expected(2);
+  imp->add_option("--fit", im->fit, "fit the bounding box into a W x H sample")->expected(2);
+  imp->add_flag("--flip-y", im->flip_y, "mirror y (image-like coordinates)");
+  imp->add_flag("--skip-invalid", im->skip_invalid, "skip and count malformed records");
+  imp->callback([im] { run_import(*im); });
+
+  auto st = std::make_shared<StatsArgs>();
+  CLI::App* sta = dfn->add_subcommand("stats", "statistics of a fracture file");
+  sta->add_option("file", st->in, "input file")->required();
+  sta->add_option("--format", st->format, formats);
+  sta->add_option("--area", st->area, "rectangle x0 y0 x1 y1 (default: domain or bounding box)")
+      ->expected(4);
+  sta->add_option("--circle-area", st->circle_area, "circular area cx cy r")->expected(3);
+  sta->add_option("--circle", st->circles, "Mauldon circle cx cy r (repeatable)")->expected(3)->take_all();
+  sta->add_option("--bins", st->bins, "length histogram bins");
+  sta->add_option("--orientation-bins", st->orientation_bins, "orientation bins over [0, 180)");
+  sta->add_option("--tolerance", st->tolerance, "node tolerance for I/Y/X classification");
+  sta->add_option("--json", st->json, "write the statistics as JSON");
+  sta->callback([st] { run_stats(*st); });
+
+  auto ex = std::make_shared<ExportArgs>();
+  CLI::App* exp = dfn->add_subcommand("export", "convert a fracture file to another format");
+  exp->add_option("file", ex->in, "input file")->required();
+  exp->add_option("--out,-o", ex->out, "output file")->required();
+  exp->add_option("--format", ex->format, formats);
+  exp->add_option("--to", ex->to, "output format (default: from the extension of --out)");
+  exp->callback([ex] { run_export(*ex); });
+}
+
+}  // namespace demdfn::cli
