@@ -1,0 +1,119 @@
+// `demdfn dfn ...` end to end: generate, import, stats, export, and bad values giving a clear
+// message and a non-zero exit.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dfn/fracture_io.hpp"
+#include "dfn_test_support.hpp"
+
+namespace demdfn {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string dir() {
+  const std::string d = test::output_dir() + "/dfn_cli";
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs `demdfn ARGS` (stdout and stderr to files); returns the exit code.
+int demdfn(const std::string& args, std::string* out = nullptr, std::string* err = nullptr) {
+  const std::string o = dir() + "/stdout.txt", e = dir() + "/stderr.txt";
+  const std::string cmd =
+      std::string("\"") + DEMDFN_BINARY + "\" " + args + " >\"" + o + "\" 2>\"" + e + "\"";
+  const int status = std::system(cmd.c_str());
+  if (out) *out = slurp(o);
+  if (err) *err = slurp(e);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(DfnCli, GenerateFromOptionsAndFromASpecFile) {
+  const std::string csv = dir() + "/single.csv";
+  std::string out;
+  ASSERT_EQ(demdfn("dfn generate --kind single --length 0.03 --dip 30 --domain 0 0 0.1 0.1 --out " + csv, &out), 0);
+  EXPECT_NE(out.find("wrote 1 fractures"), std::string::npos) << out;
+  EXPECT_NEAR(read_fractures(csv).fractures[0].length(), 0.03, 1e-15);
+
+  const std::string spec = dir() + "/spec.toml";
+  std::ofstream(spec) << "[domain]\nrectangle = [0, 0, 0.1, 0.1]\n\n[[dfn]]\nkind = \"baecher\"\n"
+                         "count = 40\nlength = { distribution = \"uniform\", min = 0.005, max = 0.02 }\n"
+                         "orientation = { distribution = \"von_mises\", mean = 45, kappa = 8 }\n"
+                         "\n[[dfn]]\nkind = \"double\"\narrangement = \"stacked\"\nlength = 0.03\n";
+  const std::string json = dir() + "/gen.json";
+  ASSERT_EQ(demdfn("dfn generate " + spec + " --seed 5 --out " + json, &out), 0) << out;
+  const FractureSet s = read_fractures(json);
+  EXPECT_EQ(s.size(), 42u);
+  ASSERT_TRUE(s.domain.has_value());
+  // Same seed, same file; another seed, another file.
+  const std::string again = dir() + "/gen2.json", other = dir() + "/gen3.json";
+  ASSERT_EQ(demdfn("dfn generate " + spec + " --seed 5 --out " + again), 0);
+  ASSERT_EQ(demdfn("dfn generate " + spec + " --seed 6 --out " + other), 0);
+  EXPECT_EQ(slurp(json), slurp(again));
+  EXPECT_NE(slurp(json), slurp(other));
+  // Baecher from options, written as GeoJSON and VTP.
+  ASSERT_EQ(demdfn("dfn generate --kind baecher --p21 30 --length-dist exponential --length-mean 0.01 "
+                   "--domain-circle 0.05 0.05 0.05 --out " + dir() + "/b.geojson"), 0);
+  EXPECT_EQ(read_fractures(dir() + "/b.geojson").domain->shape, Domain::Shape::circle);
+  ASSERT_EQ(demdfn("dfn export " + dir() + "/b.geojson --out " + dir() + "/b.vtp"), 0);
+  EXPECT_NE(slurp(dir() + "/b.vtp").find("<PolyData>"), std::string::npos);
+}
+
+TEST(DfnCli, ImportWithFitAndStatsWithMauldonCircles) {
+  const std::string traces = dir() + "/traces.txt";
+  std::ofstream(traces) << "0 0 100 0\r\n50 -50 50 50\r\n";
+  const std::string json = dir() + "/traces.json";
+  std::string out, err;
+  ASSERT_EQ(demdfn("dfn import " + traces + " --fit 0.1 0.1 --flip-y --out " + json, &out, &err), 0) << err;
+  EXPECT_NE(out.find("2 records -> 2 fractures"), std::string::npos) << out;
+  const FractureSet s = read_fractures(json);
+  EXPECT_NEAR(s.fractures[0].length(), 0.1, 1e-15);
+  const std::string stats = dir() + "/stats.json";
+  ASSERT_EQ(demdfn("dfn stats " + json + " --circle 0.05 0.05 0.02 --circle 0.03 0.05 0.01 --json " + stats,
+                   &out, &err), 0) << err;
+  EXPECT_NE(out.find("X 1"), std::string::npos) << out;
+  const std::string j = slurp(stats);
+  EXPECT_NE(j.find("\"mauldon\""), std::string::npos);
+  EXPECT_NE(j.find("\"intersections\": 4"), std::string::npos) << j;  // both traces cross the first circle
+}
+
+TEST(DfnCli, BadValuesGiveAClearMessageAndNonZeroExit) {
+  std::string err;
+  const std::string traces = dir() + "/bad.txt";
+  std::ofstream(traces) << "0 0 1 1\n0 0 1\n";
+  EXPECT_EQ(demdfn("dfn import " + traces + " --out " + dir() + "/x.csv", nullptr, &err), 1);
+  EXPECT_NE(err.find("line 2, column 5: expected an even number of coordinates"), std::string::npos) << err;
+  EXPECT_EQ(demdfn("dfn import " + traces + " --skip-invalid --out " + dir() + "/x.csv", nullptr, &err), 0) << err;
+  EXPECT_NE(demdfn("dfn stats " + traces + " --skip-invalid", nullptr, &err), 0);  // unknown option
+  EXPECT_EQ(demdfn("dfn generate --kind single --domain 0 0 1 1 --out " + dir() + "/y.csv", nullptr, &err), 1);
+  EXPECT_NE(err.find("--kind single needs --length"), std::string::npos) << err;
+  EXPECT_EQ(demdfn("dfn generate --kind single --length 1 --out " + dir() + "/y.csv", nullptr, &err), 1);
+  EXPECT_NE(err.find("no domain"), std::string::npos) << err;
+  EXPECT_EQ(demdfn("dfn generate --kind single --length 1 --domain 0 0 1 1 --out " + dir() + "/y.xyz", nullptr, &err), 1);
+  EXPECT_NE(err.find("cannot tell the fracture format"), std::string::npos) << err;
+  EXPECT_EQ(demdfn("dfn generate --kind baecher --count 3 --length-dist weird --domain 0 0 1 1 --out " + dir() + "/y.csv",
+                   nullptr, &err), 1);
+  EXPECT_NE(err.find("unknown length distribution 'weird'"), std::string::npos) << err;
+  const std::string ok = dir() + "/ok.csv";
+  std::ofstream(ok) << "0,0,1,1\n";
+  EXPECT_EQ(demdfn("dfn stats " + ok + " --circle 0.5 0.5 2", nullptr, &err), 1);
+  EXPECT_NE(err.find("not inside the mapped area"), std::string::npos) << err;
+  EXPECT_EQ(demdfn("dfn stats " + ok + " --area 0 0 -1 1", nullptr, &err), 1);
+  EXPECT_NE(err.find("--area"), std::string::npos) << err;
+  EXPECT_EQ(demdfn("dfn export " + dir() + "/missing.csv --out " + dir() + "/z.json", nullptr, &err), 1);
+  EXPECT_NE(err.find("cannot open"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace demdfn
