@@ -46,64 +46,89 @@ struct Link {
   std::int64_t bond;
 };
 
-// Crossings of a list of links: count pass over all links, detail pass over the crossed ones.
-// Both passes write only to per-link slots.
-std::vector<JointPair> cross_links(const std::vector<Link>& links, const SegmentIndex& index,
-                                   const FractureSet& set, const ParticleStore& ps, double tol) {
-  const auto n = static_cast<std::int64_t>(links.size());
-  std::vector<std::uint32_t> count(links.size(), 0);
+// One (link, fracture) crossing, before the report record is filled in.
+struct Crossing {
+  std::int64_t bond;
+  std::int32_t i, j;
+  std::uint32_t fracture, segment, global;
+};
+
+// Crossings of n links given by link(k, l) (false: skip slot k): a count pass over all links
+// and a detail pass over the crossed ones, both writing only to per-link slots; results are
+// appended to `out` in link order.
+template <class LinkAt>
+void cross_links(std::size_t n_links, LinkAt link, const SegmentIndex& index, const ParticleStore& ps,
+                 double tol, std::vector<Crossing>& out) {
+  const auto n = static_cast<std::int64_t>(n_links);
+  std::vector<std::uint16_t> count(n_links, 0);
   // Small inputs run on the calling thread: starting a team costs more than the work.
-#pragma omp parallel if (n > 8192)
+#pragma omp parallel if (n > 65536)
   {
     std::vector<Hit> hits;
-#pragma omp for schedule(dynamic, 4096)
+#pragma omp for schedule(dynamic, 8192)
     for (std::int64_t k = 0; k < n; ++k) {
-      const Link& l = links[k];
+      Link l{};
+      if (!link(static_cast<std::size_t>(k), l)) continue;
       link_hits(index, {ps.x[l.i], ps.y[l.i]}, {ps.x[l.j], ps.y[l.j]}, tol, hits);
-      count[k] = static_cast<std::uint32_t>(hits.size());
+      count[k] = static_cast<std::uint16_t>(std::min<std::size_t>(hits.size(), 0xffff));
     }
+  }
+  std::size_t crossed_links = 0, total = 0;
+  for (std::size_t k = 0; k < n_links; ++k) {
+    if (count[k] == 0xffff) throw Error("fracture coupling: a link crosses 65535 fractures or more");
+    crossed_links += count[k] != 0;
+    total += count[k];
   }
   std::vector<std::size_t> crossed, offset;
-  std::size_t total = 0;
-  for (std::size_t k = 0; k < links.size(); ++k)
+  crossed.reserve(crossed_links);
+  offset.reserve(crossed_links);
+  std::size_t at = out.size();
+  for (std::size_t k = 0; k < n_links; ++k)
     if (count[k]) {
       crossed.push_back(k);
-      offset.push_back(total);
-      total += count[k];
+      offset.push_back(at);
+      at += count[k];
     }
-  std::vector<JointPair> out(total);
+  out.resize(out.size() + total);
   const auto nc = static_cast<std::int64_t>(crossed.size());
-#pragma omp parallel if (nc > 256)
+#pragma omp parallel if (nc > 4096)
   {
     std::vector<Hit> hits;
-#pragma omp for schedule(dynamic, 64)
+#pragma omp for schedule(dynamic, 256)
     for (std::int64_t c = 0; c < nc; ++c) {
-      const Link& l = links[crossed[c]];
-      const Vec2 p{ps.x[l.i], ps.y[l.i]}, q{ps.x[l.j], ps.y[l.j]};
-      link_hits(index, p, q, tol, hits);
-      for (std::size_t h = 0; h < hits.size(); ++h) {
-        JointPair& jp = out[offset[c] + h];
-        const Vec2 a = index.a(hits[h].global), b = index.b(hits[h].global);
-        const Vec2 d = b - a;
-        const double len = norm(d);
-        jp.i = std::min(l.i, l.j);
-        jp.j = std::max(l.i, l.j);
-        jp.bond = l.bond;
-        jp.fracture = hits[h].fracture;
-        jp.fracture_id = set.fractures[hits[h].fracture].id;
-        jp.segment = hits[h].segment;
-        jp.normal = len > 0.0 ? Vec2{-d.y / len, d.x / len} : Vec2{0.0, 1.0};
-        jp.point = intersect_segments(p, q, a, b, tol).point;
-        const Vec2 pi{ps.x[jp.i], ps.y[jp.i]}, pj{ps.x[jp.j], ps.y[jp.j]};
-        const Vec2 branch = pj - pi;
-        const Vec2 t{jp.normal.y, -jp.normal.x};
-        jp.normal_distance0 = dot(branch, jp.normal);
-        jp.tangential_distance0 = dot(branch, t);
-        jp.distance0 = norm(branch);
-      }
+      Link l{};
+      link(crossed[c], l);
+      link_hits(index, {ps.x[l.i], ps.y[l.i]}, {ps.x[l.j], ps.y[l.j]}, tol, hits);
+      for (std::size_t h = 0; h < hits.size(); ++h)
+        out[offset[c] + h] = {l.bond, std::min(l.i, l.j), std::max(l.i, l.j), hits[h].fracture,
+                              hits[h].segment, hits[h].global};
     }
   }
-  return out;
+}
+
+// The report record of a crossing: normal of the crossed segment, crossing point, and the
+// branch vector at insertion.
+JointPair joint_pair(const Crossing& c, const SegmentIndex& index, const FractureSet& set,
+                     const ParticleStore& ps, double tol) {
+  JointPair jp;
+  const Vec2 a = index.a(c.global), b = index.b(c.global);
+  const Vec2 d = b - a;
+  const double len = std::sqrt(dot(d, d));
+  jp.i = c.i;
+  jp.j = c.j;
+  jp.bond = c.bond;
+  jp.fracture = c.fracture;
+  jp.fracture_id = set.fractures[c.fracture].id;
+  jp.segment = c.segment;
+  jp.normal = len > 0.0 ? Vec2{-d.y / len, d.x / len} : Vec2{0.0, 1.0};
+  const Vec2 pi{ps.x[c.i], ps.y[c.i]}, pj{ps.x[c.j], ps.y[c.j]};
+  jp.point = intersect_segments(pi, pj, a, b, tol).point;
+  const Vec2 branch = pj - pi;
+  const Vec2 t{jp.normal.y, -jp.normal.x};
+  jp.normal_distance0 = dot(branch, jp.normal);
+  jp.tangential_distance0 = dot(branch, t);
+  jp.distance0 = std::sqrt(dot(branch, branch));
+  return jp;
 }
 
 bool bonded_intact(const BondStore& bonds, std::int32_t a, std::int32_t b) {
@@ -141,17 +166,16 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
   CouplingReport rep;
   double t0 = omp_get_wtime();
 
-  // Intact bonds, and the longest link (sets the index cell).
-  std::vector<Link> links;
-  links.reserve(bonds.size());
+  // The longest intact link sets the index cell.
   double longest = 0.0;
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     if (bonds.state[k] != BondState::intact) continue;
+    ++rep.links_tested;
     const std::int32_t a = bonds.i[k], b = bonds.j[k];
-    links.push_back({a, b, static_cast<std::int64_t>(k)});
-    longest = std::max(longest, std::hypot(ps.x[b] - ps.x[a], ps.y[b] - ps.y[a]));
+    const double dx = ps.x[b] - ps.x[a], dy = ps.y[b] - ps.y[a];
+    longest = std::max(longest, dx * dx + dy * dy);
   }
-  rep.links_tested = links.size();
+  longest = std::sqrt(longest);
   const double contact_reach = 2.0 * rmax + options.touch_tolerance * rmean;
   double cell = options.cell_size;
   if (!(cell > 0.0)) cell = 2.0 * std::max(longest, contact_reach);
@@ -160,11 +184,20 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
   else index.build(fractures);
   rep.seconds_index = omp_get_wtime() - t0;
 
+  // Intact bonds (states as before this call).
   t0 = omp_get_wtime();
-  std::vector<JointPair> pairs = cross_links(links, index, fractures, ps, tol);
+  std::vector<Crossing> pairs;
+  cross_links(
+      bonds.size(),
+      [&](std::size_t k, Link& l) {
+        if (bonds.state[k] != BondState::intact) return false;
+        l = {bonds.i[k], bonds.j[k], static_cast<std::int64_t>(k)};
+        return true;
+      },
+      index, ps, tol, pairs);
   rep.seconds_bonds = omp_get_wtime() - t0;
 
-  // Touching unbonded pairs (bond states as before this call).
+  // Touching unbonded pairs.
   t0 = omp_get_wtime();
   if (options.include_contacts && np > 1 && contact_reach > 0.0) {
     std::vector<Link> touching;
@@ -179,36 +212,35 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
           if (!bonded_intact(bonds, ia, ib)) touching.push_back({ia, ib, -1});
         });
     rep.contacts_tested = touching.size();
-    std::vector<JointPair> more = cross_links(touching, index, fractures, ps, tol);
-    pairs.insert(pairs.end(), more.begin(), more.end());
+    cross_links(
+        touching.size(),
+        [&](std::size_t k, Link& l) {
+          l = touching[k];
+          return true;
+        },
+        index, ps, tol, pairs);
   }
   rep.seconds_contacts = omp_get_wtime() - t0;
 
   // Apply to the model, in link order.
   t0 = omp_get_wtime();
-  std::vector<std::uint64_t> keys;
+  std::vector<std::uint64_t> keys, contact_keys;
   keys.reserve(pairs.size());
-  std::vector<std::int32_t> particles;
+  std::vector<std::uint8_t> mark(np, 0);
   std::int64_t last_bond = -1;
-  for (const JointPair& jp : pairs) {
-    if (jp.bond >= 0 && jp.bond != last_bond) {
-      bonds.state[jp.bond] = BondState::removed;
+  for (const Crossing& c : pairs) {
+    if (c.bond >= 0 && c.bond != last_bond) {
+      bonds.state[c.bond] = BondState::removed;
       ++rep.removed_links;
-      last_bond = jp.bond;
+      last_bond = c.bond;
     }
-    keys.push_back(Model::pair_key(jp.i, jp.j));
-    particles.push_back(jp.i);
-    particles.push_back(jp.j);
+    keys.push_back(Model::pair_key(c.i, c.j));
+    if (c.bond < 0) contact_keys.push_back(keys.back());
+    mark[c.i] = mark[c.j] = 1;
   }
-  std::size_t contact_keys = 0;
-  {
-    std::vector<std::uint64_t> ck;
-    for (const JointPair& jp : pairs)
-      if (jp.bond < 0) ck.push_back(Model::pair_key(jp.i, jp.j));
-    std::sort(ck.begin(), ck.end());
-    contact_keys = static_cast<std::size_t>(std::unique(ck.begin(), ck.end()) - ck.begin());
-  }
-  rep.joint_contact_pairs = contact_keys;
+  std::sort(contact_keys.begin(), contact_keys.end());
+  rep.joint_contact_pairs = static_cast<std::size_t>(
+      std::unique(contact_keys.begin(), contact_keys.end()) - contact_keys.begin());
   std::sort(keys.begin(), keys.end());
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   auto& jp_keys = model.joint_pairs;
@@ -222,45 +254,50 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
                  std::back_inserter(merged));
   rep.joint_pair_keys_added = merged.size() - before;
   jp_keys = std::move(merged);
-  std::sort(particles.begin(), particles.end());
-  particles.erase(std::unique(particles.begin(), particles.end()), particles.end());
-  for (std::int32_t p : particles) ps.type[p] = ParticleType::joint;
-  rep.joint_particles = std::move(particles);
+  for (std::size_t p = 0; p < np; ++p)
+    if (mark[p]) {
+      ps.type[p] = ParticleType::joint;
+      rep.joint_particles.push_back(static_cast<std::int32_t>(p));
+    }
   if (!pairs.empty()) model.request_rebuild();
 
-  // Report, grouped by fracture.
-  std::stable_sort(pairs.begin(), pairs.end(), [](const JointPair& a, const JointPair& b) {
-    if (a.fracture != b.fracture) return a.fracture < b.fracture;
-    if (a.i != b.i) return a.i < b.i;
-    if (a.j != b.j) return a.j < b.j;
-    return a.bond > b.bond;  // a bond before the same pair found as a contact (cannot happen)
-  });
+  // Report, grouped by fracture (a stable counting sort: within a fracture, bonds in bond
+  // order, then touching pairs in pair order).
   rep.fractures.resize(fractures.size());
   for (std::size_t f = 0; f < fractures.size(); ++f) rep.fractures[f].id = fractures.fractures[f].id;
-  std::vector<std::int32_t> disks;
-  for (std::size_t k = 0; k < pairs.size();) {
-    const std::uint32_t f = pairs[k].fracture;
-    FractureCoupling& fc = rep.fractures[f];
-    fc.first_pair = k;
-    disks.clear();
-    while (k < pairs.size() && pairs[k].fracture == f) {
-      if (pairs[k].bond >= 0) ++fc.removed_links;
-      else ++fc.joint_contacts;
-      disks.push_back(pairs[k].i);
-      disks.push_back(pairs[k].j);
-      ++k;
-    }
-    fc.pair_count = k - fc.first_pair;
-    std::sort(disks.begin(), disks.end());
-    fc.joint_particles = static_cast<std::size_t>(std::unique(disks.begin(), disks.end()) - disks.begin());
-  }
-  // Fractures with no joint pair point at an empty range at the position they would take.
+  for (const Crossing& c : pairs) ++rep.fractures[c.fracture].pair_count;
   std::size_t next = 0;
   for (auto& fc : rep.fractures) {
-    if (fc.pair_count == 0) fc.first_pair = next;
-    next = fc.first_pair + fc.pair_count;
+    fc.first_pair = next;
+    next += fc.pair_count;
   }
-  rep.joint_pairs = std::move(pairs);
+  std::vector<std::size_t> order(pairs.size());  // report slot -> crossing
+  {
+    std::vector<std::size_t> cursor(fractures.size());
+    for (std::size_t f = 0; f < fractures.size(); ++f) cursor[f] = rep.fractures[f].first_pair;
+    for (std::size_t k = 0; k < pairs.size(); ++k) order[cursor[pairs[k].fracture]++] = k;
+  }
+  rep.joint_pairs.resize(pairs.size());
+  const auto npairs = static_cast<std::int64_t>(pairs.size());
+#pragma omp parallel for schedule(static) if (npairs > 16384)
+  for (std::int64_t k = 0; k < npairs; ++k)
+    rep.joint_pairs[k] = joint_pair(pairs[order[k]], index, fractures, ps, tol);
+  // Distinct disks per fracture, with a stamp per disk instead of sorting.
+  std::vector<std::uint32_t> stamp(np, 0xffffffffu);
+  for (std::size_t f = 0; f < rep.fractures.size(); ++f) {
+    FractureCoupling& fc = rep.fractures[f];
+    const auto tag = static_cast<std::uint32_t>(f);
+    for (std::size_t k = fc.first_pair; k < fc.first_pair + fc.pair_count; ++k) {
+      const JointPair& jp = rep.joint_pairs[k];
+      if (jp.bond >= 0) ++fc.removed_links;
+      else ++fc.joint_contacts;
+      for (std::int32_t d : {jp.i, jp.j})
+        if (stamp[d] != tag) {
+          stamp[d] = tag;
+          ++fc.joint_particles;
+        }
+    }
+  }
   rep.seconds_apply = omp_get_wtime() - t0;
   return rep;
 }

@@ -58,7 +58,9 @@ struct FractureCoupling {
 
 struct CouplingReport {
   std::vector<FractureCoupling> fractures;   // one per fracture, in set order
-  std::vector<JointPair> joint_pairs;        // by fracture index, then (i, j)
+  // Grouped by fracture index; within a fracture, bonds in bond order, then touching pairs
+  // in (i, j) order.
+  std::vector<JointPair> joint_pairs;
   std::vector<std::int32_t> joint_particles; // all disks marked joint by this call, sorted
   std::size_t removed_links = 0;             // bonds whose state became removed
   std::size_t joint_contact_pairs = 0;       // distinct unbonded pairs made joint

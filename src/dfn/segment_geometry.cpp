@@ -166,9 +166,10 @@ const char* to_string(IntersectionKind kind) {
 double point_segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   const Vec2 d = b - a;
   const double l2 = dot(d, d);
-  if (!(l2 > 0.0)) return norm(p - a);
+  if (!(l2 > 0.0)) return std::sqrt(dot(p - a, p - a));
   const double s = std::clamp(dot(p - a, d) / l2, 0.0, 1.0);
-  return norm(p - (a + s * d));
+  const Vec2 r = p - (a + s * d);
+  return std::sqrt(dot(r, r));
 }
 
 namespace {
@@ -277,6 +278,21 @@ SegmentIntersection intersect_segments(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, doubl
   return SegmentIntersection{};
 }
 
+namespace {
+
+// True when segment cd certainly lies farther than tol from the line through ab: both ends
+// strictly on one side with a margin. A cheap filter before the exact distance.
+bool beyond_line(Vec2 a, Vec2 b, Vec2 c, Vec2 d, double tol) {
+  const Vec2 e = b - a;
+  const double c1 = cross(e, c - a), c2 = cross(e, d - a);
+  if ((c1 > 0.0) != (c2 > 0.0) || c1 == 0.0 || c2 == 0.0) return false;
+  // |cross| / |e| is the distance to the line; 1e-9 covers the rounding of the products.
+  const double limit = tol * tol * dot(e, e) * (1.0 + 1e-9);
+  return c1 * c1 > limit && c2 * c2 > limit;
+}
+
+}  // namespace
+
 bool segments_intersect(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, double tol) {
   // Bounding boxes (grown by tol) must overlap.
   if (std::max(p1.x, p2.x) + tol < std::min(q1.x, q2.x) ||
@@ -285,7 +301,9 @@ bool segments_intersect(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2, double tol) {
       std::max(q1.y, q2.y) + tol < std::min(p1.y, p2.y))
     return false;
   if (exact_intersection(p1, p2, q1, q2, false, nullptr)) return true;
-  return tol > 0.0 && segment_distance(p1, p2, q1, q2) <= tol;
+  if (!(tol > 0.0)) return false;
+  if (beyond_line(p1, p2, q1, q2, tol) || beyond_line(q1, q2, p1, p2, tol)) return false;
+  return segment_distance(p1, p2, q1, q2) <= tol;
 }
 
 double segment_distance(Vec2 p1, Vec2 p2, Vec2 q1, Vec2 q2) {
