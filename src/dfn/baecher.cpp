@@ -95,6 +95,10 @@ FractureSet generate_baecher(const BaecherParams& params, const Domain& domain,
       throw Error(fmt::format("fracture generator: baecher: {} fractures drawn without reaching "
                               "the {} target; check the target and the domain ({})",
                               rep.drawn, to_string(params.stop), domain.describe()));
+    if (rep.drawn >= 100000 && rep.kept * 10000 < rep.drawn)
+      throw Error(fmt::format("fracture generator: baecher: only {} of {} fractures drawn reach "
+                              "into the domain ({}); check the margin and the domain size",
+                              rep.kept, rep.drawn, domain.describe()));
     ++rep.drawn;
     Vec2 c;
     if (region.shape == Domain::Shape::rectangle) {

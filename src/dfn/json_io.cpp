@@ -256,9 +256,22 @@ FractureSet parse_geojson_value(const json& root, const std::string& source,
 
 }  // namespace
 
+// Type errors of the JSON library (a string where an object was expected, ...) become
+// demdfn::Error naming the file.
+template <class F>
+auto json_guard(const std::string& source, F f) {
+  try {
+    return f();
+  } catch (const json::exception& e) {
+    throw Error(fmt::format("{}: unexpected JSON structure: {}", source, e.what()));
+  }
+}
+
 FractureSet parse_geojson(std::string_view text, const std::string& source,
                           const ImportOptions& options, ImportReport& report) {
-  return parse_geojson_value(parse_or_throw(text, source), source, options, report);
+  return json_guard(source, [&] {
+    return parse_geojson_value(parse_or_throw(text, source), source, options, report);
+  });
 }
 
 std::string format_geojson(const FractureSet& set) {
@@ -294,9 +307,10 @@ std::string format_geojson(const FractureSet& set) {
   return json{{"type", "FeatureCollection"}, {"features", features}}.dump(1) + "\n";
 }
 
-FractureSet parse_json(std::string_view text, const std::string& source,
-                       const ImportOptions& options, ImportReport& report) {
-  const json root = parse_or_throw(text, source);
+namespace {
+
+FractureSet parse_json_value(const json& root, const std::string& source,
+                             const ImportOptions& options, ImportReport& report) {
   if (root.is_object() && root.contains("type") &&
       (root["type"] == "FeatureCollection" || root["type"] == "Feature")) {
     report.format = FractureFormat::geojson;
@@ -363,6 +377,15 @@ FractureSet parse_json(std::string_view text, const std::string& source,
     }
   }
   return out;
+}
+
+}  // namespace
+
+FractureSet parse_json(std::string_view text, const std::string& source,
+                       const ImportOptions& options, ImportReport& report) {
+  return json_guard(source, [&] {
+    return parse_json_value(parse_or_throw(text, source), source, options, report);
+  });
 }
 
 std::string format_json(const FractureSet& set) {
