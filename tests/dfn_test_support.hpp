@@ -2,12 +2,14 @@
 // generator needed), bonds between near neighbours, and an exact integer orientation test
 // used by the brute-force oracles.
 #pragma once
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "contact/cell_grid.hpp"
 #include "core/rng.hpp"
 #include "solver/model.hpp"
 
@@ -48,19 +50,27 @@ inline std::vector<Disk> polydisperse_disks(int nx, int ny, int pitch, int rmin,
 }
 
 // Model with the disks and a bond between every pair whose gap is below `bond_gap`
-// (kn = ks = kb = 1, area etc. = 1), incidence built.
+// (kn = ks = kb = 1, area etc. = 1), incidence built. Bonds are in (a, b) order, a < b.
 inline Model make_model(const std::vector<Disk>& disks, double bond_gap) {
   Model m;
-  for (const Disk& d : disks) m.particles.add(d.x, d.y, d.r, 1.0, 1.0);
+  double rmax = 0.0;
+  for (const Disk& d : disks) {
+    m.particles.add(d.x, d.y, d.r, 1.0, 1.0);
+    rmax = std::max(rmax, d.r);
+  }
   const std::size_t n = disks.size();
-  for (std::size_t a = 0; a < n; ++a)
-    for (std::size_t b = a + 1; b < n; ++b) {
-      const double dx = disks[b].x - disks[a].x, dy = disks[b].y - disks[a].y;
-      const double gap = std::sqrt(dx * dx + dy * dy) - disks[a].r - disks[b].r;
-      if (gap < bond_gap)
-        m.bonds.add(static_cast<std::int32_t>(a), static_cast<std::int32_t>(b),
-                    std::sqrt(dx * dx + dy * dy), 1, 1, 1, 1, 1, 1, 1, 1);
-    }
+  CellGrid grid;
+  const double reach = 2.0 * rmax + std::max(bond_gap, 0.0);
+  grid.build(m.particles.x, m.particles.y, reach);
+  grid.for_each_pair(
+      m.particles.x, m.particles.y, [&](std::size_t, std::size_t) { return reach; },
+      [&](std::size_t a, std::size_t b) {
+        const double dx = disks[b].x - disks[a].x, dy = disks[b].y - disks[a].y;
+        const double d = std::sqrt(dx * dx + dy * dy);
+        if (d - disks[a].r - disks[b].r < bond_gap)
+          m.bonds.add(static_cast<std::int32_t>(a), static_cast<std::int32_t>(b), d, 1, 1, 1, 1,
+                      1, 1, 1, 1);
+      });
   m.bonds.build_incidence(n);
   return m;
 }

@@ -148,31 +148,37 @@ TEST(Coupling, SecondInsertionKeepsJointPairsSortedAndUnique) {
 }
 
 TEST(Coupling, ResultIsTheSameForAnyThreadCount) {
-  const auto disks = test::hex_disks(60, 60, 1.0, std::sqrt(3.0) / 2.0, 0.5);
+  // Big enough (about 76,000 bonds, 6,000 crossed) for both passes to run in parallel.
+  const auto disks = test::hex_disks(160, 160, 1.0, std::sqrt(3.0) / 2.0, 0.5);
   FractureSet f;
   Rng rng(3);
-  for (int k = 0; k < 40; ++k)
-    f.fractures.push_back(make_segment_fracture({rng.uniform(0, 60), rng.uniform(0, 52)},
+  for (int k = 0; k < 300; ++k)
+    f.fractures.push_back(make_segment_fracture({rng.uniform(0, 160), rng.uniform(0, 138)},
                                                 rng.uniform(2, 15), rng.uniform(0, 180), k));
   std::vector<std::uint64_t> keys[2];
   std::vector<JointPair> pairs[2];
+  std::vector<BondState> states[2];
   const int saved = omp_get_max_threads();
   for (int t = 0; t < 2; ++t) {
     omp_set_num_threads(t == 0 ? 1 : 3);
     Model m = test::make_model(disks, 1e-6);
+    ASSERT_GT(m.bonds.size(), 65536u);
     const CouplingReport r = couple_fractures(m, f);
     keys[t] = m.joint_pairs;
     pairs[t] = r.joint_pairs;
+    states[t] = m.bonds.state;
   }
   omp_set_num_threads(saved);
   EXPECT_EQ(keys[0], keys[1]);
+  EXPECT_EQ(states[0], states[1]);
   ASSERT_EQ(pairs[0].size(), pairs[1].size());
+  EXPECT_GT(pairs[0].size(), 4096u);
   for (std::size_t k = 0; k < pairs[0].size(); ++k) {
     EXPECT_EQ(pairs[0][k].bond, pairs[1][k].bond);
     EXPECT_EQ(pairs[0][k].fracture, pairs[1][k].fracture);
     EXPECT_EQ(pairs[0][k].point.x, pairs[1][k].point.x);
+    EXPECT_EQ(pairs[0][k].normal_distance0, pairs[1][k].normal_distance0);
   }
-  EXPECT_GT(keys[0].size(), 100u);
 }
 
 TEST(CouplingAperture, OpeningAndSlipFollowTheDisplacementAcrossThePlane) {

@@ -16,20 +16,27 @@
 namespace demdfn {
 namespace {
 
-// Fractures crossed by the link pq, as (fracture, lowest crossed segment) sorted by fracture.
-// `scratch` holds candidate segment indices.
+// A fracture crossed by a link: its index, the lowest crossed segment of it, and that
+// segment's index in the segment index.
 struct Hit {
   std::uint32_t fracture;
   std::uint32_t segment;   // index in the polyline
   std::uint32_t global;    // index in the segment index
 };
 
+// Fractures crossed by the link pq, sorted by fracture, one hit per fracture.
 inline void link_hits(const SegmentIndex& index, Vec2 p, Vec2 q, double tol,
                       std::vector<Hit>& hits) {
   hits.clear();
+  const double xlo = std::min(p.x, q.x) - tol, xhi = std::max(p.x, q.x) + tol;
+  const double ylo = std::min(p.y, q.y) - tol, yhi = std::max(p.y, q.y) + tol;
   index.for_each_candidate(p, q, tol, [&](std::uint32_t k) {
-    if (segments_intersect(p, q, index.a(k), index.b(k), tol))
-      hits.push_back({index.fracture(k), index.segment(k), k});
+    const Vec2 a = index.a(k), b = index.b(k);
+    // Inline bounding-box rejection: most candidates of a short link end here.
+    if (std::max(a.x, b.x) < xlo || std::min(a.x, b.x) > xhi || std::max(a.y, b.y) < ylo ||
+        std::min(a.y, b.y) > yhi)
+      return;
+    if (segments_intersect(p, q, a, b, tol)) hits.push_back({index.fracture(k), index.segment(k), k});
   });
   if (hits.size() > 1) {
     std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
