@@ -179,6 +179,10 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
     if (bonds.state[k] != BondState::intact) continue;
     ++rep.links_tested;
     const std::int32_t a = bonds.i[k], b = bonds.j[k];
+    if (a < 0 || b < 0 || static_cast<std::size_t>(std::max(a, b)) >= np)
+      throw Error(fmt::format("fracture coupling: bond {} joins disks {} and {} but the model has "
+                              "{} disks",
+                              k, a, b, np));
     const double dx = ps.x[b] - ps.x[a], dy = ps.y[b] - ps.y[a];
     longest = std::max(longest, dx * dx + dy * dy);
   }
