@@ -99,7 +99,19 @@ void BM_InsertSingleCrack_PaperModel(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_InsertDfn_1e4Fractures_1e6Disks)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
-BENCHMARK(BM_InsertSingleCrack_PaperModel)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+// Argument: number of OpenMP threads.
+BENCHMARK(BM_InsertDfn_1e4Fractures_1e6Disks)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Iterations(3);
+BENCHMARK(BM_InsertSingleCrack_PaperModel)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 BENCHMARK_MAIN();

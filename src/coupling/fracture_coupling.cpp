@@ -86,13 +86,14 @@ void cross_links(std::size_t n_links, LinkAt link, const SegmentIndex& index, co
     crossed_links += count[k] != 0;
     total += count[k];
   }
-  std::vector<std::size_t> crossed, offset;
+  std::vector<std::uint32_t> crossed;  // link slots (n_links < 2^32: checked by the caller)
+  std::vector<std::size_t> offset;
   crossed.reserve(crossed_links);
   offset.reserve(crossed_links);
   std::size_t at = out.size();
   for (std::size_t k = 0; k < n_links; ++k)
     if (count[k]) {
-      crossed.push_back(k);
+      crossed.push_back(static_cast<std::uint32_t>(k));
       offset.push_back(at);
       at += count[k];
     }
@@ -164,6 +165,8 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
   ParticleStore& ps = model.particles;
   BondStore& bonds = model.bonds;
   const std::size_t np = ps.size();
+  if (bonds.size() >= 0xffffffffu || np >= 0x7fffffffu)
+    throw Error("fracture coupling: more than 2^31 disks or 2^32 bonds are not supported");
   if (bonds.incidence.offsets.size() != np + 1) bonds.build_incidence(np);
   const double rmean = model.mean_radius();
   double rmax = 0.0;
@@ -282,11 +285,12 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
     fc.first_pair = next;
     next += fc.pair_count;
   }
-  std::vector<std::size_t> order(pairs.size());  // report slot -> crossing
+  std::vector<std::uint32_t> order(pairs.size());  // report slot -> crossing
   {
     std::vector<std::size_t> cursor(fractures.size());
     for (std::size_t f = 0; f < fractures.size(); ++f) cursor[f] = rep.fractures[f].first_pair;
-    for (std::size_t k = 0; k < pairs.size(); ++k) order[cursor[pairs[k].fracture]++] = k;
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      order[cursor[pairs[k].fracture]++] = static_cast<std::uint32_t>(k);
   }
   rep.joint_pairs.resize(pairs.size());
   const auto npairs = static_cast<std::int64_t>(pairs.size());

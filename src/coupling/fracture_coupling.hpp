@@ -35,10 +35,10 @@ struct CouplingOptions {
 // One (pair, fracture) crossing. A link crossing two fractures appears once for each.
 struct JointPair {
   std::int32_t i = 0, j = 0;   // disks, i < j
-  std::int64_t bond = -1;      // the removed bond, or -1 for a touching unbonded pair
   std::uint32_t fracture = 0;  // index in the fracture set
-  std::int64_t fracture_id = 0;
   std::uint32_t segment = 0;   // segment of the fracture crossed (lowest index if several)
+  std::int64_t bond = -1;      // the removed bond, or -1 for a touching unbonded pair
+  std::int64_t fracture_id = 0;
   Vec2 normal;                 // unit normal of that segment: its direction turned +90 degrees
   Vec2 point;                  // crossing point on the link
   // Branch vector x_j - x_i at insertion, split along the normal and along the fracture
