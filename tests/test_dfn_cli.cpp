@@ -15,8 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One folder per test: ctest runs tests in parallel processes.
 std::string dir() {
-  const std::string d = test::output_dir() + "/dfn_cli";
+  const std::string d =
+      test::output_dir() + "/dfn_cli/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(d);
   return d;
 }

@@ -69,6 +69,7 @@ class BinaryReader {
 
  private:
   void take(void* out, std::size_t n) {
+    if (n == 0) return;  // (an empty vector's data() may be null)
     if (n > size_ - pos_) throw Error("checkpoint: truncated or corrupt data");
     std::memcpy(out, data_ + pos_, n);
     pos_ += n;
