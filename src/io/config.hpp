@@ -68,10 +68,19 @@ struct ContactConfig {
   bool operator==(const ContactConfig&) const = default;
 };
 
+// Contacts of joint pairs (links removed by a fracture): a frictional law with its own
+// coefficient. (A smooth-joint law sliding along the fracture plane is not available yet.)
+struct JointConfig {
+  double friction = 0.5;
+
+  bool operator==(const JointConfig&) const = default;
+};
+
 struct MaterialConfig {
   double density = 2650.0;  // kg/m^3
   ContactConfig contact;
   BondConfig bond;
+  JointConfig joint;
 
   bool operator==(const MaterialConfig&) const = default;
 };
@@ -160,13 +169,16 @@ struct Config {
   OutputConfig output;
   TestConfig test;
   std::vector<StageConfig> stages;
+  // [[dfn]] entries (dfn/dfn_spec.hpp), kept as their resolved TOML text (file paths made
+  // absolute): the fracture set is built from them when the model is built.
+  std::vector<std::string> dfn;
 
   // Equal configurations describe the same run: `source` (where it was read from) is not
   // compared, so that parse_config(to_toml(c)) == c whatever the file name.
   bool operator==(const Config& o) const {
     return sample == o.sample && packing == o.packing && material == o.material &&
            walls == o.walls && grips == o.grips && solver == o.solver && output == o.output &&
-           test == o.test && stages == o.stages;
+           test == o.test && stages == o.stages && dfn == o.dfn;
   }
 };
 

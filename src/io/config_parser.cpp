@@ -11,6 +11,8 @@
 // validate(), its keys to config_writer.cpp and docs/config.md.
 #include "io/config_parser.hpp"
 
+#include "dfn/dfn_spec_toml.hpp"
+
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
@@ -217,6 +219,14 @@ class Reader {
   }
 
   // [[key]] blocks, in file order; absent: none.
+  // The raw tables of an array of tables, for sections parsed elsewhere (they check their
+  // own keys).
+  std::vector<const toml::table*> raw_tables(std::string_view key) {
+    std::vector<const toml::table*> out;
+    for (Reader& r : tables(key)) out.push_back(r.table_);
+    return out;
+  }
+
   std::vector<Reader> tables(std::string_view key) {
     std::vector<Reader> readers;
     const toml::node* node = find(key);
@@ -359,10 +369,16 @@ void parse_bond(Reader r, BondConfig& b) {
   r.reject_unknown();
 }
 
+void parse_joint(Reader r, JointConfig& j) {
+  r.read("friction", j.friction);
+  r.reject_unknown();
+}
+
 void parse_material(Reader r, MaterialConfig& m) {
   r.read("density", m.density);
   parse_contact(r.table("contact"), m.contact);
   parse_bond(r.table("bond"), m.bond);
+  parse_joint(r.table("joint"), m.joint);
   r.reject_unknown();
 }
 
@@ -741,6 +757,23 @@ void validate(const Config& config, const Checker& c) {
   c.toml_integer(config.output.vtk_interval, "output.vtk_interval");
   c.toml_integer(config.output.progress_interval, "output.progress_interval");
   validate_test(c, config);
+  c.non_negative(config.material.joint.friction, "material.joint.friction", "Coulomb coefficient");
+}
+
+// Checks a [[dfn]] entry with the DFN parser and returns its TOML text (a [[dfn]] block) with the file path
+// (kind = "file") made absolute, so that the resolved config works from any folder.
+std::string resolved_dfn_entry(const toml::table& entry, const std::string& source) {
+  const DfnSpec spec = parse_dfn_spec(entry, source);
+  toml::table copy = entry;
+  if (spec.kind == DfnSpec::Kind::file) copy.insert_or_assign("path", spec.file.path);
+  // Formatted as a one-entry document so that sub-tables get their [dfn.x] headers.
+  toml::array entries;
+  entries.push_back(std::move(copy));
+  toml::table document;
+  document.insert("dfn", std::move(entries));
+  std::ostringstream text;
+  text << toml::toml_formatter(document);
+  return text.str();
 }
 
 }  // namespace
@@ -770,6 +803,7 @@ Config parse_config(std::string_view toml_text, const std::string& source_name) 
   parse_test(r.table("test"), config.test);
   for (Reader& stage : r.tables("stage"))
     config.stages.push_back(parse_stage(stage, config.stages.size()));
+  for (const toml::table* entry : r.raw_tables("dfn")) config.dfn.push_back(resolved_dfn_entry(*entry, source_name));
   r.reject_unknown();
 
   validate(config, Checker(source_name, &context.locations));

@@ -125,6 +125,8 @@ class Writer {
  public:
   void header(std::string_view line) { text_ += fmt::format("\n{}\n", line); }
   void comment(std::string_view line) { text_ += fmt::format("# {}\n", line); }
+  // A block of TOML written by another formatter (a [[dfn]] entry), on its own lines.
+  void raw(std::string_view block) { text_ += fmt::format("\n{}\n", block); }
   void key(std::string_view name, const std::string& value, std::string_view note = {}) {
     std::string line = fmt::format("{} = {}", name, value);
     if (!note.empty()) line = fmt::format("{:<36} # {}", line, note);
@@ -205,6 +207,9 @@ std::string to_toml(const Config& c) {
   w.number("coefficient_of_variation", b.coefficient_of_variation, "normal scatter: sd/mean");
   w.integer("scatter_seed", b.scatter_seed);
 
+  w.header("[material.joint]");
+  w.number("friction", c.material.joint.friction, "Coulomb coefficient of joint contacts");
+
   for (const WallConfig& wall : c.walls) {
     w.header("[[wall]]");
     w.name("name", wall.name);
@@ -271,6 +276,8 @@ std::string to_toml(const Config& c) {
            "\"initial\" | \"strain\" | \"pre_peak\" | \"peak\" | \"post_peak\" | \"end\"");
     w.number("value", stage.value, "strain, or fraction of the peak");
   }
+
+  for (const std::string& entry : c.dfn) w.raw(entry);
   return w.take();
 }
 
