@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "bonds/bond_store.hpp"
 #include "core/incidence.hpp"
 
 namespace demdfn {
@@ -20,17 +21,20 @@ struct ContactList {
   std::vector<std::int32_t> i, j;
   std::vector<ContactKind> kind;
   std::vector<double> kn, ks, friction;  // per pair, fixed for the life of the pair
+  // Centre distance below which the pair touches: r_i + r_j, or the bonded distance of a
+  // pair that was bonded while overlapping.
+  std::vector<double> touch_distance;
   std::vector<double> fs;                // shear force on i along t (history)
   std::vector<double> fn;                // normal force (compression positive), 0 when apart
   std::vector<double> slip_work;         // friction work dissipated by this pair, J
-  std::vector<double> force_x, force_y, torque_i, torque_j;  // per-step results
+  std::vector<PairForce> force;          // per-step results
   Incidence incidence;
 
   std::size_t size() const { return i.size(); }
   std::size_t touching_count() const;
   void clear();
   void push(std::int32_t a, std::int32_t b, ContactKind k, double kn_pair, double ks_pair,
-            double mu);
+            double mu, double touch);
 };
 
 }  // namespace demdfn
