@@ -7,5 +7,7 @@
 namespace demdfn::cli {
 
 void add_run_commands(CLI::App& app);  // run, validate
+void add_dfn_commands(CLI::App& app);  // dfn ...
+void add_dfn_from_image_command(CLI::App& dfn);  // dfn from-image
 
 }  // namespace demdfn::cli

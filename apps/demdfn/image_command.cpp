@@ -1,0 +1,179 @@
+// `demdfn dfn from-image`: extracts a fracture network from a photograph, thin-section map or
+// binary fracture image (library: src/imaging/, documentation: docs/imaging.md).
+#include <fmt/core.h>
+
+#include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "imaging/image_outputs.hpp"
+#include "imaging/image_pipeline.hpp"
+#include "imaging/image_reader.hpp"
+
+namespace demdfn::cli {
+
+namespace {
+
+// Command-line values, defaulting to the library's defaults.
+struct FromImageArgs {
+  inline static const ImagePipelineOptions defaults{};
+  std::string image;
+  std::string out;
+  std::optional<double> pixel_size, width;
+  std::string threshold = "otsu";
+  std::string fractures = to_string(defaults.binarise.fractures);
+  std::string grey = to_string(defaults.grey.mode);
+  std::string thinning = to_string(defaults.thinning);
+  bool stretch = defaults.grey.stretch;
+  double smooth = defaults.binarise.smooth;
+  int background_median = defaults.binarise.background_median;
+  int adaptive_block = defaults.binarise.adaptive_block;
+  double adaptive_offset = defaults.binarise.adaptive_offset;
+  int min_component = defaults.clean.min_component;
+  int close = defaults.clean.close;
+  int fill_holes = defaults.clean.fill_holes;
+  double spur = defaults.graph.spur;
+  double tolerance = defaults.traces.tolerance;
+  double min_length = defaults.min_length;
+  double bridge = defaults.graph.bridge_gap;
+  double junction_merge = defaults.graph.junction_merge;
+  bool no_join = !defaults.traces.join;
+  double join_angle = defaults.traces.join_angle_deg;
+  std::vector<double> crop, disc, offset;
+};
+
+// Parses --threshold: "otsu", "adaptive" or a grey level 0..255.
+void parse_threshold(const std::string& text, BinariseOptions& b) {
+  if (text == "otsu") {
+    b.method = ThresholdMethod::otsu;
+    return;
+  }
+  if (text == "adaptive") {
+    b.method = ThresholdMethod::adaptive;
+    return;
+  }
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v))
+    throw Error(fmt::format("--threshold '{}': expected otsu, adaptive or a grey level 0..255", text));
+  b.method = ThresholdMethod::fixed;
+  b.value = v;
+}
+
+ImagePipelineOptions to_options(const FromImageArgs& a) {
+  ImagePipelineOptions o;
+  o.grey.mode = parse_grey_mode(a.grey);
+  o.grey.stretch = a.stretch;
+  o.binarise.fractures = parse_fracture_polarity(a.fractures);
+  o.binarise.smooth = a.smooth;
+  o.binarise.background_median = a.background_median;
+  parse_threshold(a.threshold, o.binarise);
+  o.binarise.adaptive_block = a.adaptive_block;
+  o.binarise.adaptive_offset = a.adaptive_offset;
+  o.clean.close = a.close;
+  o.clean.fill_holes = a.fill_holes;
+  o.clean.min_component = a.min_component;
+  o.thinning = parse_thinning_method(a.thinning);
+  o.graph.spur = a.spur;
+  o.graph.junction_merge = a.junction_merge;
+  o.graph.bridge_gap = a.bridge;
+  o.traces.tolerance = a.tolerance;
+  o.traces.join = !a.no_join;
+  o.traces.join_angle_deg = a.join_angle;
+  o.min_length = a.min_length;
+  if (!a.crop.empty() && !a.disc.empty()) throw Error("give either --crop or --disc, not both");
+  if (!a.crop.empty()) o.region = ImageRegion::rectangle(a.crop[0], a.crop[1], a.crop[2], a.crop[3]);
+  if (!a.disc.empty()) o.region = ImageRegion::disc(a.disc[0], a.disc[1], a.disc[2]);
+  o.scale.pixel_size = a.pixel_size;
+  o.scale.image_width = a.width;
+  if (!a.offset.empty()) o.scale.offset = {a.offset[0], a.offset[1]};
+  o.validate();
+  return o;
+}
+
+void run_from_image(const FromImageArgs& a) {
+  const ImagePipelineOptions options = to_options(a);
+  const Raster image = read_image(a.image);
+  const ImageDfnResult result = extract_fractures(image, options);
+  const std::vector<std::string> files = write_image_dfn_outputs(image, result, options, a.out);
+  const ImageReport& r = result.report;
+  std::string degrees;
+  for (const auto& [d, n] : r.nodes_by_degree) degrees += fmt::format(" {}:{}", d, n);
+  fmt::print("{}: {} x {} px, fracture pixels {:.2f} % (after cleaning {:.2f} %)\n", a.image,
+             r.width, r.height, 100.0 * r.foreground_fraction, 100.0 * r.cleaned_fraction);
+  fmt::print("skeleton {:.0f} px in {} branches ({} after pruning); nodes by degree:{}\n",
+             r.skeleton_length_px, r.branches_before_pruning, r.branches_after_pruning,
+             degrees.empty() ? " none" : degrees);
+  fmt::print("{} traces, total length {:.1f} px = {:.6g} {}\n", r.traces, r.total_length_px,
+             r.total_length, r.unit);
+  if (!options.scale.physical())
+    fmt::print("note: no --pixel-size or --width given; the DFN is in pixel units\n");
+  fmt::print("wrote {} files to {}\n", files.size(), a.out);
+}
+
+}  // namespace
+
+void add_dfn_from_image_command(CLI::App& dfn) {
+  auto args = std::make_shared<FromImageArgs>();
+  CLI::App* c = dfn.add_subcommand(
+      "from-image",
+      "extract a fracture network from an image (PNG, TIFF, JPEG): threshold, clean, thin, trace, "
+      "simplify, scale; writes the DFN (csv, txt, geojson, json, vtp), report.json and a picture "
+      "of each stage");
+  c->add_option("image", args->image, "input image (PNG, TIFF or JPEG; grey or colour)")->required();
+  c->add_option("--out", args->out, "output folder (created if needed)")->required();
+  c->add_option("--pixel-size", args->pixel_size, "pixel size in m");
+  c->add_option("--width", args->width, "physical width of the whole image in m");
+  c->add_option("--threshold", args->threshold, "otsu, adaptive or a grey level 0..255")
+      ->capture_default_str();
+  c->add_option("--fractures", args->fractures, "fractures are dark or bright")->capture_default_str();
+  c->add_option("--grey", args->grey,
+                "grey conversion: luminance, mean, red, green, blue, min-channel, max-channel")
+      ->capture_default_str();
+  c->add_flag("--stretch", args->stretch, "stretch the grey range to 0..255 before thresholding");
+  c->add_option("--smooth", args->smooth, "Gaussian smoothing sigma in px (0 = off)")->capture_default_str();
+  c->add_option("--background-median", args->background_median,
+                "background correction: median kernel in px (odd, wider than the fractures; 0 = off)")
+      ->capture_default_str();
+  c->add_option("--adaptive-block", args->adaptive_block, "adaptive threshold: block size in px (odd)")
+      ->capture_default_str();
+  c->add_option("--adaptive-offset", args->adaptive_offset,
+                "adaptive threshold: grey levels darker (brighter) than the local mean")
+      ->capture_default_str();
+  c->add_option("--min-component", args->min_component, "remove fracture blobs below this many px")
+      ->capture_default_str();
+  c->add_option("--close", args->close, "close gaps: morphological closing kernel in px (0 = off)")
+      ->capture_default_str();
+  c->add_option("--fill-holes", args->fill_holes, "fill rock islands below this many px (0 = off)")
+      ->capture_default_str();
+  c->add_option("--thinning", args->thinning, "zhang-suen or guo-hall")->capture_default_str();
+  c->add_option("--spur", args->spur, "prune side branches shorter than this many px")
+      ->capture_default_str();
+  c->add_option("--junction-merge", args->junction_merge,
+                "merge junctions closer than this many px (negative: 1.5 x local width)")
+      ->capture_default_str();
+  c->add_option("--bridge", args->bridge, "bridge aligned gaps between trace ends up to this many px (0 = off)")
+      ->capture_default_str();
+  c->add_flag("--no-join", args->no_join, "keep every branch between junctions as its own trace");
+  c->add_option("--join-angle", args->join_angle,
+                "join branches through a junction when they deviate from straight by at most this many degrees")
+      ->capture_default_str();
+  c->add_option("--tolerance", args->tolerance, "Douglas-Peucker tolerance in px")->capture_default_str();
+  c->add_option("--min-length", args->min_length, "drop traces shorter than this many px")
+      ->capture_default_str();
+  c->add_option("--crop", args->crop, "keep the rectangle x0 y0 x1 y1 (px, y down)")->expected(4);
+  c->add_option("--disc", args->disc, "keep the disc cx cy r (px, y down), e.g. a Brazilian disc")
+      ->expected(3);
+  c->add_option("--offset", args->offset, "add dx dy (m) to the placed result")->expected(2);
+  c->callback([args] { run_from_image(*args); });
+}
+
+}  // namespace demdfn::cli
