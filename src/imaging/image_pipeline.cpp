@@ -109,6 +109,7 @@ ImageDfnResult extract_fractures(const Raster& image, const ImagePipelineOptions
   rep.branches_before_pruning = graph.live_edges();
   rep.graph = cleanup_graph(graph, o.graph, [&](Vec2 p) { return width.at(p); });
   rep.branches_after_pruning = graph.live_edges();
+  rep.refinement = refine_nodes(graph, cleaned, [&](Vec2 p) { return width.at(p); }, o.nodes);
   rep.branch_length_px = graph.total_length();
 
   const std::vector<Trace> traces = assemble_traces(graph, o.traces);

@@ -7,7 +7,8 @@
 //   4 cleaning               mask_cleaning.hpp  (closing, hole filling, small components)
 //   5 thinning               thinning.hpp       (Zhang-Suen or Guo-Hall)
 //   6 skeleton graph         skeleton_graph.hpp (ends, junction clusters, branches)
-//   7 graph cleanup          graph_cleanup.hpp  (spurs, split X junctions)
+//   7 graph cleanup          graph_cleanup.hpp  (spurs, split X junctions, gaps)
+//  7b node refinement        node_refinement.hpp (junctions on the fractures, ends at tips)
 //   8 traces                 trace_assembly.hpp (Douglas-Peucker, joining through junctions)
 //   9 region and scale       image_region.hpp   (crop / disc, pixel size, y up, placement)
 //  10 minimum trace length   (here: pieces shorter than min_length px after clipping)
@@ -22,6 +23,7 @@
 #include "imaging/image_region.hpp"
 #include "imaging/image_report.hpp"
 #include "imaging/mask_cleaning.hpp"
+#include "imaging/node_refinement.hpp"
 #include "imaging/raster.hpp"
 #include "imaging/skeleton_graph.hpp"
 #include "imaging/thinning.hpp"
@@ -35,6 +37,7 @@ struct ImagePipelineOptions {
   CleanOptions clean{.close = 0, .fill_holes = 10, .min_component = 10};
   ThinningMethod thinning = ThinningMethod::zhang_suen;
   GraphCleanupOptions graph;
+  NodeRefinementOptions nodes;
   TraceOptions traces;
   double min_length = 10.0;  // px; shorter traces (after clipping) are dropped
   ImageRegion region;

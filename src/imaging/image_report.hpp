@@ -12,6 +12,7 @@
 #include "core/vec2.hpp"
 #include "imaging/graph_cleanup.hpp"
 #include "imaging/mask_cleaning.hpp"
+#include "imaging/node_refinement.hpp"
 
 namespace demdfn {
 
@@ -44,6 +45,7 @@ struct ImageReport {
   std::size_t branches_before_pruning = 0;
   std::size_t branches_after_pruning = 0;
   GraphCleanupReport graph;
+  NodeRefinementReport refinement;
   // Nodes of the result inside the region, by degree: the number of its traces that end at
   // (1 each) or pass through (2 each) the node: 1 = I (free end), 3 = Y, 4 = X, ... Points of
   // degree 2 (a trace continuing where a shorter one was dropped, the start of a loop) and

@@ -142,7 +142,7 @@ ExampleImage example_disc_map() {
   fs.push_back(polyline(id++, {{330, 540}, {545, 190}}, 1));
   // Set 2: two long fractures at about 150 degrees crossing set 1.
   fs.push_back(polyline(id++, {{15, 170}, {545, 420}}, 2));
-  fs.push_back(polyline(id++, {{40, 360}, {300, 500}}, 2));
+  fs.push_back(polyline(id++, {{20, 350}, {300, 500}}, 2));
   // Shorter traces abutting set-1 fractures (T nodes) and one isolated trace.
   const Vec2 on1 = along({200, 545}, {480, 70}, 0.62);
   fs.push_back(polyline(id++, {{430, 330}, on1}, 2));

@@ -94,7 +94,12 @@ void minimal_pass(Padded& p) {
       const auto ring = p.ring(i);
       int count = 0;
       for (int v : ring) count += v;
-      if (count >= 2 && yokoi8(ring) == 1) {
+      // The corner of a staircase: two 4-neighbours at right angles (N-E, E-S, S-W, W-N),
+      // which touch each other diagonally. The tip of a line whose last two pixels are
+      // side by side is not one, so lines are not eaten from their ends.
+      const int n4 = ring[0], e4 = ring[2], s4 = ring[4], w4 = ring[6];
+      const bool corner = (n4 && e4) || (e4 && s4) || (s4 && w4) || (w4 && n4);
+      if (count >= 2 && corner && yokoi8(ring) == 1) {
         p.px[i] = 0;  // sequential: later pixels see this removal
         changed = true;
       } else {

@@ -6,10 +6,10 @@
 //               CACM 32(3): the same scheme with a different deletion test; it keeps
 //               diagonal lines slightly better and leaves fewer 2-pixel-thick spots.
 // Both leave places where the skeleton is 4-connected (staircases, corners). A final pass
-// removes every remaining simple point (Yokoi 8-connectivity number 1) that is not an end
-// point (at least two neighbours), so the skeleton is minimal in 8-connectivity: a line pixel
-// has exactly two neighbours, and pixels with three or more are true junctions. The pass
-// never changes the topology (components, holes, end points).
+// removes every corner pixel (two 4-neighbours at right angles) that is a simple point
+// (Yokoi 8-connectivity number 1), so the skeleton is minimal in 8-connectivity: a line
+// pixel has exactly two neighbours, and pixels with three or more are junctions. The pass
+// never changes the topology (components, holes) and never shortens a line.
 // Input: any non-zero pixel is foreground. Output: 0/1. Pixels beyond the border are
 // background.
 #pragma once
@@ -26,7 +26,7 @@ ThinningMethod parse_thinning_method(const std::string& name);  // "zhang-suen" 
 
 Image8 thin(const Image8& mask, ThinningMethod method = ThinningMethod::zhang_suen);
 
-// Only the final pass: removes simple non-end points until none is left.
+// Only the final pass: removes simple staircase corners until none is left.
 void make_minimal_8_connected(Image8& skeleton);
 
 // Number of foreground 8-neighbours of pixel (c, r).
