@@ -51,15 +51,17 @@ std::vector<std::uint8_t> png_header_only(std::uint32_t w, std::uint32_t h) {
   return b;
 }
 
-// A big-endian uncompressed 8-bit grey TIFF of w x 1 pixels with the given photometric
-// interpretation (0 WhiteIsZero, 1 BlackIsZero) and samples as stored in the file.
-std::vector<std::uint8_t> tiff_row(const std::vector<std::uint8_t>& samples, int photometric) {
+// A big-endian uncompressed grey TIFF of w x 1 pixels with `bits` (8 or 16) per sample and
+// the given photometric interpretation (0 WhiteIsZero, 1 BlackIsZero); samples as stored.
+std::vector<std::uint8_t> tiff_row(const std::vector<std::uint16_t>& samples, int photometric,
+                                   int bits = 8) {
   std::vector<std::uint8_t> b = {'M', 'M', 0, 42, 0, 0, 0, 8, 0, 8};
   const std::uint32_t data_at = 8 + 2 + 8 * 12 + 4;
   const std::uint32_t w = static_cast<std::uint32_t>(samples.size());
-  const std::uint32_t entries[8][3] = {{256, 3, w}, {257, 3, 1}, {258, 3, 8}, {259, 3, 1},
-                                       {262, 3, static_cast<std::uint32_t>(photometric)},
-                                       {273, 4, data_at}, {278, 3, 1}, {279, 4, w}};
+  const std::uint32_t bytes = w * static_cast<std::uint32_t>(bits / 8);
+  const std::uint32_t entries[8][3] = {{256, 3, w}, {257, 3, 1}, {258, 3, static_cast<std::uint32_t>(bits)},
+                                       {259, 3, 1}, {262, 3, static_cast<std::uint32_t>(photometric)},
+                                       {273, 4, data_at}, {278, 3, 1}, {279, 4, bytes}};
   for (const auto& e : entries) {
     b.push_back(static_cast<std::uint8_t>(e[0] >> 8));
     b.push_back(static_cast<std::uint8_t>(e[0] & 0xFF));
@@ -76,7 +78,10 @@ std::vector<std::uint8_t> tiff_row(const std::vector<std::uint8_t>& samples, int
     }
   }
   for (int k = 0; k < 4; ++k) b.push_back(0);
-  b.insert(b.end(), samples.begin(), samples.end());
+  for (std::uint16_t s : samples) {
+    if (bits == 16) b.push_back(static_cast<std::uint8_t>(s >> 8));
+    b.push_back(static_cast<std::uint8_t>(s & 0xFF));
+  }
   return b;
 }
 
@@ -158,6 +163,14 @@ TEST_F(ImageReaderTest, WhiteIsZeroTiffReadsAsDisplayed) {
   EXPECT_EQ(r.sample(0, 0, 0), 255);
   EXPECT_EQ(r.sample(1, 0, 0), 0);
   EXPECT_EQ(r.sample(2, 0, 0), 55);
+  // 16-bit WhiteIsZero (which this OpenCV build decodes without inverting) as well.
+  write_bytes(path("wiz16.tif"), tiff_row({0, 65535, 1000}, 0, 16));
+  const Raster deep = read_image(path("wiz16.tif"));
+  EXPECT_TRUE(deep.white_is_zero);
+  EXPECT_EQ(deep.bit_depth, 16);
+  EXPECT_EQ(deep.sample(0, 0, 0), 65535);
+  EXPECT_EQ(deep.sample(1, 0, 0), 0);
+  EXPECT_EQ(deep.sample(2, 0, 0), 64535);
   // BlackIsZero is read as stored.
   write_bytes(path("biz.tif"), tiff_row({0, 255, 200}, 1));
   const Raster b = read_image(path("biz.tif"));

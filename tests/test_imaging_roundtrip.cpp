@@ -6,13 +6,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "dfn/clip.hpp"
+#include "dfn/fracture_io.hpp"
 #include "dfn/topology.hpp"
 #include "imaging/image_outputs.hpp"
 #include "imaging/image_pipeline.hpp"
+#include "imaging/image_reader.hpp"
 #include "imaging/synthetic_image.hpp"
 #include "imaging_test_support.hpp"
 
@@ -188,6 +192,27 @@ TEST(ImagingRoundTrip, ExampleImagesAreReproducible) {
   EXPECT_NE(render_fracture_image(ex.truth_px, other).samples, a.samples);
   const std::vector<std::string> files = write_example_images(imaging_test::output_dir("examples"));
   EXPECT_EQ(files.size(), 6u);
+}
+
+// The example images shipped in examples/images/ are what the generator makes today. With
+// DEMDFN_WRITE_EXAMPLES=DIR set, the test (re)writes them into DIR instead
+// (scripts/make-example-images.sh).
+TEST(ImagingExamples, ShippedImagesMatchTheGenerator) {
+  if (const char* dir = std::getenv("DEMDFN_WRITE_EXAMPLES")) {
+    write_example_images(dir);
+    GTEST_SKIP() << "wrote the example images to " << dir;
+  }
+  const std::filesystem::path shipped = std::filesystem::path(DEMDFN_SOURCE_DIR) / "examples" / "images";
+  for (const ExampleImage& ex : {example_crossed_fractures(), example_disc_map()}) {
+    const std::filesystem::path png = shipped / (ex.name + ".png");
+    ASSERT_TRUE(std::filesystem::exists(png)) << png;
+    const Raster file = read_image(png.string());
+    const Raster made = render_fracture_image(ex.truth_px, ex.render);
+    EXPECT_EQ(file.samples, made.samples) << png << " differs from the generator: run scripts/make-example-images.sh";
+    const FractureSet truth = read_fractures((shipped / (ex.name + "_truth_px.csv")).string());
+    ASSERT_EQ(truth.size(), ex.truth_px.size());
+    EXPECT_NEAR(truth.total_length(), ex.truth_px.total_length(), 1e-6);
+  }
 }
 
 }  // namespace
