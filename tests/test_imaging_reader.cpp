@@ -51,14 +51,14 @@ std::vector<std::uint8_t> png_header_only(std::uint32_t w, std::uint32_t h) {
   return b;
 }
 
-// A big-endian uncompressed grey TIFF of w x 1 pixels with `bits` (8 or 16) per sample and
+// A big-endian uncompressed grey TIFF of w x 1 pixels with `bits` (1, 8 or 16) per sample and
 // the given photometric interpretation (0 WhiteIsZero, 1 BlackIsZero); samples as stored.
 std::vector<std::uint8_t> tiff_row(const std::vector<std::uint16_t>& samples, int photometric,
                                    int bits = 8) {
   std::vector<std::uint8_t> b = {'M', 'M', 0, 42, 0, 0, 0, 8, 0, 8};
   const std::uint32_t data_at = 8 + 2 + 8 * 12 + 4;
   const std::uint32_t w = static_cast<std::uint32_t>(samples.size());
-  const std::uint32_t bytes = w * static_cast<std::uint32_t>(bits / 8);
+  const std::uint32_t bytes = bits == 1 ? (w + 7) / 8 : w * static_cast<std::uint32_t>(bits / 8);
   const std::uint32_t entries[8][3] = {{256, 3, w}, {257, 3, 1}, {258, 3, static_cast<std::uint32_t>(bits)},
                                        {259, 3, 1}, {262, 3, static_cast<std::uint32_t>(photometric)},
                                        {273, 4, data_at}, {278, 3, 1}, {279, 4, bytes}};
@@ -78,6 +78,15 @@ std::vector<std::uint8_t> tiff_row(const std::vector<std::uint16_t>& samples, in
     }
   }
   for (int k = 0; k < 4; ++k) b.push_back(0);
+  if (bits == 1) {  // packed, first pixel in the high bit
+    for (std::size_t k = 0; k < samples.size(); k += 8) {
+      std::uint8_t byte = 0;
+      for (std::size_t j = 0; j < 8 && k + j < samples.size(); ++j)
+        if (samples[k + j]) byte = static_cast<std::uint8_t>(byte | (0x80 >> j));
+      b.push_back(byte);
+    }
+    return b;
+  }
   for (std::uint16_t s : samples) {
     if (bits == 16) b.push_back(static_cast<std::uint8_t>(s >> 8));
     b.push_back(static_cast<std::uint8_t>(s & 0xFF));
@@ -171,6 +180,13 @@ TEST_F(ImageReaderTest, WhiteIsZeroTiffReadsAsDisplayed) {
   EXPECT_EQ(deep.sample(0, 0, 0), 65535);
   EXPECT_EQ(deep.sample(1, 0, 0), 0);
   EXPECT_EQ(deep.sample(2, 0, 0), 64535);
+  // Bilevel (1-bit) WhiteIsZero, the default of fax-style binary maps: bit 1 is black.
+  write_bytes(path("wiz1.tif"), tiff_row({1, 0, 0, 1, 0, 0, 0, 0}, 0, 1));
+  const Raster bits = read_image(path("wiz1.tif"));
+  EXPECT_TRUE(bits.white_is_zero);
+  EXPECT_EQ(bits.sample(0, 0, 0), 0);
+  EXPECT_EQ(bits.sample(1, 0, 0), 255);
+  EXPECT_EQ(bits.sample(3, 0, 0), 0);
   // BlackIsZero is read as stored.
   write_bytes(path("biz.tif"), tiff_row({0, 255, 200}, 1));
   const Raster b = read_image(path("biz.tif"));

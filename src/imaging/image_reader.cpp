@@ -108,6 +108,7 @@ void header_tiff(const Bytes& b, const std::string& source, ImageHeader& h) {
     if (tag == 256) h.width = value;
     if (tag == 257) h.height = value;
     if (tag == 262) h.photometric = static_cast<int>(value);
+    if (tag == 258 && u32(at + 4) == 1) h.bits_per_sample = static_cast<int>(value);
   }
 }
 
@@ -124,21 +125,23 @@ Bytes read_file(const std::string& path) {
   return bytes;
 }
 
-// A 2 x 1 WhiteIsZero TIFF holding the samples {0, max} (uncompressed, little-endian).
-Bytes white_is_zero_probe(int bit_depth) {
+// A WhiteIsZero TIFF (uncompressed, little-endian) whose first two samples are 0 and the
+// largest value: 8 x 1 pixels for 1 bit per sample, else 2 x 1.
+Bytes white_is_zero_probe(int bits) {
   Bytes b = {'I', 'I', 42, 0, 8, 0, 0, 0};
-  const int bytes_per_sample = bit_depth / 8;
+  const int width = bits == 1 ? 8 : 2;
+  const std::uint32_t data_bytes = bits == 1 ? 1 : static_cast<std::uint32_t>(2 * bits / 8);
   const std::uint32_t data_at = 8 + 2 + 9 * 12 + 4;
   const std::array<std::array<std::uint32_t, 3>, 9> entries = {{
-      {256, 3, 2},                                      // ImageWidth
-      {257, 3, 1},                                      // ImageLength
-      {258, 3, static_cast<std::uint32_t>(bit_depth)},  // BitsPerSample
-      {259, 3, 1},                                      // Compression: none
-      {262, 3, 0},                                      // Photometric: WhiteIsZero
-      {273, 4, data_at},                                // StripOffsets
-      {277, 3, 1},                                      // SamplesPerPixel
-      {278, 3, 1},                                      // RowsPerStrip
-      {279, 4, static_cast<std::uint32_t>(2 * bytes_per_sample)},  // StripByteCounts
+      {256, 3, static_cast<std::uint32_t>(width)},  // ImageWidth
+      {257, 3, 1},                                  // ImageLength
+      {258, 3, static_cast<std::uint32_t>(bits)},   // BitsPerSample
+      {259, 3, 1},                                  // Compression: none
+      {262, 3, 0},                                  // Photometric: WhiteIsZero
+      {273, 4, data_at},                            // StripOffsets
+      {277, 3, 1},                                  // SamplesPerPixel
+      {278, 3, 1},                                  // RowsPerStrip
+      {279, 4, data_bytes},                         // StripByteCounts
   }};
   b.push_back(9);
   b.push_back(0);
@@ -151,8 +154,12 @@ Bytes white_is_zero_probe(int bit_depth) {
     for (int k = 0; k < 4; ++k) b.push_back(static_cast<std::uint8_t>((value >> (8 * k)) & 0xFF));
   }
   for (int k = 0; k < 4; ++k) b.push_back(0);  // no next directory
-  for (int k = 0; k < bytes_per_sample; ++k) b.push_back(0);
-  for (int k = 0; k < bytes_per_sample; ++k) b.push_back(0xFF);
+  if (bits == 1) {
+    b.push_back(0x40);  // pixels 0, 1, 0, 0, ...
+  } else {
+    for (int k = 0; k < bits / 8; ++k) b.push_back(0);
+    for (int k = 0; k < bits / 8; ++k) b.push_back(0xFF);
+  }
   return b;
 }
 
@@ -181,13 +188,13 @@ cv::Mat decode_quietly(const Bytes& bytes, int flags) {
 
 }  // namespace
 
-bool decoder_inverts_white_is_zero(int bit_depth) {
+bool decoder_inverts_white_is_zero(int bits) {
   static std::once_flag once;
-  static bool inverts[2] = {false, false};
+  static bool inverts[3] = {false, false, false};  // 1, 8, 16 bits per sample
   std::call_once(once, [] {
-    for (int k = 0; k < 2; ++k) {
-      const int depth = k == 0 ? 8 : 16;
-      const cv::Mat m = decode_quietly(white_is_zero_probe(depth), cv::IMREAD_UNCHANGED);
+    const int depths[3] = {1, 8, 16};
+    for (int k = 0; k < 3; ++k) {
+      const cv::Mat m = decode_quietly(white_is_zero_probe(depths[k]), cv::IMREAD_UNCHANGED);
       if (m.empty() || m.channels() != 1) continue;
       // The file's first sample is 0 = white under WhiteIsZero.
       const double first = m.depth() == CV_16U ? m.at<std::uint16_t>(0, 0) : m.at<std::uint8_t>(0, 0);
@@ -195,7 +202,7 @@ bool decoder_inverts_white_is_zero(int bit_depth) {
       inverts[k] = first == full;
     }
   });
-  return inverts[bit_depth == 16 ? 1 : 0];
+  return inverts[bits == 1 ? 0 : bits == 16 ? 2 : 1];
 }
 
 ImageHeader read_image_header(const Bytes& b, const std::string& source) {
@@ -270,7 +277,8 @@ Raster decode_image(const Bytes& bytes, const std::string& source, const ImageLi
 
   if (header.format == ImageFileFormat::tiff && header.photometric == 0) {
     r.white_is_zero = true;
-    if (ch == 1 && !decoder_inverts_white_is_zero(r.bit_depth)) {
+    const int stored = header.bits_per_sample > 0 ? header.bits_per_sample : r.bit_depth;
+    if (ch == 1 && !decoder_inverts_white_is_zero(stored)) {
       const std::uint16_t full = static_cast<std::uint16_t>(r.max_value());
       for (auto& s : r.samples) s = static_cast<std::uint16_t>(full - s);
     }

@@ -8,8 +8,9 @@
 // Samples are returned as a viewer shows them (0 = black): a TIFF that stores WhiteIsZero
 // (photometric interpretation 0, e.g. ImageJ binary masks) is inverted when OpenCV's decoder
 // has not already done so. Which of the two the decoder does is not documented and depends on
-// the OpenCV/libtiff build, so it is measured once at run time by decoding a 2-pixel
-// WhiteIsZero TIFF made in memory; the result carries white_is_zero = true either way.
+// the OpenCV/libtiff build and on the bits per sample, so it is measured once at run time by
+// decoding tiny WhiteIsZero TIFFs of 1, 8 and 16 bits made in memory; the result carries
+// white_is_zero = true either way.
 // 8- and 16-bit samples are kept; alpha is kept (grey + alpha and RGBA); palette images are
 // expanded to RGB; float images are refused.
 #pragma once
@@ -35,6 +36,7 @@ struct ImageHeader {
   ImageFileFormat format = ImageFileFormat::unknown;
   long long width = -1, height = -1;  // -1 when the header does not say (decoder decides)
   int photometric = -1;               // TIFF photometric interpretation, -1 if absent
+  int bits_per_sample = -1;           // TIFF, one-sample images; -1 if absent
 };
 
 // Parses the header of an image held in memory; `source` names it in messages. Throws for an
@@ -51,7 +53,8 @@ void write_png(const ImageRgb& image, const std::string& path);
 // Any Raster (8 or 16 bit, 1 to 4 channels) as PNG; WhiteIsZero is not written back.
 void write_png(const Raster& image, const std::string& path);
 
-// True when this OpenCV build inverts WhiteIsZero TIFFs itself (measured once, see above).
-bool decoder_inverts_white_is_zero(int bit_depth);
+// True when this OpenCV build inverts WhiteIsZero TIFFs of `bits` (1, 8 or 16) bits per
+// sample itself (measured once, see above).
+bool decoder_inverts_white_is_zero(int bits);
 
 }  // namespace demdfn
