@@ -48,6 +48,7 @@ std::string small_run(int steps) {
 
 TEST(Cli, ValidateAcceptsEveryExampleAndRejectsBadConfigWithFileLineAndRule) {
   for (const auto& entry : std::filesystem::directory_iterator(std::string(DEMDFN_SOURCE_DIR) + "/examples")) {
+    if (entry.path().extension() != ".toml") continue;
     const auto r = run_demdfn("validate " + entry.path().string());
     EXPECT_EQ(r.exit_code, 0) << entry.path() << ": " << r.output;
   }

@@ -283,8 +283,9 @@ void run_export(const ExportArgs& a) {
 
 void add_dfn_commands(CLI::App& app) {
   CLI::App* dfn = app.add_subcommand(
-      "dfn", "discrete fracture networks: generate, import, statistics, export");
+      "dfn", "discrete fracture networks: generate, import, statistics, export, from-image");
   dfn->require_subcommand(1);
+  add_dfn_from_image_command(*dfn);
   const std::string formats = "csv|fracpaq|geojson|json (default: from the extension)";
 
   auto g = std::make_shared<GenerateArgs>();
