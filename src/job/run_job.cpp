@@ -17,6 +17,10 @@
 #include "io/state_tables.hpp"
 #include "io/summary.hpp"
 #include "io/vtk_writer.hpp"
+#include "coupling/crack_aperture.hpp"
+#include "coupling/fracture_coupling.hpp"
+#include "dfn/dfn_spec.hpp"
+#include "dfn/fracture_io.hpp"
 #include "lab/lab_outputs.hpp"
 #include "lab/lab_test.hpp"
 #include "solver/time_step.hpp"
@@ -71,6 +75,8 @@ struct Job {
   PvdSeries series;
   BuildReport build;
   std::unique_ptr<LabTest> lab;  // when the config has a [test]
+  FractureSet fractures;         // from the config's [[dfn]] entries
+  CouplingReport coupling;       // what inserting them removed
 
   Job(Config c, fs::path folder) : config(std::move(c)), out(std::move(folder)), series(out) {
     config_text = to_toml(config);
@@ -81,9 +87,29 @@ struct Job {
       lab = std::make_unique<LabTest>(config.test, config.stages, config.sample.thickness);
   }
 
-  // Builds the model and sets up the test (its platens may lower the critical time step).
+  Domain sample_domain() const {
+    const SampleConfig& s = config.sample;
+    if (s.shape == SampleConfig::Shape::disc)
+      return Domain::circle({0.5 * s.diameter, 0.5 * s.diameter}, 0.5 * s.diameter);
+    return Domain::rectangle(0.0, 0.0, s.width, s.height);
+  }
+
+  // Builds the fracture set of the [[dfn]] entries and inserts it into the model.
+  void insert_fractures() {
+    if (config.dfn.empty()) return;
+    std::vector<DfnSpec> specs;
+    for (const std::string& entry : config.dfn)
+      for (DfnSpec& spec : parse_dfn_spec_document(entry, config.source).entries) specs.push_back(std::move(spec));
+    fractures = build_fractures(specs, sample_domain());
+    coupling = couple_fractures(model, fractures, CouplingOptions{});
+  }
+
+  // Builds the model, inserts the fractures and sets up the test (its platens may lower
+  // the critical time step).
   void build_model_and_test() {
     model = build_model(config, &build);
+    model.joint_friction = config.material.joint.friction;
+    insert_fractures();
     if (!lab) return;
     lab->set_up(model);
     model.rebuild_contacts();
@@ -94,6 +120,23 @@ struct Job {
       build.critical_rotational = crit.rotational;
       model.time_step = config.solver.safety * crit.time_step;
     }
+  }
+
+  // The DFN (CSV and VTK) and, per fracture, what its insertion removed and its aperture now.
+  void write_fracture_outputs() const {
+    write_fractures(fractures, (out / "fractures.csv").string());
+    write_fractures(fractures, (out / "fractures.vtp").string());
+    const ApertureReport apertures = measure_apertures(model, coupling);
+    CsvWriter csv(out / "fracture_coupling.csv",
+                  {"id", "removed_links", "joint_contacts", "joint_particles", "joint_pairs",
+                   "mean_opening", "max_opening", "mean_slip", "max_abs_slip"});
+    for (std::size_t k = 0; k < coupling.fractures.size(); ++k) {
+      const FractureCoupling& f = coupling.fractures[k];
+      const FractureAperture& a = apertures.fractures[k];
+      csv.row(f.id, f.removed_links, f.joint_contacts, f.joint_particles, a.pairs, a.mean_opening,
+              a.max_opening, a.mean_slip, a.max_abs_slip);
+    }
+    csv.close();
   }
 
   // Writes the contact state of a measurement stage into stages/<name>/.
@@ -123,6 +166,8 @@ struct Job {
     model.save(w);
     w.value(build);
     if (lab) lab->save(w);
+    w.vector(coupling.fractures);
+    w.vector(coupling.joint_pairs);
     const auto streams = series.streams();
     w.value<std::uint64_t>(streams.size());
     for (const std::string& s : streams) {
@@ -146,6 +191,8 @@ struct Job {
     model.load(r);
     r.value(build);
     if (lab) lab->load(r);
+    r.vector(coupling.fractures);
+    r.vector(coupling.joint_pairs);
     const auto streams = r.value<std::uint64_t>();
     for (std::uint64_t k = 0; k < streams; ++k) {
       std::string stream;
@@ -171,6 +218,13 @@ struct Job {
     if (!model.walls.empty()) write_walls_csv(out / "walls.csv", model);
     if (!model.grips.empty()) write_grips_csv(out / "grips.csv", model);
     nlohmann::json summary = model_summary(model);
+    if (!config.dfn.empty()) {
+      write_fracture_outputs();
+      summary["fractures"] = fractures.size();
+      summary["removed_links"] = coupling.removed_links;
+      summary["joint_particles"] = summary["particles_joint"];
+      summary["joint_contact_pairs"] = coupling.joint_contact_pairs;
+    }
     if (lab) {
       write_curve_csv(out / "stress_strain.csv", lab->curve());
       summary["test"] = test_summary(*lab);

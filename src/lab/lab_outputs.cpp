@@ -9,10 +9,10 @@ namespace fs = std::filesystem;
 
 void write_curve_csv(const fs::path& path, const std::vector<CurveRow>& rows) {
   CsvWriter csv(path, {"step", "time", "axial_strain", "gauge_axial_strain", "gauge_lateral_strain",
-                       "axial_stress", "force_top", "force_bottom", "broken_tension", "broken_shear"});
+                       "axial_stress", "gauge_axial_stress", "force_top", "force_bottom", "broken_tension", "broken_shear"});
   for (const CurveRow& r : rows)
     csv.row(r.step, r.time, r.axial_strain, r.gauge_axial_strain, r.gauge_lateral_strain, r.axial_stress,
-            r.force_top, r.force_bottom, r.broken_tension, r.broken_shear);
+            r.gauge_axial_stress, r.force_top, r.force_bottom, r.broken_tension, r.broken_shear);
   csv.close();
 }
 

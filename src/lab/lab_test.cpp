@@ -15,6 +15,27 @@ namespace {
 
 using Kind = TestConfig::Kind;
 
+// Fraction of the segment (x0, y0)-(x1, y1) inside the box [bx0, bx1] x [by0, by1]
+// (Liang-Barsky clipping).
+double segment_fraction_in_box(double x0, double y0, double x1, double y1, double bx0, double by0,
+                               double bx1, double by1) {
+  double t0 = 0.0, t1 = 1.0;
+  const double dx = x1 - x0, dy = y1 - y0;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {x0 - bx0, bx1 - x0, y0 - by0, by1 - y0};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return 0.0;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+    if (t0 > t1) return 0.0;
+  }
+  return t1 - t0;
+}
+
 bool has_stage(const std::vector<StageConfig>& stages, StageConfig::Kind kind) {
   return std::any_of(stages.begin(), stages.end(), [&](const StageConfig& s) { return s.kind == kind; });
 }
@@ -89,9 +110,15 @@ void LabTest::set_up(Model& m) {
   g.gauge_x1 = g.x_max - 0.25 * g.width;
   g.gauge_y0 = g.y_min + 0.25 * height;
   g.gauge_y1 = g.y_max - 0.25 * height;
+  in_gauge_.assign(P.size(), 0);
   for (std::size_t p = 0; p < P.size(); ++p)
-    if (P.x[p] > g.gauge_x0 && P.x[p] < g.gauge_x1 && P.y[p] > g.gauge_y0 && P.y[p] < g.gauge_y1)
+    if (P.x[p] > g.gauge_x0 && P.x[p] < g.gauge_x1 && P.y[p] > g.gauge_y0 && P.y[p] < g.gauge_y1) {
       gauge_.push_back(static_cast<std::uint32_t>(p));
+      in_gauge_[p] = 1;
+    }
+  const double sample_area = test_.kind == Kind::brazilian ? 0.25 * 3.14159265358979323846 * g.width * g.width
+                                                           : g.width * height;
+  area_per_disk_ = sample_area / static_cast<double>(P.size());
   x0_ = P.x;
   y0_ = P.y;
   start_step_ = m.step_count;
@@ -152,9 +179,30 @@ CurveRow LabTest::measure(const Model& m) const {
     uy.push_back(P.y[p] - y0_[p]);
   }
   row.gauge_axial_strain = sign * fitted_slope(y0, uy);
+  row.gauge_axial_stress = sign * gauge_stress_yy(m);
   row.gauge_lateral_strain = sign * fitted_slope(x0, ux);
   for (const CrackEvent& c : m.cracks) (c.mode == BondState::broken_shear ? row.broken_shear : row.broken_tension)++;
   return row;
+}
+
+double LabTest::gauge_stress_yy(const Model& m) const {
+  // Love formula over the gauge box, tension positive: sigma_yy = (1/A) sum f_y l_y w, with
+  // f the pair force on i, l = x_j - x_i and w the fraction of the branch segment inside the
+  // box (exact for a homogeneous lattice whatever the box's position).
+  const auto& P = m.particles;
+  const LabGeometry& g = geometry_;
+  double sum = 0.0;
+  auto add = [&](std::int32_t i, std::int32_t j, const PairForce& f) {
+    const double w = segment_fraction_in_box(P.x[i], P.y[i], P.x[j], P.y[j], g.gauge_x0, g.gauge_y0,
+                                             g.gauge_x1, g.gauge_y1);
+    if (w > 0.0) sum += w * f.fy * (P.y[j] - P.y[i]);
+  };
+  for (std::size_t k = 0; k < m.bonds.size(); ++k)
+    if (m.bonds.state[k] == BondState::intact) add(m.bonds.i[k], m.bonds.j[k], m.bonds.force[k]);
+  for (std::size_t k = 0; k < m.contacts.size(); ++k)
+    if (m.contacts.fn[k] > 0.0) add(m.contacts.i[k], m.contacts.j[k], m.contacts.force[k]);
+  const double area = (g.gauge_x1 - g.gauge_x0) * (g.gauge_y1 - g.gauge_y0) * thickness_;
+  return area > 0.0 ? sum / area : 0.0;
 }
 
 void LabTest::fire(StageConfig::Kind kind, const Model& m, const CurveRow& row, const StageCallback& on_stage) {
@@ -242,6 +290,7 @@ void LabTest::save(BinaryWriter& out) const {
   out.vector(stage_done_);
   out.value(geometry_);
   out.vector(x0_), out.vector(y0_), out.vector(bottom_band_), out.vector(top_band_), out.vector(gauge_);
+  out.vector(in_gauge_), out.value(area_per_disk_);
   out.value(start_step_);
   out.vector(rows_);
   out.value(peak_stress_), out.value(peak_row_), out.value(initial_taken_);
@@ -254,6 +303,7 @@ void LabTest::load(BinaryReader& in) {
   if (stage_done_.size() != stages_.size()) throw Error("checkpoint: the stage list does not match the config");
   in.value(geometry_);
   in.vector(x0_), in.vector(y0_), in.vector(bottom_band_), in.vector(top_band_), in.vector(gauge_);
+  in.vector(in_gauge_), in.value(area_per_disk_);
   in.value(start_step_);
   in.vector(rows_);
   in.value(peak_stress_), in.value(peak_row_), in.value(initial_taken_);

@@ -65,6 +65,7 @@ class LabTest {
  private:
   void drive(Model& model) const;       // platen velocities for the coming step
   CurveRow measure(const Model& model) const;
+  double gauge_stress_yy(const Model& model) const;
   void record(Model& model, const StageCallback& on_stage);
   std::uint64_t loading_steps(const Model& model) const;
 
@@ -80,6 +81,8 @@ class LabTest {
   std::vector<double> x0_, y0_;        // disk positions at set-up (gauge reference)
   std::vector<std::uint32_t> bottom_band_, top_band_;  // tension: the grips' disks
   std::vector<std::uint32_t> gauge_;   // disks in the gauge region
+  std::vector<std::uint8_t> in_gauge_;  // per disk: 1 when in the gauge region
+  double area_per_disk_ = 0.0;         // sample area / disks: the gauge area is members x this
   std::uint64_t start_step_ = 0;       // step at which the test was set up
   std::vector<CurveRow> rows_;
   double peak_stress_ = 0.0;

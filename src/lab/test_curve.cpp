@@ -35,7 +35,7 @@ CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, d
   }
   r.strain_at_peak = rows[r.peak_row].axial_strain;
   r.peak_step = rows[r.peak_row].step;
-  std::vector<double> gauge, platen, stress, lateral;
+  std::vector<double> gauge, platen, stress, gauge_stress, lateral;
   double peak_force = 0.0;
   for (std::size_t k = 0; k <= r.peak_row; ++k)
     peak_force = std::max(peak_force, 0.5 * (rows[k].force_top + rows[k].force_bottom));
@@ -48,10 +48,11 @@ CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, d
     gauge.push_back(row.gauge_axial_strain);
     platen.push_back(row.axial_strain);
     stress.push_back(row.axial_stress);
+    gauge_stress.push_back(row.gauge_axial_stress);
     lateral.push_back(row.gauge_lateral_strain);
   }
   r.fit_points = stress.size();
-  r.youngs_modulus = fitted_slope(gauge, stress);
+  r.youngs_modulus = fitted_slope(gauge, gauge_stress);
   r.youngs_modulus_platens = fitted_slope(platen, stress);
   r.poisson_ratio = -fitted_slope(gauge, lateral);
   return r;
