@@ -225,8 +225,12 @@ struct Job {
       summary["joint_particles"] = summary["particles_joint"];
       summary["joint_contact_pairs"] = coupling.joint_contact_pairs;
     }
+    std::vector<std::vector<Vec2>> traces;
+    for (const Fracture& f : fractures.fractures) traces.push_back(f.points);
+    write_cracks_png(out / "cracks.png", model, traces);
     if (lab) {
       write_curve_csv(out / "stress_strain.csv", lab->curve());
+      write_curve_png(out / "stress_strain.png", *lab);
       summary["test"] = test_summary(*lab);
       const CurveResults r = lab->results();
       summary["youngs_modulus_pa"] = r.youngs_modulus;
