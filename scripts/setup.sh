@@ -10,4 +10,4 @@ SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 $SUDO cmake --install build/release --prefix /usr/local >/dev/null
 echo "installed: $(command -v demdfn) ($(demdfn --version))"
-demdfn run examples/hex_tension_grips.toml --out runs/hex_tension_grips
+demdfn run examples/paper_single_crack_tension.toml --out runs/paper_single_crack
