@@ -1,0 +1,126 @@
+// Window sweep: maps at several window sizes, their inversion, the error curve and the
+// optimal window, with CSV, PNG and JSON outputs.
+#include "inversion/window_sweep.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "io/csv_writer.hpp"
+#include "plot/line_plot.hpp"
+#include "solver/model.hpp"
+
+namespace demdfn {
+
+namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}
+
+std::vector<double> default_window_ratios() {
+  std::vector<double> r;
+  for (int k = 5; k <= 16; ++k) r.push_back(k / 10.0);
+  return r;
+}
+
+MapInversion invert_map(const CoordinationMap& map, const FractureSet& truth,
+                        const InversionOptions& options) {
+  MapInversion inv;
+  const WindowLayout& l = map.layout;
+  inv.raster = {l.nx, l.ny, l.x0, l.y0, l.spacing};
+  inv.binary = binarise(map.values(), map.usable(options.include_cut_windows), options.threshold);
+  inv.result = match_cracks(extract_cracks(inv.binary.cracked, inv.raster, options.min_cells, options.length),
+                            inv.raster, truth, options.match);
+  return inv;
+}
+
+std::vector<double> SweepResult::ratios() const {
+  std::vector<double> v;
+  for (const SweepPoint& p : points) v.push_back(p.ratio);
+  return v;
+}
+
+std::vector<double> SweepResult::errors() const {
+  std::vector<double> v;
+  for (const SweepPoint& p : points) v.push_back(p.error);
+  return v;
+}
+
+SweepResult run_window_sweep(const Model& model, const Domain& sample, const FractureSet& truth,
+                             const SweepOptions& options) {
+  if (options.ratios.empty()) throw Error("window sweep: no window sizes given");
+  SweepResult s;
+  s.mean_radius = model.mean_radius();
+  const WindowMeasurer measurer(model, options.window);
+  for (double ratio : options.ratios) {
+    SweepPoint p;
+    p.ratio = ratio;
+    p.radius = window_radius_from_ratio(ratio, s.mean_radius);
+    const WindowLayout layout =
+        grid_layout(sample, {p.radius, options.spacing_factor * p.radius, options.margin});
+    const CoordinationMap map = measure_map(measurer, layout);
+    p.inversion = invert_map(map, truth, options.inversion);
+    p.windows = layout.size();
+    p.cracked = p.inversion.binary.cracked_count;
+    p.error = p.inversion.result.dfn_error;
+    s.points.push_back(std::move(p));
+  }
+  s.optimal = select_optimal_window(s.ratios(), s.errors(), options.tolerance);
+  return s;
+}
+
+void write_sweep_csv(const std::filesystem::path& path, const SweepResult& sweep) {
+  CsvWriter csv(path, {"ratio", "radius_m", "windows", "cracked", "cracks", "merged", "missed",
+                       "false_positives", "dfn_error", "mean_crack_error", "first_difference"});
+  for (std::size_t k = 0; k < sweep.points.size(); ++k) {
+    const SweepPoint& p = sweep.points[k];
+    const InversionResult& r = p.inversion.result;
+    csv.row(p.ratio, p.radius, p.windows, p.cracked, r.cracks.size(), r.merged_ids.size(),
+            r.missed_ids.size(), r.false_positives.size(), p.error, r.mean_crack_error,
+            k < sweep.optimal.first_differences.size() ? sweep.optimal.first_differences[k] : kNaN);
+  }
+  csv.close();
+}
+
+void write_sweep_png(const std::filesystem::path& path, const SweepResult& sweep,
+                     const std::string& title) {
+  plot::LinePlot lp;
+  lp.title = title.empty() ? "crack length error versus window size" : title;
+  lp.x_axis.label = "R_w / 2R";
+  lp.y_axis.label = "relative length error";
+  const std::vector<double> x = sweep.ratios(), e = sweep.errors();
+  lp.add("DFN length error", x, e, plot::LineStyle::line_and_markers);
+  std::vector<double> dx, d;
+  for (std::size_t k = 0; k < sweep.optimal.first_differences.size(); ++k) {
+    dx.push_back(x[k + 1]);
+    d.push_back(sweep.optimal.first_differences[k]);
+  }
+  if (!d.empty()) lp.add("first difference", dx, d, plot::LineStyle::dashed);
+  const std::size_t t = sweep.optimal.tolerance_index, kn = sweep.optimal.knee_index;
+  lp.annotate(x[t], e[t], fmt::format("tolerance: {:.1f}", x[t]));
+  if (kn != t) lp.annotate(x[kn], e[kn], fmt::format("knee: {:.1f}", x[kn]));
+  lp.save_png(path.string());
+}
+
+nlohmann::json sweep_json(const SweepResult& sweep) {
+  nlohmann::json pts = nlohmann::json::array();
+  for (const SweepPoint& p : sweep.points) {
+    nlohmann::json j = inversion_json(p.inversion.result);
+    j["ratio"] = p.ratio;
+    j["radius_m"] = p.radius;
+    j["windows"] = p.windows;
+    j["cracked_windows"] = p.cracked;
+    j["matrix_value"] = p.inversion.binary.matrix_value;
+    j["threshold"] = p.inversion.binary.threshold;
+    pts.push_back(std::move(j));
+  }
+  const std::vector<double> x = sweep.ratios();
+  return {{"mean_radius_m", sweep.mean_radius},
+          {"points", std::move(pts)},
+          {"first_differences", sweep.optimal.first_differences},
+          {"optimal_ratio_tolerance", x[sweep.optimal.tolerance_index]},
+          {"optimal_ratio_knee", x[sweep.optimal.knee_index]}};
+}
+
+}  // namespace demdfn

@@ -1,0 +1,73 @@
+// Window sweep (SPEC section 6): one model state measured with a list of window sizes
+// R_w/2R (default 0.5, 0.6, ..., 1.6; R the mean particle radius), each map binarised,
+// its cracks extracted and matched to the true DFN. The error curve is the DFN relative
+// length error per window size; the optimal window follows both criteria of
+// optimal_window.hpp. Outputs: a CSV (one row per size) and a PNG of the curve with the
+// chosen points.
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "inversion/binarise.hpp"
+#include "inversion/crack_matching.hpp"
+#include "inversion/optimal_window.hpp"
+#include "measure/coordination_map.hpp"
+
+namespace demdfn {
+
+std::vector<double> default_window_ratios();  // 0.5, 0.6, ..., 1.6
+
+struct InversionOptions {
+  ThresholdOptions threshold;
+  MatchOptions match;
+  bool include_cut_windows = false;  // cut windows take part in detection
+  std::size_t min_cells = 1;
+  LengthEstimator length = LengthEstimator::centres_plus_spacing;
+};
+
+struct MapInversion {
+  Binarisation binary;
+  InversionResult result;
+  RasterGeometry raster;
+};
+
+// Binarises, extracts and matches one map.
+MapInversion invert_map(const CoordinationMap& map, const FractureSet& truth,
+                        const InversionOptions& options = {});
+
+struct SweepOptions {
+  std::vector<double> ratios = default_window_ratios();
+  double spacing_factor = 2.0;  // spacing = factor * R_w
+  double margin = 0.0;          // layout margin, m
+  WindowOptions window;
+  InversionOptions inversion;
+  double tolerance = 0.05;
+};
+
+struct SweepPoint {
+  double ratio = 0.0, radius = 0.0;
+  std::size_t windows = 0, cracked = 0;
+  MapInversion inversion;
+  double error = 0.0;  // DFN relative length error
+};
+
+struct SweepResult {
+  std::vector<SweepPoint> points;
+  OptimalWindow optimal;
+  double mean_radius = 0.0;
+  std::vector<double> ratios() const;
+  std::vector<double> errors() const;
+};
+
+SweepResult run_window_sweep(const Model& model, const Domain& sample, const FractureSet& truth,
+                             const SweepOptions& options = {});
+
+// ratio,radius_m,windows,cracked,cracks,merged,missed,false_positives,dfn_error,
+// mean_crack_error,first_difference (NaN in the last row)
+void write_sweep_csv(const std::filesystem::path& path, const SweepResult& sweep);
+void write_sweep_png(const std::filesystem::path& path, const SweepResult& sweep,
+                     const std::string& title = {});
+nlohmann::json sweep_json(const SweepResult& sweep);
+
+}  // namespace demdfn

@@ -1,0 +1,75 @@
+// Window sweeps on DEM-DFN samples: a single crack (error curve, optimal window, CSV / PNG /
+// JSON outputs) and two nearby collinear cracks that are separate at small windows and
+// reported as merged, not as one correct crack, at large ones.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "cli_support.hpp"
+#include "coupling/fracture_coupling.hpp"
+#include "inversion/window_sweep.hpp"
+#include "io/summary.hpp"
+#include "model_fixtures.hpp"
+
+namespace demdfn {
+namespace {
+
+constexpr double kR = 0.5e-3;
+
+TEST(InversionSweep, SingleCrackErrorCurveAndOutputs) {
+  Model m = build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.04, 0.03, kR));
+  FractureSet truth;
+  truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 30.0, 1));
+  couple_fractures(m, truth);
+  SweepOptions opt;
+  opt.margin = 2.0 * kR;
+  const SweepResult s = run_window_sweep(m, Domain::rectangle(0, 0, 0.04, 0.03), truth, opt);
+  ASSERT_EQ(s.points.size(), 12u);
+  for (const SweepPoint& p : s.points) {
+    std::printf("ratio %.1f spacing %.2f mm: cracks %zu, L_est %.2f mm, error %.3f\n", p.ratio,
+                2e3 * p.radius, p.inversion.result.cracks.size(),
+                p.inversion.result.estimated_total_length * 1e3, p.error);
+    EXPECT_TRUE(p.inversion.result.false_positives.empty()) << p.ratio;
+    EXPECT_TRUE(std::isfinite(p.error));
+  }
+  // Small windows (R_w/2R 0.6 to 0.9; at 0.5 a window holds about one particle and the
+  // crack falls apart into pieces): one crack within one spacing of the true length.
+  for (std::size_t k = 1; k <= 4; ++k) {
+    EXPECT_EQ(s.points[k].inversion.result.cracks.size(), 1u) << s.points[k].ratio;
+    EXPECT_LE(s.points[k].error * 0.02, 2.0 * s.points[k].radius) << s.points[k].ratio;
+  }
+  EXPECT_LE(s.optimal.knee_index, 11u);
+  const auto dir = testing::test_dir("inversion_sweep");
+  write_sweep_csv(dir / "sweep.csv", s);
+  write_sweep_png(dir / "sweep.png", s);
+  write_json(dir / "sweep.json", sweep_json(s));
+  EXPECT_GT(std::filesystem::file_size(dir / "sweep.png"), 1000u);
+  EXPECT_NE(testing::read_file(dir / "sweep.json").find("optimal_ratio_knee"), std::string::npos);
+}
+
+TEST(InversionSweep, NearbyCollinearCracksMergeAtLargeWindows) {
+  Model m = build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.04, 0.03, kR));
+  FractureSet truth;
+  truth.fractures.push_back(make_segment_fracture({0.0141, 0.01663}, 0.01, 0.0, 1));
+  truth.fractures.push_back(make_segment_fracture({0.0261, 0.01663}, 0.01, 0.0, 2));
+  couple_fractures(m, truth);
+  SweepOptions opt;
+  opt.ratios = {0.5, 1.6};
+  opt.margin = 2.0 * kR;
+  const SweepResult s = run_window_sweep(m, Domain::rectangle(0, 0, 0.04, 0.03), truth, opt);
+  const InversionResult& small = s.points[0].inversion.result;
+  ASSERT_EQ(small.cracks.size(), 2u);
+  EXPECT_TRUE(small.merged_ids.empty());
+  EXPECT_EQ(small.fractures[0].status, MatchStatus::matched);
+  EXPECT_EQ(small.fractures[1].status, MatchStatus::matched);
+  const InversionResult& large = s.points[1].inversion.result;
+  ASSERT_EQ(large.cracks.size(), 1u);
+  EXPECT_EQ(large.merged_ids, (std::vector<std::int64_t>{1, 2}));
+  EXPECT_EQ(large.fractures[0].status, MatchStatus::merged);
+  EXPECT_EQ(large.fractures[1].status, MatchStatus::merged);
+  EXPECT_TRUE(std::isnan(large.mean_crack_error));
+}
+
+}  // namespace
+}  // namespace demdfn
