@@ -8,5 +8,6 @@ namespace demdfn::cli {
 
 void add_run_commands(CLI::App& app);  // run, validate
 void add_dfn_commands(CLI::App& app);  // dfn generate | import | stats | export
+void add_measure_commands(CLI::App& app);  // measure, invert
 
 }  // namespace demdfn::cli

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(DEMDFN_VERSION));
   demdfn::cli::add_run_commands(app);
   demdfn::cli::add_dfn_commands(app);
+  demdfn::cli::add_measure_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

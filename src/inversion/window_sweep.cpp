@@ -98,7 +98,8 @@ void write_sweep_png(const std::filesystem::path& path, const SweepResult& sweep
   }
   if (!d.empty()) lp.add("first difference", dx, d, plot::LineStyle::dashed);
   const std::size_t t = sweep.optimal.tolerance_index, kn = sweep.optimal.knee_index;
-  lp.annotate(x[t], e[t], fmt::format("tolerance: {:.1f}", x[t]));
+  lp.annotate(x[t], e[t],
+              fmt::format("{}: {:.1f}", kn == t ? "tolerance and knee" : "tolerance", x[t]));
   if (kn != t) lp.annotate(x[kn], e[kn], fmt::format("knee: {:.1f}", x[kn]));
   lp.save_png(path.string());
 }

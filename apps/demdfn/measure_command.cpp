@@ -1,0 +1,185 @@
+// `demdfn measure` and `demdfn invert`: coordination maps and crack inversion of a saved
+// model state (a stage's state.bin or a run's checkpoint.bin, or a folder holding one).
+// The callbacks only parse options and call the library; every bad value throws
+// demdfn::Error (printed by main, exit code 1).
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "core/error.hpp"
+#include "dfn/fracture_io.hpp"
+#include "inversion/window_sweep.hpp"
+#include "io/binary_stream.hpp"
+#include "io/checkpoint.hpp"
+#include "io/summary.hpp"
+#include "measure/coordination_map.hpp"
+#include "solver/model.hpp"
+
+namespace demdfn::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+Model load_state(const std::string& where) {
+  fs::path path = where;
+  if (fs::is_directory(path)) {
+    if (fs::exists(path / "state.bin"))
+      path /= "state.bin";
+    else if (fs::exists(path / "checkpoint.bin"))
+      path /= "checkpoint.bin";
+    else
+      throw Error(fmt::format("{}: no state.bin or checkpoint.bin in the folder", where));
+  }
+  const std::vector<unsigned char> bytes = read_checkpoint(path.string(), 0);
+  BinaryReader reader(bytes.data(), bytes.size());
+  Model m;
+  m.load(reader);
+  return m;
+}
+
+struct CommonArgs {
+  std::string state, out, rule = "paper", form = "itasca", fractures;
+  std::vector<double> sample;
+  double margin_ratio = 1.0;  // layout margin in particle diameters
+};
+
+void add_common(CLI::App* c, CommonArgs& a) {
+  c->add_option("STATE", a.state, "state.bin / checkpoint.bin, or a stage or run folder")
+      ->required();
+  c->add_option("--out", a.out, "output folder (created)")->required();
+  c->add_option("--rule", a.rule, "counting rule: paper, bonds-only, touching-only, "
+                                  "with-joints, with-walls");
+  c->add_option("--form", a.form, "coordination form: itasca (sum M / N) or thornton");
+  c->add_option("--sample", a.sample, "sample rectangle x0 y0 x1 y1 (m); default: disk extent")
+      ->expected(4);
+  c->add_option("--margin", a.margin_ratio,
+                "windows closer than this many particle diameters to the boundary are cut");
+  c->add_option("--fractures", a.fractures, "true DFN (any format dfn import reads)");
+}
+
+WindowOptions window_options(const CommonArgs& a) {
+  WindowOptions w;
+  const auto rule = count_rule_from_name(a.rule);
+  if (!rule) throw Error(fmt::format("--rule: unknown rule '{}'", a.rule));
+  w.rule = *rule;
+  const auto form = coordination_form_from_name(a.form);
+  if (!form) throw Error(fmt::format("--form: '{}' is neither itasca nor thornton", a.form));
+  w.form = *form;
+  return w;
+}
+
+Domain sample_of(const CommonArgs& a, const Model& m) {
+  if (a.sample.empty()) return model_extent(m);
+  return Domain::rectangle(a.sample[0], a.sample[1], a.sample[2], a.sample[3]);
+}
+
+nlohmann::json tally_json(const CoordinationTally& t) {
+  auto opt = [](std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
+  return {{"particles", t.particles}, {"contact_sum", t.contact_sum},
+          {"one_contact", t.one_contact}, {"no_contact", t.no_contact},
+          {"itasca", opt(t.itasca())}, {"thornton", opt(t.thornton())}};
+}
+
+struct MeasureArgs : CommonArgs {
+  std::optional<double> window, ratio, spacing;
+};
+
+void run_measure(const MeasureArgs& a) {
+  if (a.window.has_value() == a.ratio.has_value())
+    throw Error("give exactly one of --window and --window-ratio");
+  const Model m = load_state(a.state);
+  const WindowOptions w = window_options(a);
+  const double mean_r = m.mean_radius();
+  const double rw = a.window ? *a.window : window_radius_from_ratio(*a.ratio, mean_r);
+  const Domain sample = sample_of(a, m);
+  const WindowLayout layout =
+      grid_layout(sample, {rw, a.spacing.value_or(0.0), a.margin_ratio * 2.0 * mean_r});
+  const CoordinationMap map = measure_map(m, layout, w);
+  fs::create_directories(a.out);
+  const fs::path out = a.out;
+  std::optional<FractureSet> truth;
+  if (!a.fractures.empty()) truth = read_fractures(a.fractures);
+  std::vector<MauldonEstimate> mauldon;
+  if (truth) mauldon = mauldon_on_windows(*truth, layout, sample);
+  write_map_csv(out / "coordination_map.csv", map, truth ? &mauldon : nullptr);
+  write_map_png(out / "coordination_map.png", map, truth ? &*truth : nullptr);
+  write_map_vti(out / "coordination_map.vti", map);
+  nlohmann::json j{{"rule", to_string(w.rule)},
+                   {"form", to_string(w.form)},
+                   {"mean_radius_m", mean_r},
+                   {"window_radius_m", rw},
+                   {"window_ratio", rw / (2.0 * mean_r)},
+                   {"spacing_m", layout.spacing},
+                   {"nx", layout.nx},
+                   {"ny", layout.ny},
+                   {"global", tally_json(global_coordination(m, w.rule))}};
+  if (truth) {
+    const MapInversion inv = invert_map(map, *truth);
+    j["inversion"] = inversion_json(inv.result);
+    j["inversion"]["matrix_value"] = inv.binary.matrix_value;
+    j["inversion"]["threshold"] = inv.binary.threshold;
+  }
+  write_json(out / "coordination.json", j);
+  fmt::print("coordination map: {} x {} windows of R_w = {:.4g} m (R_w/2R = {:.3g}) -> {}\n",
+             layout.nx, layout.ny, rw, rw / (2.0 * mean_r), a.out);
+}
+
+struct InvertArgs : CommonArgs {
+  std::vector<double> ratios;
+  double tolerance = 0.05;
+  std::string threshold = "matrix";
+  double threshold_margin = 0.25;
+};
+
+void run_invert(const InvertArgs& a) {
+  if (a.fractures.empty()) throw Error("invert needs --fractures (the true DFN)");
+  const Model m = load_state(a.state);
+  const FractureSet truth = read_fractures(a.fractures);
+  SweepOptions o;
+  if (!a.ratios.empty()) o.ratios = a.ratios;
+  o.window = window_options(a);
+  o.margin = a.margin_ratio * 2.0 * m.mean_radius();
+  o.tolerance = a.tolerance;
+  if (a.threshold == "otsu")
+    o.inversion.threshold.method = ThresholdMethod::otsu;
+  else if (a.threshold != "matrix")
+    throw Error(fmt::format("--threshold: '{}' is neither matrix nor otsu", a.threshold));
+  o.inversion.threshold.margin = a.threshold_margin;
+  const SweepResult s = run_window_sweep(m, sample_of(a, m), truth, o);
+  fs::create_directories(a.out);
+  const fs::path out = a.out;
+  write_sweep_csv(out / "window_sweep.csv", s);
+  write_sweep_png(out / "window_sweep.png", s);
+  write_json(out / "window_sweep.json", sweep_json(s));
+  const auto x = s.ratios();
+  fmt::print("optimal R_w/2R: {:.3g} (tolerance), {:.3g} (knee) -> {}\n",
+             x[s.optimal.tolerance_index], x[s.optimal.knee_index], a.out);
+}
+
+}  // namespace
+
+void add_measure_commands(CLI::App& app) {
+  auto ma = std::make_shared<MeasureArgs>();
+  CLI::App* m = app.add_subcommand("measure", "coordination map of a saved model state");
+  add_common(m, *ma);
+  m->add_option("--window", ma->window, "window radius R_w (m)");
+  m->add_option("--window-ratio", ma->ratio, "window size R_w/2R (R: mean particle radius)");
+  m->add_option("--spacing", ma->spacing, "window spacing (m); default 2 R_w");
+  m->callback([ma] { run_measure(*ma); });
+
+  auto ia = std::make_shared<InvertArgs>();
+  CLI::App* i = app.add_subcommand("invert", "window sweep and crack inversion of a saved state");
+  add_common(i, *ia);
+  i->add_option("--ratios", ia->ratios, "R_w/2R values (default 0.5 0.6 ... 1.6)");
+  i->add_option("--tolerance", ia->tolerance, "optimal window: error tolerance");
+  i->add_option("--threshold", ia->threshold, "binarisation: matrix (median - margin) or otsu");
+  i->add_option("--threshold-margin", ia->threshold_margin, "margin below the matrix value");
+  i->callback([ia] { run_invert(*ia); });
+}
+
+}  // namespace demdfn::cli
