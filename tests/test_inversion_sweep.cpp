@@ -32,6 +32,10 @@ TEST(InversionSweep, SingleCrackErrorCurveAndOutputs) {
                 p.inversion.result.estimated_total_length * 1e3, p.error);
     EXPECT_TRUE(p.inversion.result.false_positives.empty()) << p.ratio;
     EXPECT_TRUE(std::isfinite(p.error));
+    // Mauldon on the same windows: the crack's two ends lie inside the sample, so n = 2
+    // over tangent windows covering it wherever both tips fall in usable windows.
+    EXPECT_GT(p.mauldon_m, 0u);
+    EXPECT_LE(p.mauldon_n, 2u);
   }
   // Small windows (R_w/2R 0.6 to 0.9; at 0.5 a window holds about one particle and the
   // crack falls apart into pieces): one crack within one spacing of the true length.

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -64,6 +65,21 @@ SweepResult run_window_sweep(const Model& model, const Domain& sample, const Fra
     p.windows = layout.size();
     p.cracked = p.inversion.binary.cracked_count;
     p.error = p.inversion.result.dfn_error;
+    for (const MauldonEstimate& e : mauldon_on_windows(truth, layout, sample)) {
+      if (!std::isfinite(e.p21)) continue;
+      ++p.mauldon_windows;
+      p.mauldon_n += e.ends_inside;
+      p.mauldon_m += e.intersections;
+    }
+    const double nw = static_cast<double>(p.mauldon_windows);
+    p.mauldon_mean_length = p.mauldon_n ? 0.5 * std::numbers::pi * p.radius *
+                                              static_cast<double>(p.mauldon_m) /
+                                              static_cast<double>(p.mauldon_n)
+                                        : kNaN;
+    p.mauldon_p21 = nw > 0 ? static_cast<double>(p.mauldon_m) / (4.0 * p.radius * nw) : kNaN;
+    p.mauldon_p20 = nw > 0 ? static_cast<double>(p.mauldon_n) /
+                                 (2.0 * std::numbers::pi * p.radius * p.radius * nw)
+                           : kNaN;
     s.points.push_back(std::move(p));
   }
   s.optimal = select_optimal_window(s.ratios(), s.errors(), options.tolerance);
@@ -72,13 +88,17 @@ SweepResult run_window_sweep(const Model& model, const Domain& sample, const Fra
 
 void write_sweep_csv(const std::filesystem::path& path, const SweepResult& sweep) {
   CsvWriter csv(path, {"ratio", "radius_m", "windows", "cracked", "cracks", "merged", "missed",
-                       "false_positives", "dfn_error", "mean_crack_error", "first_difference"});
+                       "false_positives", "dfn_error", "mean_crack_error", "first_difference",
+                       "mauldon_windows", "mauldon_n", "mauldon_m", "mauldon_mean_length_m",
+                       "mauldon_p21", "mauldon_p20"});
   for (std::size_t k = 0; k < sweep.points.size(); ++k) {
     const SweepPoint& p = sweep.points[k];
     const InversionResult& r = p.inversion.result;
     csv.row(p.ratio, p.radius, p.windows, p.cracked, r.cracks.size(), r.merged_ids.size(),
             r.missed_ids.size(), r.false_positives.size(), p.error, r.mean_crack_error,
-            k < sweep.optimal.first_differences.size() ? sweep.optimal.first_differences[k] : kNaN);
+            k < sweep.optimal.first_differences.size() ? sweep.optimal.first_differences[k] : kNaN,
+            p.mauldon_windows, p.mauldon_n, p.mauldon_m, p.mauldon_mean_length, p.mauldon_p21,
+            p.mauldon_p20);
   }
   csv.close();
 }
@@ -114,6 +134,14 @@ nlohmann::json sweep_json(const SweepResult& sweep) {
     j["cracked_windows"] = p.cracked;
     j["matrix_value"] = p.inversion.binary.matrix_value;
     j["threshold"] = p.inversion.binary.threshold;
+    j["mauldon"] = {{"windows", p.mauldon_windows},
+                    {"n", p.mauldon_n},
+                    {"m", p.mauldon_m},
+                    {"mean_length_m", std::isfinite(p.mauldon_mean_length)
+                                          ? nlohmann::json(p.mauldon_mean_length)
+                                          : nlohmann::json()},
+                    {"p21", p.mauldon_p21},
+                    {"p20", p.mauldon_p20}};
     pts.push_back(std::move(j));
   }
   const std::vector<double> x = sweep.ratios();

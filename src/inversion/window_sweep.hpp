@@ -50,6 +50,11 @@ struct SweepPoint {
   std::size_t windows = 0, cracked = 0;
   MapInversion inversion;
   double error = 0.0;  // DFN relative length error
+  // Mauldon estimators of the true DFN pooled over the windows inside the sample (the same
+  // circles): n and m summed, mean trace length (pi R_w / 2) (sum m / sum n) (NaN when
+  // sum n = 0), P21 = sum m / (4 R_w windows), P20 = sum n / (2 pi R_w^2 windows).
+  std::size_t mauldon_windows = 0, mauldon_n = 0, mauldon_m = 0;
+  double mauldon_mean_length = 0.0, mauldon_p21 = 0.0, mauldon_p20 = 0.0;
 };
 
 struct SweepResult {
@@ -64,7 +69,8 @@ SweepResult run_window_sweep(const Model& model, const Domain& sample, const Fra
                              const SweepOptions& options = {});
 
 // ratio,radius_m,windows,cracked,cracks,merged,missed,false_positives,dfn_error,
-// mean_crack_error,first_difference (NaN in the last row)
+// mean_crack_error,first_difference (NaN in the last row),mauldon_windows,mauldon_n,
+// mauldon_m,mauldon_mean_length_m,mauldon_p21,mauldon_p20
 void write_sweep_csv(const std::filesystem::path& path, const SweepResult& sweep);
 void write_sweep_png(const std::filesystem::path& path, const SweepResult& sweep,
                      const std::string& title = {});
