@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "measure/coordination.hpp"
 #include "measure/window.hpp"
+#include "measure/window_layout.hpp"
 #include "solver/model.hpp"
 
 namespace demdfn {
@@ -154,6 +155,42 @@ TEST(CoordinationWindow, StressWeightsStraddlingPairsByHalf) {
   EXPECT_DOUBLE_EQ(a.stress[1], 0.0);
   EXPECT_DOUBLE_EQ(a.stress[2], 0.0);
   EXPECT_DOUBLE_EQ(a.stress[3], 0.0);
+}
+
+TEST(CoordinationLayout, RectangleGridOfTangentCircles) {
+  const Domain sample = Domain::rectangle(0, 0, 10, 6);
+  const WindowLayout l = grid_layout(sample, {1.0, 0.0, 0.0});
+  EXPECT_EQ(l.nx, 5);
+  EXPECT_EQ(l.ny, 3);
+  EXPECT_DOUBLE_EQ(l.spacing, 2.0);
+  EXPECT_DOUBLE_EQ(l.centre(0).x, 1.0);
+  EXPECT_DOUBLE_EQ(l.centre(0).y, 1.0);
+  EXPECT_DOUBLE_EQ(l.centre(14).x, 9.0);
+  for (std::uint8_t f : l.flags) EXPECT_EQ(f, 0);  // tangent to the edge is inside
+  // A margin cuts the windows tangent to the edge, i.e. all but the middle row's inner three.
+  const WindowLayout m = grid_layout(sample, {1.0, 0.0, 0.1});
+  for (std::size_t k = 0; k < m.size(); ++k) {
+    const bool inner = k / 5 == 1 && k % 5 >= 1 && k % 5 <= 3;
+    EXPECT_EQ(m.flags[k], inner ? 0 : kWindowCut) << k;
+  }
+  // Spacing 3 over 10 x 6: 4 x 2 windows centred on the box; the outer ones stick out.
+  const WindowLayout s = grid_layout(sample, {1.0, 3.0, 0.0});
+  EXPECT_EQ(s.nx, 4);
+  EXPECT_EQ(s.ny, 2);
+  EXPECT_DOUBLE_EQ(s.centre(0).x, 0.5);
+  EXPECT_EQ(s.flags[0], kWindowCut);
+  EXPECT_EQ(s.flags[1], 0);
+  EXPECT_THROW(grid_layout(sample, {0.0, 0.0, 0.0}), Error);
+  EXPECT_DOUBLE_EQ(window_radius_from_ratio(0.8, 0.5e-3), 0.8e-3);
+}
+
+TEST(CoordinationLayout, DiscSampleCutsCornerWindows) {
+  const WindowLayout l = grid_layout(Domain::circle({0, 0}, 10), {2.0, 0.0, 0.0});
+  ASSERT_EQ(l.nx, 5);
+  EXPECT_DOUBLE_EQ(l.centre(0).x, -8.0);
+  EXPECT_EQ(l.flags[2 * 5 + 2], 0);           // centre
+  EXPECT_EQ(l.flags[2 * 5 + 4], 0);           // (8, 0): tangent inside
+  EXPECT_EQ(l.flags[4 * 5 + 4], kWindowCut);  // (8, 8)
 }
 
 }  // namespace
