@@ -12,6 +12,7 @@
 #include "inversion/crack_extraction.hpp"
 #include "inversion/crack_matching.hpp"
 #include "inversion/optimal_window.hpp"
+#include "inversion/skeleton.hpp"
 
 namespace demdfn {
 namespace {
@@ -219,6 +220,42 @@ TEST(InversionOptimalWindow, CurvesThatDoNotRiseChooseTheLargestWindow) {
   EXPECT_EQ(select_optimal_window(kRatios, line).knee_index, 11u);
   EXPECT_THROW(select_optimal_window({1.0, 0.5}, {0.1, 0.2}), Error);
   EXPECT_THROW(select_optimal_window({}, {}), Error);
+}
+
+TEST(InversionSkeleton, ThinningKeepsAThinLineAndThinsAThickOne) {
+  const RasterGeometry g{30, 10, 0.0, 0.0, 1.0};
+  std::vector<std::uint8_t> thick(g.size(), 0);
+  for (int j = 4; j <= 6; ++j)
+    for (int i = 3; i <= 25; ++i) thick[static_cast<std::size_t>(j) * 30 + i] = 1;
+  const auto t = thin_mask(thick, 30, 10);
+  std::size_t left = 0;
+  for (int i = 0; i < 30; ++i) {
+    int column = 0;
+    for (int j = 0; j < 10; ++j) column += t[static_cast<std::size_t>(j) * 30 + i];
+    EXPECT_LE(column, 1) << i;
+    left += static_cast<std::size_t>(column);
+  }
+  EXPECT_GE(left, 15u);
+  EXPECT_EQ(thin_mask(t, 30, 10), t);  // a skeleton is its own skeleton
+}
+
+TEST(InversionSkeleton, CrossedCracksComeOutAsTwo) {
+  const RasterGeometry g{60, 60, 0.0, 0.0, 1.0};
+  std::vector<std::uint8_t> m(g.size(), 0);
+  draw(m, g, {10, 30}, {50, 30});  // horizontal, 40 long
+  draw(m, g, {30, 12}, {30, 48});  // vertical, 36 long
+  ASSERT_EQ(extract_cracks(m, g).size(), 1u);  // one component
+  SkeletonOptions o;
+  o.length = LengthEstimator::centres;
+  const auto cracks = skeleton_cracks(m, g, o);
+  ASSERT_EQ(cracks.size(), 2u);
+  const bool first_h = axial_difference(cracks[0].angle_deg, 0.0) < 45.0;
+  const ExtractedCrack& h = first_h ? cracks[0] : cracks[1];
+  const ExtractedCrack& v = first_h ? cracks[1] : cracks[0];
+  EXPECT_LE(axial_difference(h.angle_deg, 0.0), 1.0);
+  EXPECT_LE(axial_difference(v.angle_deg, 90.0), 1.0);
+  EXPECT_LE(std::abs(h.length - 40.0), 1.0);
+  EXPECT_LE(std::abs(v.length - 36.0), 1.0);
 }
 
 }  // namespace

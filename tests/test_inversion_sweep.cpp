@@ -75,5 +75,32 @@ TEST(InversionSweep, NearbyCollinearCracksMergeAtLargeWindows) {
   EXPECT_TRUE(std::isnan(large.mean_crack_error));
 }
 
+TEST(InversionSweep, CrossedCracksSeparateWithTheSkeleton) {
+  Model m = build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.04, 0.03, kR));
+  FractureSet truth;
+  truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 0.0, 1));
+  truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 90.0, 2));
+  couple_fractures(m, truth);
+  SweepOptions opt;
+  opt.ratios = {0.6, 0.8};
+  opt.margin = 2.0 * kR;
+  const Domain sample = Domain::rectangle(0, 0, 0.04, 0.03);
+  const SweepResult plain = run_window_sweep(m, sample, truth, opt);
+  opt.inversion.skeleton = true;
+  const SweepResult skel = run_window_sweep(m, sample, truth, opt);
+  for (std::size_t k = 0; k < 2; ++k) {
+    // Components: one cross, reported as merged.
+    EXPECT_EQ(plain.points[k].inversion.result.merged_ids.size(), 2u);
+    const InversionResult& r = skel.points[k].inversion.result;
+    ASSERT_EQ(r.cracks.size(), 2u) << opt.ratios[k];
+    for (const FractureMatch& f : r.fractures) {
+      EXPECT_EQ(f.status, MatchStatus::matched) << f.id;
+      std::printf("skeleton, ratio %.1f: fracture %lld L_est %.2f mm, error %.3f\n",
+                  opt.ratios[k], static_cast<long long>(f.id), f.estimated_length * 1e3, f.error);
+      EXPECT_LE(std::abs(f.estimated_length - 0.02), 2.0 * skel.points[k].radius);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace demdfn

@@ -46,6 +46,7 @@ struct CommonArgs {
   std::string state, out, rule = "paper", form = "itasca", fractures;
   std::vector<double> sample;
   double margin_ratio = 1.0;  // layout margin in particle diameters
+  bool skeleton = false;
 };
 
 void add_common(CLI::App* c, CommonArgs& a) {
@@ -60,6 +61,7 @@ void add_common(CLI::App* c, CommonArgs& a) {
   c->add_option("--margin", a.margin_ratio,
                 "windows closer than this many particle diameters to the boundary are cut");
   c->add_option("--fractures", a.fractures, "true DFN (any format dfn import reads)");
+  c->add_flag("--skeleton", a.skeleton, "extract cracks from the skeleton (crossed cracks)");
 }
 
 WindowOptions window_options(const CommonArgs& a) {
@@ -119,7 +121,9 @@ void run_measure(const MeasureArgs& a) {
                    {"ny", layout.ny},
                    {"global", tally_json(global_coordination(m, w.rule))}};
   if (truth) {
-    const MapInversion inv = invert_map(map, *truth);
+    InversionOptions io;
+    io.skeleton = a.skeleton;
+    const MapInversion inv = invert_map(map, *truth, io);
     j["inversion"] = inversion_json(inv.result);
     j["inversion"]["matrix_value"] = inv.binary.matrix_value;
     j["inversion"]["threshold"] = inv.binary.threshold;
@@ -150,6 +154,7 @@ void run_invert(const InvertArgs& a) {
   else if (a.threshold != "matrix")
     throw Error(fmt::format("--threshold: '{}' is neither matrix nor otsu", a.threshold));
   o.inversion.threshold.margin = a.threshold_margin;
+  o.inversion.skeleton = a.skeleton;
   const SweepResult s = run_window_sweep(m, sample_of(a, m), truth, o);
   fs::create_directories(a.out);
   const fs::path out = a.out;

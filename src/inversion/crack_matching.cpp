@@ -1,6 +1,7 @@
 // Crack-to-fracture matching, per-crack and whole-DFN length errors, JSON output.
 #include "inversion/crack_matching.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -48,12 +49,12 @@ InversionResult match_cracks(std::vector<ExtractedCrack> cracks, const RasterGeo
   }
   for (std::size_t c = 0; c < r.cracks.size(); ++c)
     for (std::size_t f = 0; f < truth.size(); ++f) {
-      bool near = false;
+      std::size_t close = 0;
       for (std::size_t k : r.cracks[c].cells)
-        if (polyline_distance({raster.cx(k), raster.cy(k)}, truth.fractures[f]) <= dist) {
-          near = true;
-          break;
-        }
+        close += polyline_distance({raster.cx(k), raster.cy(k)}, truth.fractures[f]) <= dist;
+      const double need = std::max(
+          1.0, std::ceil(options.min_fraction * static_cast<double>(r.cracks[c].cells.size())));
+      const bool near = static_cast<double>(close) >= need;
       if (near) {
         r.crack_matches[c].fractures.push_back(f);
         r.crack_matches[c].fracture_ids.push_back(truth.fractures[f].id);

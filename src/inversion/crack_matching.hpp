@@ -1,8 +1,10 @@
 // Matching extracted cracks to the true fractures and the length errors (SPEC section 6).
-//   link         component c and fracture f are linked when at least one cell centre of c
-//                lies within match_distance of f's polyline (default: one raster spacing,
+//   link         component c and fracture f are linked when at least a fraction
+//                `min_fraction` (default 1/3, and at least one cell) of c's cell centres
+//                lie within match_distance of f's polyline (default: one raster spacing,
 //                since a cracked window's centre lies within R_w plus a link length of the
-//                fracture and R_w = spacing / 2 by default);
+//                fracture and R_w = spacing / 2 by default). The fraction keeps a crack that
+//                only touches another one where they cross from being linked to it;
 //   status of f  matched  exactly one linked component, linked to f alone;
 //                split    two or more linked components, each linked to f alone
 //                         (estimated length: their sum);
@@ -33,6 +35,7 @@ const char* to_string(MatchStatus status);
 
 struct MatchOptions {
   double match_distance = 0.0;  // m; 0: one raster spacing
+  double min_fraction = 1.0 / 3.0;  // of the component's cells near the fracture
 };
 
 struct FractureMatch {

@@ -12,6 +12,7 @@
 #include "inversion/binarise.hpp"
 #include "inversion/crack_matching.hpp"
 #include "inversion/optimal_window.hpp"
+#include "inversion/skeleton.hpp"
 #include "measure/coordination_map.hpp"
 
 namespace demdfn {
@@ -24,6 +25,8 @@ struct InversionOptions {
   bool include_cut_windows = false;  // cut windows take part in detection
   std::size_t min_cells = 1;
   LengthEstimator length = LengthEstimator::centres_plus_spacing;
+  bool skeleton = false;  // skeleton-based extraction (skeleton.hpp) instead of components
+  SkeletonOptions skeleton_options;
 };
 
 struct MapInversion {
