@@ -1,12 +1,10 @@
 // `demdfn measure` and `demdfn invert` on a saved state of a cracked hexagonal sample:
 // the map files, the JSON with global numbers and the inversion, the sweep files, and the
 // errors for contradictory or missing options.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
-
-#include <fmt/format.h>
-
 #include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
@@ -20,7 +18,8 @@ namespace demdfn {
 namespace {
 
 std::filesystem::path cracked_state(const std::filesystem::path& dir) {
-  Model m = build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.03, 0.02, 0.5e-3));
+  Model m =
+      build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.03, 0.02, 0.5e-3));
   FractureSet truth;
   truth.fractures.push_back(make_segment_fracture({0.0151, 0.01013}, 0.012, 0.0, 4));
   couple_fractures(m, truth);
@@ -33,9 +32,9 @@ std::filesystem::path cracked_state(const std::filesystem::path& dir) {
 
 TEST(CoordinationCli, MeasureWritesMapAndInversion) {
   const auto dir = cracked_state(testing::test_dir("coordination_cli_measure"));
-  const auto r = testing::run_demdfn(fmt::format("measure {} --window-ratio 0.8 --fractures {} --out {}",
-                                                 dir.string(), (dir / "dfn.csv").string(),
-                                                 (dir / "out").string()));
+  const auto r = testing::run_demdfn(
+      fmt::format("measure {} --window-ratio 0.8 --fractures {} --out {}", dir.string(),
+                  (dir / "dfn.csv").string(), (dir / "out").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* f : {"coordination_map.csv", "coordination_map.png", "coordination_map.vti",
                         "coordination.json"})
@@ -50,9 +49,9 @@ TEST(CoordinationCli, MeasureWritesMapAndInversion) {
 
 TEST(CoordinationCli, InvertWritesTheSweep) {
   const auto dir = cracked_state(testing::test_dir("coordination_cli_invert"));
-  const auto r = testing::run_demdfn(fmt::format("invert {} --ratios 0.6 1.0 1.6 --fractures {} --out {}",
-                                                 (dir / "state.bin").string(),
-                                                 (dir / "dfn.csv").string(), (dir / "out").string()));
+  const auto r = testing::run_demdfn(fmt::format(
+      "invert {} --ratios 0.6 1.0 1.6 --fractures {} --out {}", (dir / "state.bin").string(),
+      (dir / "dfn.csv").string(), (dir / "out").string()));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(std::filesystem::exists(dir / "out" / "window_sweep.png"));
   const auto j = nlohmann::json::parse(testing::read_file(dir / "out" / "window_sweep.json"));
@@ -62,16 +61,16 @@ TEST(CoordinationCli, InvertWritesTheSweep) {
 
 TEST(CoordinationCli, BadOptionsFail) {
   const auto dir = cracked_state(testing::test_dir("coordination_cli_errors"));
-  const auto both = testing::run_demdfn(fmt::format("measure {} --window 1e-3 --window-ratio 1 --out {}",
-                                                    dir.string(), (dir / "o").string()));
+  const auto both = testing::run_demdfn(fmt::format(
+      "measure {} --window 1e-3 --window-ratio 1 --out {}", dir.string(), (dir / "o").string()));
   EXPECT_EQ(both.exit_code, 1);
   EXPECT_NE(both.output.find("exactly one of --window and --window-ratio"), std::string::npos);
   const auto rule = testing::run_demdfn(fmt::format("measure {} --window 1e-3 --rule nope --out {}",
                                                     dir.string(), (dir / "o").string()));
   EXPECT_EQ(rule.exit_code, 1);
   EXPECT_NE(rule.output.find("unknown rule"), std::string::npos);
-  const auto nodfn = testing::run_demdfn(fmt::format("invert {} --out {}", dir.string(),
-                                                     (dir / "o").string()));
+  const auto nodfn =
+      testing::run_demdfn(fmt::format("invert {} --out {}", dir.string(), (dir / "o").string()));
   EXPECT_EQ(nodfn.exit_code, 1);
 }
 

@@ -168,8 +168,7 @@ TEST(CoordinationMap, WritesCsvPngAndVti) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "x,y,value,members,flag,porosity,sxx,sxy,syy,mauldon_n,mauldon_m,p21,p20,"
             "mauldon_mean_length");
-  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')),
-            layout.size() + 1);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')), layout.size() + 1);
   EXPECT_GT(std::filesystem::file_size(dir / "map.png"), 1000u);
   EXPECT_NE(testing::read_file(dir / "map.vti").find("Name=\"coordination\""), std::string::npos);
   // Mauldon: windows crossed by the crack see intersections; the total P21 is positive.

@@ -123,10 +123,10 @@ TEST(CoordinationWindow, CountRuleDecidesWhatCounts) {
 
 TEST(CoordinationWindow, LensAreaClosedForms) {
   const double pi = std::numbers::pi;
-  EXPECT_DOUBLE_EQ(disk_circle_intersection_area(1.0, 3.0, 1.5), pi);      // disk inside
-  EXPECT_DOUBLE_EQ(disk_circle_intersection_area(3.0, 1.0, 0.5), pi);      // circle inside
-  EXPECT_DOUBLE_EQ(disk_circle_intersection_area(1.0, 2.0, 3.0), 0.0);     // tangent outside
-  EXPECT_DOUBLE_EQ(disk_circle_intersection_area(1.0, 2.0, 1.0), pi);      // tangent inside
+  EXPECT_DOUBLE_EQ(disk_circle_intersection_area(1.0, 3.0, 1.5), pi);   // disk inside
+  EXPECT_DOUBLE_EQ(disk_circle_intersection_area(3.0, 1.0, 0.5), pi);   // circle inside
+  EXPECT_DOUBLE_EQ(disk_circle_intersection_area(1.0, 2.0, 3.0), 0.0);  // tangent outside
+  EXPECT_DOUBLE_EQ(disk_circle_intersection_area(1.0, 2.0, 1.0), pi);   // tangent inside
   // Two unit circles at distance 1: 2 pi / 3 - sqrt(3) / 2.
   EXPECT_NEAR(disk_circle_intersection_area(1.0, 1.0, 1.0), 2.0 * pi / 3.0 - std::sqrt(3.0) / 2.0,
               1e-14);

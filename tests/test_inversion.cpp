@@ -47,9 +47,8 @@ TEST(InversionRaster, RecoversLengthAndAngleWithinOnePixel) {
       ASSERT_EQ(cracks.size(), 1u) << dip << " " << length;
       EXPECT_LE(std::abs(cracks[0].length - length), 1.0) << dip << " " << length;
       // One pixel at the crack's end: the angle error moves an end by less than a pixel.
-      EXPECT_LE(axial_difference(cracks[0].angle_deg, dip) * std::numbers::pi / 180.0 *
-                    0.5 * length,
-                1.0)
+      EXPECT_LE(
+          axial_difference(cracks[0].angle_deg, dip) * std::numbers::pi / 180.0 * 0.5 * length, 1.0)
           << dip << " " << length;
       EXPECT_LE(std::hypot(cracks[0].centroid.x - c.x, cracks[0].centroid.y - c.y), 1.0);
     }
@@ -160,7 +159,7 @@ TEST(InversionMatching, MissedAndFalsePositivesAreReported) {
   const FractureSet truth = segments({{5, 5, 15, 5}, {5, 30, 15, 30}});
   const RasterGeometry g{40, 40, 0.0, 0.0, 1.0};
   std::vector<std::uint8_t> m(g.size(), 0);
-  draw(m, g, {5, 5}, {15, 5});    // the first crack
+  draw(m, g, {5, 5}, {15, 5});     // the first crack
   draw(m, g, {30, 20}, {35, 25});  // something that is no crack
   const InversionResult r = match_cracks(extract_cracks(m, g), g, truth);
   ASSERT_EQ(r.cracks.size(), 2u);
@@ -242,8 +241,8 @@ TEST(InversionSkeleton, ThinningKeepsAThinLineAndThinsAThickOne) {
 TEST(InversionSkeleton, CrossedCracksComeOutAsTwo) {
   const RasterGeometry g{60, 60, 0.0, 0.0, 1.0};
   std::vector<std::uint8_t> m(g.size(), 0);
-  draw(m, g, {10, 30}, {50, 30});  // horizontal, 40 long
-  draw(m, g, {30, 12}, {30, 48});  // vertical, 36 long
+  draw(m, g, {10, 30}, {50, 30});              // horizontal, 40 long
+  draw(m, g, {30, 12}, {30, 48});              // vertical, 36 long
   ASSERT_EQ(extract_cracks(m, g).size(), 1u);  // one component
   SkeletonOptions o;
   o.length = LengthEstimator::centres;

@@ -95,8 +95,8 @@ TEST(InversionSweep, CrossedCracksSeparateWithTheSkeleton) {
     ASSERT_EQ(r.cracks.size(), 2u) << opt.ratios[k];
     for (const FractureMatch& f : r.fractures) {
       EXPECT_EQ(f.status, MatchStatus::matched) << f.id;
-      std::printf("skeleton, ratio %.1f: fracture %lld L_est %.2f mm, error %.3f\n",
-                  opt.ratios[k], static_cast<long long>(f.id), f.estimated_length * 1e3, f.error);
+      std::printf("skeleton, ratio %.1f: fracture %lld L_est %.2f mm, error %.3f\n", opt.ratios[k],
+                  static_cast<long long>(f.id), f.estimated_length * 1e3, f.error);
       EXPECT_LE(std::abs(f.estimated_length - 0.02), 2.0 * skel.points[k].radius);
     }
   }

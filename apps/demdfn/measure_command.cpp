@@ -53,8 +53,9 @@ void add_common(CLI::App* c, CommonArgs& a) {
   c->add_option("STATE", a.state, "state.bin / checkpoint.bin, or a stage or run folder")
       ->required();
   c->add_option("--out", a.out, "output folder (created)")->required();
-  c->add_option("--rule", a.rule, "counting rule: paper, bonds-only, touching-only, "
-                                  "with-joints, with-walls");
+  c->add_option("--rule", a.rule,
+                "counting rule: paper, bonds-only, touching-only, "
+                "with-joints, with-walls");
   c->add_option("--form", a.form, "coordination form: itasca (sum M / N) or thornton");
   c->add_option("--sample", a.sample, "sample rectangle x0 y0 x1 y1 (m); default: disk extent")
       ->expected(4);
@@ -82,9 +83,9 @@ Domain sample_of(const CommonArgs& a, const Model& m) {
 
 nlohmann::json tally_json(const CoordinationTally& t) {
   auto opt = [](std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
-  return {{"particles", t.particles}, {"contact_sum", t.contact_sum},
+  return {{"particles", t.particles},     {"contact_sum", t.contact_sum},
           {"one_contact", t.one_contact}, {"no_contact", t.no_contact},
-          {"itasca", opt(t.itasca())}, {"thornton", opt(t.thornton())}};
+          {"itasca", opt(t.itasca())},    {"thornton", opt(t.thornton())}};
 }
 
 struct MeasureArgs : CommonArgs {

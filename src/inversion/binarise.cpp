@@ -56,12 +56,17 @@ Binarisation binarise(const std::vector<double>& values, const std::vector<std::
   Binarisation b;
   b.matrix_value = matrix_value(values, usable).value_or(std::numeric_limits<double>::quiet_NaN());
   switch (options.method) {
-    case ThresholdMethod::matrix_margin: b.threshold = b.matrix_value - options.margin; break;
+    case ThresholdMethod::matrix_margin:
+      b.threshold = b.matrix_value - options.margin;
+      break;
     case ThresholdMethod::otsu:
       // A map with a single value has nothing below its matrix value.
-      b.threshold = otsu_threshold(values, usable).value_or(-std::numeric_limits<double>::infinity());
+      b.threshold =
+          otsu_threshold(values, usable).value_or(-std::numeric_limits<double>::infinity());
       break;
-    case ThresholdMethod::fixed: b.threshold = options.fixed; break;
+    case ThresholdMethod::fixed:
+      b.threshold = options.fixed;
+      break;
   }
   b.cracked.assign(values.size(), 0);
   for (std::size_t k = 0; k < values.size(); ++k)

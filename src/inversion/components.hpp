@@ -19,7 +19,7 @@ struct RasterGeometry {
 };
 
 struct Components {
-  std::vector<std::int32_t> label;           // per cell, -1 for background
+  std::vector<std::int32_t> label;              // per cell, -1 for background
   std::vector<std::vector<std::size_t>> cells;  // per component
   std::size_t count() const { return cells.size(); }
 };

@@ -61,7 +61,8 @@ std::vector<ExtractedCrack> extract_cracks(const std::vector<std::uint8_t>& crac
   const Components comp = label_components(cracked, raster.nx, raster.ny);
   std::vector<ExtractedCrack> out;
   for (std::size_t k = 0; k < comp.count(); ++k)
-    if (comp.cells[k].size() >= min_cells) out.push_back(describe_component(comp.cells[k], raster, k, estimator));
+    if (comp.cells[k].size() >= min_cells)
+      out.push_back(describe_component(comp.cells[k], raster, k, estimator));
   return out;
 }
 

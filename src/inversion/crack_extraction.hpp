@@ -26,21 +26,19 @@ struct ExtractedCrack {
   double length = 0.0;             // m
   double angle_deg = 0.0;
   Vec2 centroid;
-  Vec2 end_a, end_b;               // centroid -+ length / 2 along the axis
-  double area = 0.0;               // m^2
+  Vec2 end_a, end_b;  // centroid -+ length / 2 along the axis
+  double area = 0.0;  // m^2
 };
 
 enum class LengthEstimator { centres_plus_spacing, centres };
 
-ExtractedCrack describe_component(const std::vector<std::size_t>& cells,
-                                  const RasterGeometry& raster, std::size_t index = 0,
-                                  LengthEstimator estimator = LengthEstimator::centres_plus_spacing);
+ExtractedCrack describe_component(
+    const std::vector<std::size_t>& cells, const RasterGeometry& raster, std::size_t index = 0,
+    LengthEstimator estimator = LengthEstimator::centres_plus_spacing);
 // Labels `cracked` and describes every component; components smaller than min_cells are
 // dropped (default 1: none dropped).
-std::vector<ExtractedCrack> extract_cracks(const std::vector<std::uint8_t>& cracked,
-                                           const RasterGeometry& raster,
-                                           std::size_t min_cells = 1,
-                                           LengthEstimator estimator =
-                                               LengthEstimator::centres_plus_spacing);
+std::vector<ExtractedCrack> extract_cracks(
+    const std::vector<std::uint8_t>& cracked, const RasterGeometry& raster,
+    std::size_t min_cells = 1, LengthEstimator estimator = LengthEstimator::centres_plus_spacing);
 
 }  // namespace demdfn

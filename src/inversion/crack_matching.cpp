@@ -19,15 +19,21 @@ double polyline_distance(Vec2 p, const Fracture& f) {
   return d;
 }
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 }  // namespace
 
 const char* to_string(MatchStatus status) {
   switch (status) {
-    case MatchStatus::matched: return "matched";
-    case MatchStatus::split: return "split";
-    case MatchStatus::merged: return "merged";
-    case MatchStatus::missed: return "missed";
+    case MatchStatus::matched:
+      return "matched";
+    case MatchStatus::split:
+      return "split";
+    case MatchStatus::merged:
+      return "merged";
+    case MatchStatus::missed:
+      return "missed";
   }
   return "?";
 }

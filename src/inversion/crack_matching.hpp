@@ -20,10 +20,9 @@
 //   mean crack error mean of the per-crack errors (NaN when none).
 #pragma once
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "dfn/fracture.hpp"
 #include "inversion/crack_extraction.hpp"
@@ -34,7 +33,7 @@ enum class MatchStatus { matched, split, merged, missed };
 const char* to_string(MatchStatus status);
 
 struct MatchOptions {
-  double match_distance = 0.0;  // m; 0: one raster spacing
+  double match_distance = 0.0;      // m; 0: one raster spacing
   double min_fraction = 1.0 / 3.0;  // of the component's cells near the fracture
 };
 
@@ -56,9 +55,9 @@ struct CrackMatch {
 
 struct InversionResult {
   std::vector<ExtractedCrack> cracks;
-  std::vector<CrackMatch> crack_matches;  // parallel to cracks
-  std::vector<FractureMatch> fractures;   // one per true fracture
-  std::vector<std::int64_t> merged_ids, missed_ids;  // fracture ids
+  std::vector<CrackMatch> crack_matches;                    // parallel to cracks
+  std::vector<FractureMatch> fractures;                     // one per true fracture
+  std::vector<std::int64_t> merged_ids, missed_ids;         // fracture ids
   std::vector<std::size_t> merged_cracks, false_positives;  // crack indices
   double dfn_error = 0.0;
   double mean_crack_error = 0.0;

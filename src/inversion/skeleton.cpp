@@ -81,7 +81,8 @@ std::vector<ExtractedCrack> skeleton_cracks(const std::vector<std::uint8_t>& cra
   const Components br = label_components(branch, nx, ny);
   const Components jn = label_components(junction, nx, ny);
   std::vector<ExtractedCrack> pieces;
-  for (std::size_t b = 0; b < br.count(); ++b) pieces.push_back(describe_component(br.cells[b], g, b, options.length));
+  for (std::size_t b = 0; b < br.count(); ++b)
+    pieces.push_back(describe_component(br.cells[b], g, b, options.length));
 
   // Union-find over branches: joined through a junction.
   std::vector<std::size_t> parent(br.count());

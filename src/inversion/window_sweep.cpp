@@ -2,11 +2,11 @@
 // optimal window, with CSV, PNG and JSON outputs.
 #include "inversion/window_sweep.hpp"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <limits>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "core/error.hpp"
 #include "io/csv_writer.hpp"

@@ -21,10 +21,10 @@ const char* to_string(CoordinationForm form);
 std::optional<CoordinationForm> coordination_form_from_name(const std::string& name);
 
 struct CoordinationTally {
-  std::size_t particles = 0;    // N
-  std::int64_t contact_sum = 0; // sum M_i (= 2 M_c)
-  std::size_t one_contact = 0;  // N_1
-  std::size_t no_contact = 0;   // N_0
+  std::size_t particles = 0;     // N
+  std::int64_t contact_sum = 0;  // sum M_i (= 2 M_c)
+  std::size_t one_contact = 0;   // N_1
+  std::size_t no_contact = 0;    // N_0
 
   void add(std::int32_t m);
   std::optional<double> itasca() const;    // nullopt when N = 0

@@ -16,7 +16,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<double> CoordinationMap::values() const {
   std::vector<double> v(windows.size());
-  for (std::size_t k = 0; k < windows.size(); ++k) v[k] = windows[k].defined ? windows[k].value : kNaN;
+  for (std::size_t k = 0; k < windows.size(); ++k)
+    v[k] = windows[k].defined ? windows[k].value : kNaN;
   return v;
 }
 
@@ -62,8 +63,8 @@ std::vector<MauldonEstimate> mauldon_on_windows(const FractureSet& truth,
 
 void write_map_csv(const std::filesystem::path& path, const CoordinationMap& map,
                    const std::vector<MauldonEstimate>* mauldon) {
-  std::vector<std::string> cols{"x", "y", "value", "members", "flag", "porosity", "sxx", "sxy",
-                                "syy"};
+  std::vector<std::string> cols{"x",        "y",   "value", "members", "flag",
+                                "porosity", "sxx", "sxy",   "syy"};
   if (mauldon)
     for (const char* c : {"mauldon_n", "mauldon_m", "p21", "p20", "mauldon_mean_length"})
       cols.emplace_back(c);

@@ -24,8 +24,7 @@ double disk_circle_intersection_area(double r, double big_r, double d) {
 
 namespace {
 
-void add_share(std::array<double, 4>& s, double fx, double fy, double lx, double ly,
-               double w) {
+void add_share(std::array<double, 4>& s, double fx, double fy, double lx, double ly, double w) {
   s[0] += w * fx * lx;
   s[1] += w * fx * ly;
   s[2] += w * fy * lx;
@@ -94,8 +93,7 @@ WindowMeasurement WindowMeasurer::measure(const WindowCircle& circle) const {
   const ParticleStore& p = model_.particles;
   std::vector<std::uint32_t> near;
   if (p.size() > 0)
-    grid_.query_disc(p.x, p.y, circle.centre.x, circle.centre.y, circle.radius + max_radius_,
-                     near);
+    grid_.query_disc(p.x, p.y, circle.centre.x, circle.centre.y, circle.radius + max_radius_, near);
   for (std::uint32_t k : near) {
     const double d = std::hypot(p.x[k] - circle.centre.x, p.y[k] - circle.centre.y);
     m.solid_area += disk_circle_intersection_area(p.radius[k], circle.radius, d);

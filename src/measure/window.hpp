@@ -41,10 +41,10 @@ struct WindowOptions {
 
 struct WindowMeasurement {
   WindowCircle circle;
-  CoordinationTally tally;      // members and their counts
-  double value = 0.0;           // coordination value, NaN when undefined
+  CoordinationTally tally;  // members and their counts
+  double value = 0.0;       // coordination value, NaN when undefined
   bool defined = false;
-  double solid_area = 0.0;      // m^2, sum of disk-circle intersection areas
+  double solid_area = 0.0;  // m^2, sum of disk-circle intersection areas
   double porosity = 1.0;
   std::array<double, 4> stress{0.0, 0.0, 0.0, 0.0};  // sxx, sxy, syx, syy, Pa
   std::size_t members() const { return tally.particles; }

@@ -30,7 +30,9 @@ struct WindowLayout {
   std::vector<std::uint8_t> flags;  // per window, row-major j * nx + i
   std::size_t size() const { return static_cast<std::size_t>(nx) * ny; }
   Vec2 centre(int i, int j) const { return {x0 + i * spacing, y0 + j * spacing}; }
-  Vec2 centre(std::size_t k) const { return centre(static_cast<int>(k % nx), static_cast<int>(k / nx)); }
+  Vec2 centre(std::size_t k) const {
+    return centre(static_cast<int>(k % nx), static_cast<int>(k / nx));
+  }
   WindowCircle circle(std::size_t k) const { return {centre(k), radius}; }
 };
 
