@@ -55,7 +55,8 @@ struct WindowMeasurement {
 double disk_circle_intersection_area(double r, double big_r, double d);
 
 // Measures many windows of one model state: counts, the particle grid and per-particle
-// stress contributions are computed once.
+// stress contributions are computed once. Keeps a reference to the model, which must
+// outlive the measurer and not move its particles while it is used.
 class WindowMeasurer {
  public:
   WindowMeasurer(const Model& model, const WindowOptions& options = {});
