@@ -37,10 +37,11 @@ const Model& prototype(double side, bool contacts) {
     slot = std::make_unique<Model>(demdfn::build_model(sample_config(side)));
     if (contacts) {
       for (auto& s : slot->bonds.state) s = demdfn::BondState::broken_tension;
-      // Shrink the lattice by 0.1 % so that every neighbour pair overlaps slightly.
+      // Shrink the lattice by 0.001 % so that every neighbour pair overlaps slightly (the
+      // sample stays near equilibrium: no rebuilds while it is timed).
       for (std::size_t p = 0; p < slot->particles.size(); ++p) {
-        slot->particles.x[p] *= 0.999;
-        slot->particles.y[p] *= 0.999;
+        slot->particles.x[p] *= 0.99999;
+        slot->particles.y[p] *= 0.99999;
       }
       slot->rebuild_contacts();
     }
