@@ -201,6 +201,31 @@ TEST(LabTest, StoppedAndResumedTestEqualsUninterruptedTest) {
     EXPECT_EQ(read_file(whole / f), read_file(parts / f)) << f;
 }
 
+TEST(LabTest, StagesAreMeasuredWithTheConfiguredWindows) {
+  Config c = lab_config(TestConfig::Kind::tension, 0.03, 0.03);
+  c.test.max_strain = 1e-4;
+  c.stages = {{"start", StageConfig::Kind::initial, 0.0}};
+  c.dfn = {"[[dfn]]\nkind = \"single\"\nlength = 0.012\ndip = 0\n"};
+  c.measure.window_ratios = {0.6, 1.0};
+  const auto dir = test_dir("lab_measure");
+  RunJobOptions o;
+  o.out = dir;
+  o.progress = false;
+  run_job(c, o);
+  const auto stage = dir / "stages" / "start";
+  for (const char* f : {"maps/coordination_rw0.60.csv", "maps/coordination_rw0.60.png", "maps/coordination_rw0.60.vti",
+                        "maps/coordination_rw1.00.csv", "window_sweep.csv", "window_sweep.png", "window_sweep.json"})
+    EXPECT_TRUE(std::filesystem::exists(stage / f)) << f;
+  const auto sweep = nlohmann::json::parse(read_file(stage / "window_sweep.json"));
+  ASSERT_EQ(sweep["points"].size(), 2u);
+  const auto& smallest = sweep["points"][0];
+  EXPECT_EQ(smallest["cracks"].size(), 1u) << "one crack found, no false positives at the boundary";
+  // Within one window spacing (2 R_w) of the true length.
+  const double spacing = 2.0 * smallest["radius_m"].get<double>();
+  EXPECT_LE(smallest["dfn_relative_length_error"].get<double>(), spacing / 0.012 + 1e-9);
+  EXPECT_TRUE(smallest["missed_fracture_ids"].empty());
+}
+
 TEST(TestCurve, ModuliPeakAndMismatchOfASyntheticCurve) {
   std::vector<CurveRow> rows;
   const double e = 30e9, nu = 0.2;

@@ -158,6 +158,24 @@ struct StageConfig {
   bool operator==(const StageConfig&) const = default;
 };
 
+// Coordination-number measurements made at every measurement stage (src/measure,
+// src/inversion): a coordination map per window size and, when the run has fractures, the
+// crack inversion and window sweep against them.
+struct MeasureConfig {
+  std::vector<double> window_ratios;  // R_w / 2R; empty: no measurement
+  std::string rule = "paper";         // contact counting rule (measure/contact_counting.hpp)
+  enum class Form { itasca, thornton };
+  Form form = Form::itasca;
+  double spacing_factor = 2.0;  // window spacing / R_w (2: tangent circles)
+  // Windows closer than this to the sample boundary (in mean particle diameters) are flagged
+  // as cut and kept out of crack detection: boundary disks have fewer contacts.
+  double margin = 1.0;
+  bool invert = true;           // with fractures: invert each map and sweep the window sizes
+  double tolerance = 0.05;      // optimal-window criterion (docs/coordination.md)
+
+  bool operator==(const MeasureConfig&) const = default;
+};
+
 struct Config {
   std::string source;  // file the config was read from (for messages)
   SampleConfig sample;
@@ -169,6 +187,7 @@ struct Config {
   OutputConfig output;
   TestConfig test;
   std::vector<StageConfig> stages;
+  MeasureConfig measure;
   // [[dfn]] entries (dfn/dfn_spec.hpp), kept as their resolved TOML text (file paths made
   // absolute): the fracture set is built from them when the model is built.
   std::vector<std::string> dfn;
@@ -178,7 +197,7 @@ struct Config {
   bool operator==(const Config& o) const {
     return sample == o.sample && packing == o.packing && material == o.material &&
            walls == o.walls && grips == o.grips && solver == o.solver && output == o.output &&
-           test == o.test && stages == o.stages && dfn == o.dfn;
+           test == o.test && stages == o.stages && measure == o.measure && dfn == o.dfn;
   }
 };
 

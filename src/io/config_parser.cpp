@@ -12,6 +12,7 @@
 #include "io/config_parser.hpp"
 
 #include "dfn/dfn_spec_toml.hpp"
+#include "measure/contact_counting.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -192,6 +193,15 @@ class Reader {
     }
     out.x = number((*array)[0], full(key));
     out.y = number((*array)[1], full(key));
+  }
+  // An array of numbers.
+  void read(std::string_view key, std::vector<double>& out) {
+    const toml::node* node = find(key);
+    if (node == nullptr) return;
+    const toml::array* array = node->as_array();
+    if (array == nullptr) fail_at(*node, key, fmt::format("expected an array of numbers, got {}", describe(*node)));
+    out.clear();
+    for (std::size_t k = 0; k < array->size(); ++k) out.push_back(number((*array)[k], full(key)));
   }
   // One of a list of names (config_writer's name_of spells them).
   template <class Enum>
@@ -427,6 +437,18 @@ void parse_test(Reader r, TestConfig& t) {
   r.read("record_interval", t.record_interval);
   r.read("fit_from", t.fit_from);
   r.read("fit_to", t.fit_to);
+  r.reject_unknown();
+}
+
+void parse_measure(Reader r, MeasureConfig& m) {
+  using Form = MeasureConfig::Form;
+  r.read("window_ratios", m.window_ratios);
+  r.read("rule", m.rule);
+  r.read("form", m.form, {Form::itasca, Form::thornton});
+  r.read("spacing_factor", m.spacing_factor);
+  r.read("margin", m.margin);
+  r.read("invert", m.invert);
+  r.read("tolerance", m.tolerance);
   r.reject_unknown();
 }
 
@@ -758,6 +780,19 @@ void validate(const Config& config, const Checker& c) {
   c.toml_integer(config.output.progress_interval, "output.progress_interval");
   validate_test(c, config);
   c.non_negative(config.material.joint.friction, "material.joint.friction", "Coulomb coefficient");
+  const MeasureConfig& m = config.measure;
+  for (double ratio : m.window_ratios) c.positive(ratio, "measure.window_ratios", "R_w / 2R");
+  c.require(count_rule_from_name(m.rule).has_value(), "measure.rule", [&] {
+    std::string valid;
+    for (const auto& n : count_rule_names()) valid += (valid.empty() ? "" : ", ") + std::string(n);
+    return fmt::format("unknown counting rule '{}'; expected one of {}", m.rule, valid);
+  });
+  c.positive(m.spacing_factor, "measure.spacing_factor", "window spacing / R_w");
+  c.non_negative(m.margin, "measure.margin", "mean particle diameters");
+  c.non_negative(m.tolerance, "measure.tolerance", "relative length error");
+  c.require(m.window_ratios.empty() || config.test.kind != TestConfig::Kind::none, "measure.window_ratios", [] {
+    return std::string("measurements are made at the measurement stages of a test: set test.type and add [[stage]] tables");
+  });
 }
 
 // Checks a [[dfn]] entry with the DFN parser and returns its TOML text (a [[dfn]] block) with the file path
@@ -801,6 +836,7 @@ Config parse_config(std::string_view toml_text, const std::string& source_name) 
   parse_solver(r.table("solver"), config.solver);
   parse_output(r.table("output"), config.output);
   parse_test(r.table("test"), config.test);
+  parse_measure(r.table("measure"), config.measure);
   for (Reader& stage : r.tables("stage"))
     config.stages.push_back(parse_stage(stage, config.stages.size()));
   for (const toml::table* entry : r.raw_tables("dfn")) config.dfn.push_back(resolved_dfn_entry(*entry, source_name));

@@ -58,6 +58,10 @@ std::string_view name_of(TestConfig::Kind kind) {
   return "?";
 }
 
+std::string_view name_of(MeasureConfig::Form form) {
+  return form == MeasureConfig::Form::thornton ? "thornton" : "itasca";
+}
+
 std::string_view name_of(StageConfig::Kind kind) {
   switch (kind) {
     case StageConfig::Kind::initial:
@@ -276,6 +280,18 @@ std::string to_toml(const Config& c) {
            "\"initial\" | \"strain\" | \"pre_peak\" | \"peak\" | \"post_peak\" | \"end\"");
     w.number("value", stage.value, "strain, or fraction of the peak");
   }
+
+  const MeasureConfig& m = c.measure;
+  w.header("[measure]");
+  std::string ratios;
+  for (double r : m.window_ratios) ratios += fmt::format("{}{}", ratios.empty() ? "" : ", ", toml_float(r));
+  w.key("window_ratios", "[" + ratios + "]", "R_w/2R at every stage; empty: no measurement");
+  w.name("rule", m.rule, "contact counting rule");
+  w.name("form", name_of(m.form), "\"itasca\" | \"thornton\"");
+  w.number("spacing_factor", m.spacing_factor, "window spacing / R_w");
+  w.number("margin", m.margin, "mean particle diameters kept from the boundary");
+  w.boolean("invert", m.invert);
+  w.number("tolerance", m.tolerance, "optimal-window criterion");
 
   for (const std::string& entry : c.dfn) w.raw(entry);
   return w.take();

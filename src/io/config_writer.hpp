@@ -17,5 +17,6 @@ std::string_view name_of(PackingConfig::Kind kind);
 std::string_view name_of(BondConfig::Scatter scatter);
 std::string_view name_of(TestConfig::Kind kind);
 std::string_view name_of(StageConfig::Kind kind);
+std::string_view name_of(MeasureConfig::Form form);
 
 }  // namespace demdfn

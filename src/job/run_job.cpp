@@ -21,7 +21,10 @@
 #include "coupling/fracture_coupling.hpp"
 #include "dfn/dfn_spec.hpp"
 #include "dfn/fracture_io.hpp"
+#include "inversion/window_sweep.hpp"
 #include "lab/lab_outputs.hpp"
+#include "measure/coordination_map.hpp"
+#include "measure/window_layout.hpp"
 #include "lab/lab_test.hpp"
 #include "solver/time_step.hpp"
 #include "measure/contact_counting.hpp"
@@ -61,9 +64,9 @@ std::string format_duration(double seconds) {
 
 std::string progress_line(const RunProgress& p) {
   const double pct = p.target > 0 ? 100.0 * static_cast<double>(p.step) / static_cast<double>(p.target) : 100.0;
-  return fmt::format("step {}/{} ({:5.1f} %)  t = {:.4g} s  {:.0f} steps/s  ETA {}  unbalanced {:.2e}  cracks {}",
-                     p.step, p.target, pct, p.simulated_time, p.steps_per_second,
-                     format_duration(p.eta_seconds), p.unbalanced_force_ratio, p.cracks);
+  return fmt::format("step {}/{} ({:5.1f} %)  t = {:.4g} s  {}{:.0f} steps/s  ETA {}  unbalanced {:.2e}  cracks {}",
+                     p.step, p.target, pct, p.simulated_time, p.status.empty() ? "" : p.status + "  ",
+                     p.steps_per_second, format_duration(p.eta_seconds), p.unbalanced_force_ratio, p.cracks);
 }
 
 struct Job {
@@ -159,6 +162,47 @@ struct Job {
                         {"time_s", row.time},         {"axial_strain", row.axial_strain},
                         {"axial_stress_pa", row.axial_stress}, {"cracks", state.cracks.size()}};
     write_json(dir / "stage.json", j);
+    measure_stage(dir, state, stage.name);
+  }
+
+  // The configured coordination-number measurements of one stage's state (docs/coordination.md):
+  // a map per window size and, with fractures, the inversion sweep against them.
+  void measure_stage(const fs::path& dir, const Model& state, const std::string& name) const {
+    const MeasureConfig& mc = config.measure;
+    if (mc.window_ratios.empty()) return;
+    WindowOptions window;
+    window.rule = *count_rule_from_name(mc.rule);
+    window.form = mc.form == MeasureConfig::Form::thornton ? CoordinationForm::thornton : CoordinationForm::itasca;
+    const Domain sample = sample_domain();
+    const double mean_r = state.mean_radius();
+    const fs::path maps = dir / "maps";
+    fs::create_directories(maps);
+    for (double ratio : mc.window_ratios) {
+      WindowLayoutOptions layout_options;
+      layout_options.radius = window_radius_from_ratio(ratio, mean_r);
+      layout_options.spacing = mc.spacing_factor * layout_options.radius;
+      layout_options.margin = mc.margin * 2.0 * mean_r;
+      const WindowLayout layout = grid_layout(sample, layout_options);
+      const CoordinationMap map = measure_map(state, layout, window);
+      const std::string stem = fmt::format("coordination_rw{:.2f}", ratio);
+      std::vector<MauldonEstimate> mauldon;
+      if (!fractures.fractures.empty()) mauldon = mauldon_on_windows(fractures, layout, sample);
+      write_map_csv(maps / (stem + ".csv"), map, mauldon.empty() ? nullptr : &mauldon);
+      write_map_png(maps / (stem + ".png"), map, fractures.fractures.empty() ? nullptr : &fractures,
+                    fmt::format("stage '{}': coordination number, R_w/2R = {:.2f}", name, ratio));
+      write_map_vti(maps / (stem + ".vti"), map);
+    }
+    if (!mc.invert || fractures.fractures.empty()) return;
+    SweepOptions sweep_options;
+    sweep_options.ratios = mc.window_ratios;
+    sweep_options.spacing_factor = mc.spacing_factor;
+    sweep_options.margin = mc.margin * 2.0 * mean_r;
+    sweep_options.window = window;
+    sweep_options.tolerance = mc.tolerance;
+    const SweepResult sweep = run_window_sweep(state, sample, fractures, sweep_options);
+    write_sweep_csv(dir / "window_sweep.csv", sweep);
+    write_sweep_png(dir / "window_sweep.png", sweep, fmt::format("stage '{}': crack length error", name));
+    write_json(dir / "window_sweep.json", sweep_json(sweep));
   }
 
   void save_checkpoint() const {
@@ -279,6 +323,11 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
   if (job.lab) {
     if (!resumed) job.lab->start(job.model, on_stage);
     cb.after_step = [&](Model& m) { return job.lab->after_step(m, on_stage); };
+    cb.status = [&]() -> std::string {
+      const auto& rows = job.lab->curve();
+      if (rows.empty()) return "loading starts";
+      return fmt::format("strain {:.4e}  stress {:.4g} MPa", rows.back().axial_strain, rows.back().axial_stress * 1e-6);
+    };
   }
   cb.on_checkpoint = [&](const Model&) { job.save_checkpoint(); };
   cb.on_progress = [&](const RunProgress& p) {

@@ -130,6 +130,10 @@ void write_map_vti(const std::filesystem::path& path, const CoordinationMap& map
   std::vector<double> value = map.values(), porosity(map.windows.size());
   std::vector<std::int32_t> members(map.windows.size());
   std::vector<std::uint8_t> flag = map.flags;
+  // VTK's ASCII readers cannot parse NaN: undefined windows (no member) are written as 0 and
+  // marked by the kWindowEmpty bit of `flag`.
+  for (double& v : value)
+    if (!std::isfinite(v)) v = 0.0;
   for (std::size_t k = 0; k < map.windows.size(); ++k) {
     porosity[k] = map.windows[k].porosity;
     members[k] = static_cast<std::int32_t>(map.windows[k].members());

@@ -30,6 +30,7 @@ RunStatus run_model(Model& model, const RunSchedule& schedule, const RunCallback
     p.eta_seconds = p.steps_per_second > 0.0 ? left / p.steps_per_second : 0.0;
     p.unbalanced_force_ratio = model.unbalanced_force_ratio();
     p.cracks = model.cracks.size();
+    if (cb.status) p.status = cb.status();
     return p;
   };
 

@@ -5,6 +5,7 @@
 #pragma once
 #include <cstdint>
 #include <functional>
+#include <string>
 
 #include "solver/model.hpp"
 
@@ -19,6 +20,7 @@ struct RunProgress {
   double eta_seconds = 0.0;
   double unbalanced_force_ratio = 0.0;
   std::size_t cracks = 0;
+  std::string status;  // extra text from RunCallbacks::status (e.g. a test's strain and stress)
 };
 
 struct RunSchedule {
@@ -36,6 +38,7 @@ struct RunCallbacks {
   std::function<bool()> stop_requested;  // polled every step; cheap
   // Called after every step; returning true ends the run (e.g. a test's stop criterion).
   std::function<bool(Model&)> after_step;
+  std::function<std::string()> status;  // appended to progress reports
 };
 
 enum class RunStatus { finished, stopped };
