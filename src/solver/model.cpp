@@ -31,6 +31,29 @@ bool Model::is_joint_pair(std::int32_t a, std::int32_t b) const {
   return std::binary_search(joint_pairs.begin(), joint_pairs.end(), pair_key(a, b));
 }
 
+namespace {
+
+// Carries the history (shear force, normal force, slip work) of the pairs present in both the
+// old and the fresh list, both sorted by `key`; the slip work of the pairs that left is added
+// to `retired`.
+template <class List, class Key>
+void carry_history(const List& old, List& fresh, Key key, double& retired) {
+  std::size_t o = 0;
+  for (std::size_t k = 0; k < fresh.size(); ++k) {
+    const std::uint64_t wanted = key(fresh, k);
+    while (o < old.size() && key(old, o) < wanted) retired += old.slip_work[o++];
+    if (o < old.size() && key(old, o) == wanted) {
+      fresh.fs[k] = old.fs[o];
+      fresh.fn[k] = old.fn[o];
+      fresh.slip_work[k] = old.slip_work[o];
+      ++o;
+    }
+  }
+  for (; o < old.size(); ++o) retired += old.slip_work[o];
+}
+
+}  // namespace
+
 std::int64_t Model::bond_between(std::int32_t a, std::int32_t b) const {
   const auto& inc = bonds.incidence;
   for (std::uint32_t e = inc.offsets[a]; e < inc.offsets[a + 1]; ++e) {
@@ -79,21 +102,9 @@ void Model::rebuild_contacts() {
         });
   }
   // Carry the shear history of pairs present in both lists (both sorted by (i, j)).
-  std::size_t o = 0;
-  for (std::size_t k = 0; k < fresh.size(); ++k) {
-    const std::uint64_t key = pair_key(fresh.i[k], fresh.j[k]);
-    while (o < contacts.size() && pair_key(contacts.i[o], contacts.j[o]) < key) {
-      friction_work_retired += contacts.slip_work[o];
-      ++o;
-    }
-    if (o < contacts.size() && pair_key(contacts.i[o], contacts.j[o]) == key) {
-      fresh.fs[k] = contacts.fs[o];
-      fresh.fn[k] = contacts.fn[o];
-      fresh.slip_work[k] = contacts.slip_work[o];
-      ++o;
-    }
-  }
-  for (; o < contacts.size(); ++o) friction_work_retired += contacts.slip_work[o];
+  carry_history(
+      contacts, fresh, [](const ContactList& l, std::size_t k) { return pair_key(l.i[k], l.j[k]); },
+      friction_work_retired);
   contacts = std::move(fresh);
   contacts.incidence.build(n, contacts.i, contacts.j);
 
@@ -111,23 +122,12 @@ void Model::rebuild_contacts() {
       }
     }
   }
-  o = 0;
-  auto wkey = [](const WallContactList& l, std::size_t k) {
-    return (static_cast<std::uint64_t>(l.wall[k]) << 32) | static_cast<std::uint64_t>(l.particle[k]);
-  };
-  for (std::size_t k = 0; k < fresh_walls.size(); ++k) {
-    while (o < wall_contacts.size() && wkey(wall_contacts, o) < wkey(fresh_walls, k)) {
-      friction_work_retired += wall_contacts.slip_work[o];
-      ++o;
-    }
-    if (o < wall_contacts.size() && wkey(wall_contacts, o) == wkey(fresh_walls, k)) {
-      fresh_walls.fs[k] = wall_contacts.fs[o];
-      fresh_walls.fn[k] = wall_contacts.fn[o];
-      fresh_walls.slip_work[k] = wall_contacts.slip_work[o];
-      ++o;
-    }
-  }
-  for (; o < wall_contacts.size(); ++o) friction_work_retired += wall_contacts.slip_work[o];
+  carry_history(
+      wall_contacts, fresh_walls,
+      [](const WallContactList& l, std::size_t k) {
+        return (static_cast<std::uint64_t>(l.wall[k]) << 32) | static_cast<std::uint64_t>(l.particle[k]);
+      },
+      friction_work_retired);
   wall_contacts = std::move(fresh_walls);
   std::vector<std::int32_t> none(wall_contacts.size(), -1);
   wall_contacts.incidence.build(n, wall_contacts.particle, none);
