@@ -8,12 +8,21 @@ endif()
 option(DEMDFN_BUILD_TESTS "Build the GoogleTest suite" ${DEMDFN_TOP_LEVEL})
 option(DEMDFN_BUILD_BENCH "Build the Google Benchmark targets" ${DEMDFN_TOP_LEVEL})
 option(DEMDFN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(DEMDFN_NATIVE "Use every instruction of the building machine's processor (-march=native)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
+endif()
+
+# No contraction of a*b+c into fused multiply-adds: the results are then the same bits with
+# and without -march=native (vector units and scalar code round every operation alike), so
+# state hashes do not depend on the machine that built the program.
+add_compile_options(-ffp-contract=off)
+if(DEMDFN_NATIVE)
+  add_compile_options(-march=native)
 endif()
 
 find_package(OpenMP REQUIRED)

@@ -56,7 +56,12 @@ fs::path example_images(const fs::path& dir, bool disc = false) {
   return dir / "images";
 }
 
-std::string quoted(const fs::path& p) { return "\"" + p.string() + "\""; }
+std::string quoted(const fs::path& p) {
+  std::string text = p.string();
+  text.insert(text.begin(), '"');
+  text.push_back('"');
+  return text;
+}
 
 nlohmann::json run(const fs::path& cfg, const fs::path& out) {
   // One thread: on a loaded machine a team of two waits on its barriers far longer than

@@ -11,7 +11,9 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/parallel.hpp"
+#include "core/static_ranges.hpp"
 #include "core/uniform_array.hpp"
+#include "solver/step_kernels.hpp"
 
 namespace demdfn {
 
@@ -199,63 +201,25 @@ const Model::ConstantMasks& Model::constant_masks() {
 }
 
 void Model::bond_forces() {
-  const std::size_t m = bonds.size();
-  const double dt = time_step;
-  const double tan_phi = bonds.tan_friction;
-  const double* x = particles.x.data();
-  const double* y = particles.y.data();
-  const double* vx = particles.vx.data();
-  const double* vy = particles.vy.data();
-  const double* om = particles.omega.data();
-  const double* r = particles.radius.data();
-  const std::int32_t* bi = bonds.i.data();
-  const std::int32_t* bj = bonds.j.data();
   const ConstantMasks& mask = constant_masks();
   if (!mask.any_intact_bond) {
     broken_this_step_ = 0;
     return;
   }
-  const UniformArray rest{bonds.rest_length.data(), mask.rest};
-  const UniformArray kn{bonds.kn.data(), mask.kn};
-  const UniformArray ks{bonds.ks.data(), mask.ks};
-  const UniformArray kb{bonds.kb.data(), mask.kb};
-  const UniformArray t_lim{bonds.tension_limit.data(), mask.tension};
-  const UniformArray m_fac{bonds.moment_factor.data(), mask.moment_factor};
-  const UniformArray s_lim{bonds.shear_limit.data(), mask.shear};
-  double* fn_arr = bonds.fn.data();
-  double* fs_arr = bonds.fs.data();
-  double* mo_arr = bonds.moment.data();
-  BondState* state = bonds.state.data();
-  PairForce* out = bonds.force.data();
+  const BondKernel kernel{particles.x.data(), particles.y.data(), particles.vx.data(),
+                          particles.vy.data(), particles.omega.data(), particles.radius.data(),
+                          bonds.i.data(), bonds.j.data(),
+                          {bonds.rest_length.data(), mask.rest}, {bonds.kn.data(), mask.kn},
+                          {bonds.ks.data(), mask.ks}, {bonds.kb.data(), mask.kb},
+                          {bonds.tension_limit.data(), mask.tension},
+                          {bonds.moment_factor.data(), mask.moment_factor},
+                          {bonds.shear_limit.data(), mask.shear}, time_step, bonds.tan_friction,
+                          bonds.fn.data(), bonds.fs.data(), bonds.moment.data(),
+                          bonds.state.data(), bonds.force.data()};
   std::uint64_t broken = 0;
-#pragma omp parallel for schedule(static) reduction(+ : broken) if (m > parallel_min())
-  for (std::size_t k = 0; k < m; ++k) {
-    // A bond that is not intact is skipped by the gather: its force slot is left as it is.
-    if (state[k] != BondState::intact) continue;
-    const std::int32_t a = bi[k], b = bj[k];
-    const double dx = x[b] - x[a], dy = y[b] - y[a];
-    const double d = std::sqrt(dx * dx + dy * dy);
-    const double inv_d = 1.0 / d;
-    const double nx = dx * inv_d, ny = dy * inv_d;
-    // Arms from the centres to the bond's mid-plane; the shear acts there.
-    const double half_gap = 0.5 * (d - r[a] - r[b]);
-    const double arm_a = r[a] + half_gap, arm_b = r[b] + half_gap;
-    const double slide =
-        ((vy[b] - vy[a]) * nx - (vx[b] - vx[a]) * ny - om[b] * arm_b - om[a] * arm_a) * dt;
-    const ParallelBondForces f = parallel_bond_update(kn[k], ks[k], kb[k], d - rest[k], fs_arr[k],
-                                                      mo_arr[k], slide, (om[b] - om[a]) * dt);
-    fn_arr[k] = f.fn;
-    fs_arr[k] = f.fs;
-    mo_arr[k] = f.moment;
-    state[k] = parallel_bond_failure(f, t_lim[k], m_fac[k], s_lim[k], tan_phi);
-    if (state[k] != BondState::intact) {
-      ++broken;
-      out[k] = PairForce{};
-      continue;
-    }
-    out[k] = PairForce{f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, arm_a * f.fs + f.moment,
-                       arm_b * f.fs - f.moment};
-  }
+  for (const std::uint64_t b : for_static_ranges<std::uint64_t>(
+           bonds.size(), [&](std::size_t begin, std::size_t end) { return bond_kernel(kernel, begin, end); }))
+    broken += b;
   broken_this_step_ = broken;
 }
 
@@ -391,50 +355,16 @@ void Model::wall_contact_forces() {
   }
 }
 
-namespace {
-
-// Adds the pair forces of one particle's incidence entries in their fixed order. With `state`
-// (bonds), entries whose bond is not intact are skipped: their force is zero, and adding a
-// zero to a sum that starts at +0.0 never changes its bits, so skipping is exact.
-inline void accumulate(const Incidence& inc, const PairForce* f, std::size_t p, double& fx,
-                       double& fy, double& tq, const BondState* state = nullptr) {
-  for (std::uint32_t e = inc.offsets[p]; e < inc.offsets[p + 1]; ++e) {
-    const std::uint32_t entry = inc.entries[e];
-    if (state && state[entry >> 1] != BondState::intact) continue;
-    const PairForce& g = f[entry >> 1];
-    const double sign = (entry & 1u) ? -1.0 : 1.0;
-    fx += sign * g.fx;
-    fy += sign * g.fy;
-    tq += (entry & 1u) ? g.torque_j : g.torque_i;
-  }
-}
-
-}  // namespace
-
 void Model::gather_forces() {
-  const std::size_t n = particles.size();
-  const bool any_bond = constant_masks().any_intact_bond;
-  const PairForce* bf = bonds.force.data();
-  const PairForce* cf = contacts.force.data();
-  const auto& wi = wall_contacts.incidence;
-  double* out_fx = particles.fx.data();
-  double* out_fy = particles.fy.data();
-  double* out_tq = particles.torque.data();
-#pragma omp parallel for schedule(static) if (n > parallel_min())
-  for (std::size_t p = 0; p < n; ++p) {
-    double fx = 0.0, fy = 0.0, tq = 0.0;
-    if (any_bond) accumulate(bonds.incidence, bf, p, fx, fy, tq, bonds.state.data());
-    accumulate(contacts.incidence, cf, p, fx, fy, tq);
-    for (std::uint32_t e = wi.offsets[p]; e < wi.offsets[p + 1]; ++e) {
-      const std::uint32_t k = wi.entries[e] >> 1;
-      fx += wall_contacts.force_x[k];
-      fy += wall_contacts.force_y[k];
-      tq += wall_contacts.torque[k];
-    }
-    out_fx[p] = fx;
-    out_fy[p] = fy;
-    out_tq[p] = tq;
-  }
+  const GatherKernel kernel{constant_masks().any_intact_bond ? &bonds.incidence : nullptr,
+                            bonds.state.data(), bonds.force.data(), &contacts.incidence,
+                            contacts.force.data(), &wall_contacts.incidence,
+                            wall_contacts.force_x.data(), wall_contacts.force_y.data(),
+                            wall_contacts.torque.data(), particles.fx.data(), particles.fy.data(),
+                            particles.torque.data()};
+  for_static_ranges<int>(particles.size(), [&](std::size_t begin, std::size_t end) {
+    return gather_kernel(kernel, begin, end);
+  });
 }
 
 void Model::grip_reactions() {
@@ -464,62 +394,20 @@ void Model::compute_forces() {
 }
 
 void Model::move_particles() {
-  const std::size_t n = particles.size();
-  const double dt = time_step;
-  const double alpha = damping;
-  double* x = particles.x.data();
-  double* y = particles.y.data();
-  double* th = particles.theta.data();
-  double* vx = particles.vx.data();
-  double* vy = particles.vy.data();
-  double* om = particles.omega.data();
-  const double* fx = particles.fx.data();
-  const double* fy = particles.fy.data();
-  const double* tq = particles.torque.data();
-  const double* im = particles.inv_mass.data();
-  const double* ii = particles.inv_inertia.data();
-  const double* r = particles.radius.data();
-  const std::uint8_t* fixed = particles.fixed.data();
-  double* dwork = damping_work.data();
-  const double* xr = x_ref_.data();
-  const double* yr = y_ref_.data();
-  double max_disp2 = 0.0;
-  double max_ratio2 = 0.0;
-  // Local non-viscous damping (PFC): F_d = -alpha |F| sign(v) per degree of freedom,
-  // with v the mid-step velocity carried from the previous step.
-  auto damped = [alpha](double f, double v) {
-    return f - alpha * std::abs(f) * static_cast<double>((v > 0.0) - (v < 0.0));
-  };
-#pragma omp parallel for schedule(static) reduction(max : max_disp2, max_ratio2) if (n > parallel_min())
-  for (std::size_t p = 0; p < n; ++p) {
-    // A prescribed degree of freedom (grip) keeps its velocity: its acceleration is masked.
-    const double free_x = (fixed[p] & kFixX) ? 0.0 : 1.0;
-    const double free_y = (fixed[p] & kFixY) ? 0.0 : 1.0;
-    const double free_r = (fixed[p] & kFixRotation) ? 0.0 : 1.0;
-    const double gx = damped(fx[p], vx[p]) * free_x;
-    const double gy = damped(fy[p], vy[p]) * free_y;
-    const double gt = damped(tq[p], om[p]) * free_r;
-    const double vx_new = vx[p] + gx * im[p] * dt;
-    const double vy_new = vy[p] + gy * im[p] * dt;
-    const double om_new = om[p] + gt * ii[p] * dt;
-    // Work of the damping forces over the step, with the step's mean velocity.
-    dwork[p] -= ((gx - fx[p] * free_x) * (vx[p] + vx_new) + (gy - fy[p] * free_y) * (vy[p] + vy_new) +
-                 (gt - tq[p] * free_r) * (om[p] + om_new)) *
-                0.5 * dt;
-    vx[p] = vx_new;
-    vy[p] = vy_new;
-    om[p] = om_new;
-    x[p] += vx[p] * dt;
-    y[p] += vy[p] * dt;
-    th[p] += om[p] * dt;
-    const double ddx = x[p] - xr[p], ddy = y[p] - yr[p];
-    max_disp2 = std::max(max_disp2, ddx * ddx + ddy * ddy);
-    const double ratio2 = (vx[p] * vx[p] + vy[p] * vy[p]) * (dt * dt) / (r[p] * r[p]);
-    // NaN compares false: make it the largest ratio so the guard sees it.
-    max_ratio2 = std::max(max_ratio2, ratio2 == ratio2 ? ratio2 : std::numeric_limits<double>::infinity());
+  const MotionKernel kernel{particles.x.data(), particles.y.data(), particles.theta.data(),
+                            particles.vx.data(), particles.vy.data(), particles.omega.data(),
+                            damping_work.data(), particles.fx.data(), particles.fy.data(),
+                            particles.torque.data(), particles.inv_mass.data(),
+                            particles.inv_inertia.data(), particles.radius.data(),
+                            particles.fixed.data(), x_ref_.data(), y_ref_.data(), time_step, damping};
+  MotionMaxima maxima;
+  for (const MotionMaxima& m : for_static_ranges<MotionMaxima>(
+           particles.size(), [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); })) {
+    maxima.displacement2 = std::max(maxima.displacement2, m.displacement2);
+    maxima.step_ratio2 = std::max(maxima.step_ratio2, m.step_ratio2);
   }
-  max_displacement_ = std::sqrt(max_disp2);
-  last_max_step_ratio_ = std::sqrt(max_ratio2);
+  max_displacement_ = std::sqrt(maxima.displacement2);
+  last_max_step_ratio_ = std::sqrt(maxima.step_ratio2);
 }
 
 void Model::move_walls() {

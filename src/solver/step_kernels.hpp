@@ -1,0 +1,272 @@
+// The hot loops of one time step (ARCHITECTURE.md, "One time step"), each a kernel over an
+// index range [begin, end) of its items with every array it touches in a struct passed by
+// value. Model::step runs them on static per-thread ranges (core/static_ranges.hpp).
+//
+// The bond and motion kernels are written without branches on the data (every item is
+// computed, results are selected), so that the compiler can vectorize them; the selected
+// values are the same bits the branching code produced, so results do not change.
+#pragma once
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+
+#include "bonds/bond_store.hpp"
+#include "bonds/parallel_bond_law.hpp"
+#include "core/incidence.hpp"
+#include "core/uniform_array.hpp"
+#include "particles/particle_store.hpp"
+
+namespace demdfn {
+
+struct BondKernel {
+  const double* x;
+  const double* y;
+  const double* vx;
+  const double* vy;
+  const double* omega;
+  const double* radius;
+  const std::int32_t* i;
+  const std::int32_t* j;
+  UniformArray rest, kn, ks, kb, tension_limit, moment_factor, shear_limit;
+  double dt;
+  double tan_friction;
+  double* fn;
+  double* fs;
+  double* moment;
+  BondState* state;
+  PairForce* force;
+};
+
+namespace detail {
+
+// The stiffnesses and strengths of BondKernel, read per bond (scattered bonds) ...
+struct BondConstantsPerItem {
+  UniformArray kn, ks, kb, tension_limit, moment_factor, shear_limit;
+};
+// ... or held in registers when every bond has the same bits (all masks 0). The rest length
+// is always read through its mask: in a packing it differs between bonds by a few ulps.
+struct BondConstantsShared {
+  double kn, ks, kb, tension_limit, moment_factor, shear_limit;
+};
+inline double constant_of(const UniformArray& a, std::size_t k) { return a[k]; }
+inline double constant_of(double value, std::size_t) { return value; }
+
+template <class Constants>
+std::uint64_t bond_loop(const BondKernel& K, const Constants C, std::size_t begin, std::size_t end) {
+  const double* __restrict x = K.x;
+  const double* __restrict y = K.y;
+  const double* __restrict vx = K.vx;
+  const double* __restrict vy = K.vy;
+  const double* __restrict om = K.omega;
+  const double* __restrict r = K.radius;
+  const std::int32_t* __restrict bi = K.i;
+  const std::int32_t* __restrict bj = K.j;
+  double* __restrict fn_arr = K.fn;
+  double* __restrict fs_arr = K.fs;
+  double* __restrict mo_arr = K.moment;
+  BondState* __restrict state = K.state;
+  PairForce* __restrict out = K.force;
+  const double dt = K.dt;
+  const double tan_friction = K.tan_friction;
+  std::uint64_t broken = 0;
+#pragma omp simd reduction(+ : broken)
+  for (std::size_t k = begin; k < end; ++k) {
+    // Every bond is computed; a bond that was not intact keeps its forces, its state and its
+    // (zero) force slot, so the values of its lanes are discarded.
+    const bool was_intact = state[k] == BondState::intact;
+    const std::int32_t a = bi[k], b = bj[k];
+    const double dx = x[b] - x[a], dy = y[b] - y[a];
+    const double d = std::sqrt(dx * dx + dy * dy);
+    const double inv_d = 1.0 / d;
+    const double nx = dx * inv_d, ny = dy * inv_d;
+    // Arms from the centres to the bond's mid-plane; the shear acts there.
+    const double half_gap = 0.5 * (d - r[a] - r[b]);
+    const double arm_a = r[a] + half_gap, arm_b = r[b] + half_gap;
+    const double slide =
+        ((vy[b] - vy[a]) * nx - (vx[b] - vx[a]) * ny - om[b] * arm_b - om[a] * arm_a) * dt;
+    const ParallelBondForces f = parallel_bond_update(
+        constant_of(C.kn, k), constant_of(C.ks, k), constant_of(C.kb, k), d - K.rest[k],
+        fs_arr[k], mo_arr[k], slide, (om[b] - om[a]) * dt);
+    const BondState s = parallel_bond_failure(f, constant_of(C.tension_limit, k),
+                                              constant_of(C.moment_factor, k),
+                                              constant_of(C.shear_limit, k), tan_friction);
+    const bool holds = was_intact && s == BondState::intact;
+    broken += (was_intact && !holds) ? 1u : 0u;
+    fn_arr[k] = was_intact ? f.fn : fn_arr[k];
+    fs_arr[k] = was_intact ? f.fs : fs_arr[k];
+    mo_arr[k] = was_intact ? f.moment : mo_arr[k];
+    state[k] = was_intact ? s : state[k];
+    out[k].fx = holds ? f.fn * nx - f.fs * ny : 0.0;
+    out[k].fy = holds ? f.fn * ny + f.fs * nx : 0.0;
+    out[k].torque_i = holds ? arm_a * f.fs + f.moment : 0.0;
+    out[k].torque_j = holds ? arm_b * f.fs - f.moment : 0.0;
+  }
+  return broken;
+}
+
+}  // namespace detail
+
+// Parallel-bond forces and failure (bonds/parallel_bond_law.hpp) of bonds [begin, end).
+// A bond that is not intact keeps its (zero) forces, state and force slot. Returns the number
+// of bonds that failed.
+inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::size_t end) {
+  if (begin >= end) return 0;
+  const bool shared = (K.kn.mask | K.ks.mask | K.kb.mask | K.tension_limit.mask |
+                       K.moment_factor.mask | K.shear_limit.mask) == 0;
+  if (shared)
+    return detail::bond_loop(K,
+                             detail::BondConstantsShared{K.kn.data[0], K.ks.data[0], K.kb.data[0],
+                                                         K.tension_limit.data[0],
+                                                         K.moment_factor.data[0], K.shear_limit.data[0]},
+                             begin, end);
+  return detail::bond_loop(K,
+                           detail::BondConstantsPerItem{K.kn, K.ks, K.kb, K.tension_limit,
+                                                        K.moment_factor, K.shear_limit},
+                           begin, end);
+}
+
+struct GatherKernel {
+  const Incidence* bonds;  // null: no intact bond, the bond table is not read
+  const BondState* bond_state;
+  const PairForce* bond_force;
+  const Incidence* contacts;
+  const PairForce* contact_force;
+  const Incidence* walls;
+  const double* wall_fx;
+  const double* wall_fy;
+  const double* wall_torque;
+  double* fx;
+  double* fy;
+  double* torque;
+};
+
+// Sums the forces of each particle in [begin, end): its bonds', then its contacts', then its
+// walls', each in the fixed order of the CSR tables. Bonds that are not intact are skipped:
+// their force is zero, and adding a zero to a sum that starts at +0.0 never changes its bits.
+inline int gather_kernel(const GatherKernel K, std::size_t begin, std::size_t end) {
+  const std::uint32_t* __restrict b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
+  const std::uint32_t* __restrict b_ent = K.bonds ? K.bonds->entries.data() : nullptr;
+  const std::uint32_t* __restrict c_off = K.contacts->offsets.data();
+  const std::uint32_t* __restrict c_ent = K.contacts->entries.data();
+  const std::uint32_t* __restrict w_off = K.walls->offsets.data();
+  const std::uint32_t* __restrict w_ent = K.walls->entries.data();
+  const BondState* __restrict state = K.bond_state;
+  const PairForce* __restrict bf = K.bond_force;
+  const PairForce* __restrict cf = K.contact_force;
+  double* __restrict out_fx = K.fx;
+  double* __restrict out_fy = K.fy;
+  double* __restrict out_tq = K.torque;
+  auto add = [](const PairForce& g, std::uint32_t entry, double& fx, double& fy, double& tq) {
+    const double sign = (entry & 1u) ? -1.0 : 1.0;
+    fx += sign * g.fx;
+    fy += sign * g.fy;
+    tq += (entry & 1u) ? g.torque_j : g.torque_i;
+  };
+  for (std::size_t p = begin; p < end; ++p) {
+    double fx = 0.0, fy = 0.0, tq = 0.0;
+    if (b_off) {
+      for (std::uint32_t e = b_off[p]; e < b_off[p + 1]; ++e) {
+        const std::uint32_t entry = b_ent[e];
+        if (state[entry >> 1] == BondState::intact) add(bf[entry >> 1], entry, fx, fy, tq);
+      }
+    }
+    for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e) add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
+    for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
+      const std::uint32_t k = w_ent[e] >> 1;
+      fx += K.wall_fx[k];
+      fy += K.wall_fy[k];
+      tq += K.wall_torque[k];
+    }
+    out_fx[p] = fx;
+    out_fy[p] = fy;
+    out_tq[p] = tq;
+  }
+  return 0;
+}
+
+struct MotionKernel {
+  double* x;
+  double* y;
+  double* theta;
+  double* vx;
+  double* vy;
+  double* omega;
+  double* damping_work;
+  const double* fx;
+  const double* fy;
+  const double* torque;
+  const double* inv_mass;
+  const double* inv_inertia;
+  const double* radius;
+  const std::uint8_t* fixed;
+  const double* x_ref;
+  const double* y_ref;
+  double dt;
+  double alpha;  // local damping coefficient
+};
+
+// The largest squared displacement since the last rebuild and the largest (|v| dt / r)^2.
+struct MotionMaxima {
+  double displacement2 = 0.0;
+  double step_ratio2 = 0.0;
+};
+
+// PFC local damping and the leapfrog update of particles [begin, end) (ARCHITECTURE.md, step 7).
+inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::size_t end) {
+  double* __restrict x = K.x;
+  double* __restrict y = K.y;
+  double* __restrict th = K.theta;
+  double* __restrict vx = K.vx;
+  double* __restrict vy = K.vy;
+  double* __restrict om = K.omega;
+  double* __restrict dwork = K.damping_work;
+  const double* __restrict fx = K.fx;
+  const double* __restrict fy = K.fy;
+  const double* __restrict tq = K.torque;
+  const double* __restrict im = K.inv_mass;
+  const double* __restrict ii = K.inv_inertia;
+  const double* __restrict r = K.radius;
+  const std::uint8_t* __restrict fixed = K.fixed;
+  const double* __restrict xr = K.x_ref;
+  const double* __restrict yr = K.y_ref;
+  const double dt = K.dt;
+  const double alpha = K.alpha;
+  // Local non-viscous damping (PFC): F_d = -alpha |F| sign(v) per degree of freedom,
+  // with v the mid-step velocity carried from the previous step.
+  auto damped = [alpha](double f, double v) {
+    return f - alpha * std::abs(f) * static_cast<double>((v > 0.0) - (v < 0.0));
+  };
+  double max_disp2 = 0.0;
+  double max_ratio2 = 0.0;
+  for (std::size_t p = begin; p < end; ++p) {
+    // A prescribed degree of freedom (grip) keeps its velocity: its acceleration is masked.
+    const double free_x = (fixed[p] & kFixX) ? 0.0 : 1.0;
+    const double free_y = (fixed[p] & kFixY) ? 0.0 : 1.0;
+    const double free_r = (fixed[p] & kFixRotation) ? 0.0 : 1.0;
+    const double gx = damped(fx[p], vx[p]) * free_x;
+    const double gy = damped(fy[p], vy[p]) * free_y;
+    const double gt = damped(tq[p], om[p]) * free_r;
+    const double vx_new = vx[p] + gx * im[p] * dt;
+    const double vy_new = vy[p] + gy * im[p] * dt;
+    const double om_new = om[p] + gt * ii[p] * dt;
+    // Work of the damping forces over the step, with the step's mean velocity.
+    dwork[p] -= ((gx - fx[p] * free_x) * (vx[p] + vx_new) + (gy - fy[p] * free_y) * (vy[p] + vy_new) +
+                 (gt - tq[p] * free_r) * (om[p] + om_new)) *
+                0.5 * dt;
+    vx[p] = vx_new;
+    vy[p] = vy_new;
+    om[p] = om_new;
+    x[p] += vx_new * dt;
+    y[p] += vy_new * dt;
+    th[p] += om_new * dt;
+    const double ddx = x[p] - xr[p], ddy = y[p] - yr[p];
+    max_disp2 = std::max(max_disp2, ddx * ddx + ddy * ddy);
+    const double ratio2 = (vx_new * vx_new + vy_new * vy_new) * (dt * dt) / (r[p] * r[p]);
+    // NaN compares false: make it the largest ratio so the guard sees it.
+    max_ratio2 = std::max(max_ratio2, ratio2 == ratio2 ? ratio2 : std::numeric_limits<double>::infinity());
+  }
+  return {max_disp2, max_ratio2};
+}
+
+}  // namespace demdfn
