@@ -7,7 +7,6 @@
 #include "bonds/parallel_bond_law.hpp"
 #include "contact/cell_grid.hpp"
 #include "contact/linear_contact_law.hpp"
-#include "contact/smooth_joint_law.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/parallel.hpp"
@@ -191,6 +190,7 @@ const Model::ConstantMasks& Model::constant_masks() {
     masks_.tension = uniform_mask(bonds.tension_limit);
     masks_.moment_factor = uniform_mask(bonds.moment_factor);
     masks_.shear = uniform_mask(bonds.shear_limit);
+    masks_.radius = uniform_mask(particles.radius);
     masks_.contact_kn = uniform_mask(contacts.kn);
     masks_.contact_ks = uniform_mask(contacts.ks);
     masks_.friction = uniform_mask(contacts.friction);
@@ -200,27 +200,27 @@ const Model::ConstantMasks& Model::constant_masks() {
   return masks_;
 }
 
-void Model::bond_forces() {
+BondKernel Model::bond_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  if (!mask.any_intact_bond) {
-    broken_this_step_ = 0;
-    return;
-  }
-  const BondKernel kernel{particles.x.data(), particles.y.data(), particles.vx.data(),
-                          particles.vy.data(), particles.omega.data(), particles.radius.data(),
-                          bonds.i.data(), bonds.j.data(),
-                          {bonds.rest_length.data(), mask.rest}, {bonds.kn.data(), mask.kn},
-                          {bonds.ks.data(), mask.ks}, {bonds.kb.data(), mask.kb},
-                          {bonds.tension_limit.data(), mask.tension},
-                          {bonds.moment_factor.data(), mask.moment_factor},
-                          {bonds.shear_limit.data(), mask.shear}, time_step, bonds.tan_friction,
-                          bonds.fn.data(), bonds.fs.data(), bonds.moment.data(),
-                          bonds.state.data(), bonds.force.data()};
-  std::uint64_t broken = 0;
+  return BondKernel{particles.x.data(), particles.y.data(), particles.vx.data(),
+                    particles.vy.data(), particles.omega.data(), {particles.radius.data(), mask.radius},
+                    bonds.i.data(), bonds.j.data(),
+                    {bonds.rest_length.data(), mask.rest}, {bonds.kn.data(), mask.kn},
+                    {bonds.ks.data(), mask.ks}, {bonds.kb.data(), mask.kb},
+                    {bonds.tension_limit.data(), mask.tension},
+                    {bonds.moment_factor.data(), mask.moment_factor},
+                    {bonds.shear_limit.data(), mask.shear}, time_step, bonds.tan_friction,
+                    bonds.fn.data(), bonds.fs.data(), bonds.moment.data(),
+                    bonds.state.data(), bonds.force.data()};
+}
+
+void Model::bond_forces() {
+  broken_this_step_ = 0;
+  if (!constant_masks().any_intact_bond) return;
+  const BondKernel kernel = bond_kernel_arguments();
   for (const std::uint64_t b : for_static_ranges<std::uint64_t>(
            bonds.size(), [&](std::size_t begin, std::size_t end) { return bond_kernel(kernel, begin, end); }))
-    broken += b;
-  broken_this_step_ = broken;
+    broken_this_step_ += b;
 }
 
 void Model::record_breaks() {
@@ -251,69 +251,22 @@ void Model::record_breaks() {
   rebuild_needed_ = true;  // the broken pairs become contact candidates
 }
 
-template <bool SmoothJoints>
-void Model::disk_contact_forces() {
-  const std::size_t m = contacts.size();
-  const double dt = time_step;
-  [[maybe_unused]] const double tan_dilation = joint_law.tan_dilation;
-  const double* x = particles.x.data();
-  const double* y = particles.y.data();
-  const double* vx = particles.vx.data();
-  const double* vy = particles.vy.data();
-  const double* om = particles.omega.data();
-  const double* r = particles.radius.data();
+ContactKernel Model::contact_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  const UniformArray kn{contacts.kn.data(), mask.contact_kn};
-  const UniformArray ks{contacts.ks.data(), mask.contact_ks};
-  const UniformArray mu{contacts.friction.data(), mask.friction};
-  const UniformArray touch{contacts.touch_distance.data(), mask.touch};
-  PairForce* out = contacts.force.data();
-#pragma omp parallel for schedule(static) if (m > parallel_min())
-  for (std::size_t k = 0; k < m; ++k) {
-    const std::int32_t a = contacts.i[k], b = contacts.j[k];
-    const double dx = x[b] - x[a], dy = y[b] - y[a];
-    const double d2 = dx * dx + dy * dy;
-    const double rsum = touch[k];
-    if (d2 >= rsum * rsum) {
-      contacts.fn[k] = contacts.fs[k] = 0.0;  // apart: the shear history is lost
-      if constexpr (SmoothJoints) contacts.dilation[k] = 0.0;
-      out[k] = PairForce{};
-      continue;
-    }
-    const double d = std::sqrt(d2);
-    const double nx = dx / d, ny = dy / d;
-    const double overlap = rsum - d;
-    const double arm_a = r[a] - 0.5 * overlap, arm_b = r[b] - 0.5 * overlap;
-    if constexpr (SmoothJoints) {
-      if (contacts.kind[k] == ContactKind::joint) {
-        // Forces in the joint's frame, through the disk centres: the joint's displacements are
-        // those of the centres, so a lever arm would let it work on rotations that no strain
-        // energy accounts for (and a compression run then diverged).
-        const double jx = contacts.joint_nx[k], jy = contacts.joint_ny[k];
-        const double tx = -jy, ty = jx;
-        const double closure = contacts.joint_touch[k] - (dx * jx + dy * jy);
-        const double du = ((vx[b] - vx[a]) * tx + (vy[b] - vy[a]) * ty) * dt;
-        const SmoothJointResult c =
-            smooth_joint(closure, kn[k], ks[k], mu[k], tan_dilation,
-                         contacts.fs[k], contacts.dilation[k], du);
-        contacts.fn[k] = c.fn;
-        contacts.fs[k] = c.fs;
-        contacts.dilation[k] = c.dilation;
-        contacts.slip_work[k] += c.slip_work;
-        out[k] = PairForce{-c.fn * jx + c.fs * tx, -c.fn * jy + c.fs * ty, 0.0, 0.0};  // on i
-        continue;
-      }
-    }
-    const double slide =
-        ((vy[b] - vy[a]) * nx - (vx[b] - vx[a]) * ny - om[b] * arm_b - om[a] * arm_a) * dt;
-    const LinearContactResult c = linear_contact(overlap, kn[k], ks[k], mu[k], contacts.fs[k], slide);
-    contacts.fn[k] = c.fn;
-    contacts.fs[k] = c.fs;
-    // Most pairs stick: adding their zero slip would change nothing but stream the array.
-    if (c.slip_work != 0.0) contacts.slip_work[k] += c.slip_work;
-    // Compression pushes i away from j (along -n).
-    out[k] = PairForce{-c.fn * nx - c.fs * ny, -c.fn * ny + c.fs * nx, arm_a * c.fs, arm_b * c.fs};
-  }
+  return ContactKernel{particles.x.data(), particles.y.data(), particles.vx.data(),
+                       particles.vy.data(), particles.omega.data(), particles.radius.data(),
+                       &contacts, {contacts.kn.data(), mask.contact_kn},
+                       {contacts.ks.data(), mask.contact_ks}, {contacts.friction.data(), mask.friction},
+                       {contacts.touch_distance.data(), mask.touch}, time_step, joint_law.tan_dilation,
+                       contacts.force.data()};
+}
+
+void Model::disk_contact_forces() {
+  const ContactKernel kernel = contact_kernel_arguments();
+  const bool smooth = joint_law.kind == JointLaw::Kind::smooth;
+  for_static_ranges<int>(contacts.size(), [&](std::size_t begin, std::size_t end) {
+    return smooth ? contact_kernel<true>(kernel, begin, end) : contact_kernel<false>(kernel, begin, end);
+  });
 }
 
 void Model::wall_contact_forces() {
@@ -355,13 +308,17 @@ void Model::wall_contact_forces() {
   }
 }
 
+GatherKernel Model::gather_kernel_arguments() {
+  return GatherKernel{constant_masks().any_intact_bond ? &bonds.incidence : nullptr,
+                      bonds.force.data(), &contacts.incidence,
+                      contacts.force.data(), &wall_contacts.incidence,
+                      wall_contacts.force_x.data(), wall_contacts.force_y.data(),
+                      wall_contacts.torque.data(), particles.fx.data(), particles.fy.data(),
+                      particles.torque.data()};
+}
+
 void Model::gather_forces() {
-  const GatherKernel kernel{constant_masks().any_intact_bond ? &bonds.incidence : nullptr,
-                            bonds.state.data(), bonds.force.data(), &contacts.incidence,
-                            contacts.force.data(), &wall_contacts.incidence,
-                            wall_contacts.force_x.data(), wall_contacts.force_y.data(),
-                            wall_contacts.torque.data(), particles.fx.data(), particles.fy.data(),
-                            particles.torque.data()};
+  const GatherKernel kernel = gather_kernel_arguments();
   for_static_ranges<int>(particles.size(), [&](std::size_t begin, std::size_t end) {
     return gather_kernel(kernel, begin, end);
   });
@@ -384,22 +341,23 @@ void Model::compute_forces() {
   if (rebuild_needed_) rebuild_contacts();
   bond_forces();
   record_breaks();
-  if (joint_law.kind == JointLaw::Kind::smooth)
-    disk_contact_forces<true>();
-  else
-    disk_contact_forces<false>();
+  disk_contact_forces();
   wall_contact_forces();
   gather_forces();
   grip_reactions();
 }
 
+MotionKernel Model::motion_kernel_arguments() {
+  return MotionKernel{particles.x.data(), particles.y.data(), particles.theta.data(),
+                      particles.vx.data(), particles.vy.data(), particles.omega.data(),
+                      damping_work.data(), particles.fx.data(), particles.fy.data(),
+                      particles.torque.data(), particles.inv_mass.data(),
+                      particles.inv_inertia.data(), particles.radius.data(),
+                      particles.fixed.data(), x_ref_.data(), y_ref_.data(), time_step, damping};
+}
+
 void Model::move_particles() {
-  const MotionKernel kernel{particles.x.data(), particles.y.data(), particles.theta.data(),
-                            particles.vx.data(), particles.vy.data(), particles.omega.data(),
-                            damping_work.data(), particles.fx.data(), particles.fy.data(),
-                            particles.torque.data(), particles.inv_mass.data(),
-                            particles.inv_inertia.data(), particles.radius.data(),
-                            particles.fixed.data(), x_ref_.data(), y_ref_.data(), time_step, damping};
+  const MotionKernel kernel = motion_kernel_arguments();
   MotionMaxima maxima;
   for (const MotionMaxima& m : for_static_ranges<MotionMaxima>(
            particles.size(), [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); })) {

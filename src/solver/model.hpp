@@ -14,6 +14,12 @@
 
 namespace demdfn {
 
+// The argument structs of the step's kernels (solver/step_kernels.hpp).
+struct BondKernel;
+struct ContactKernel;
+struct GatherKernel;
+struct MotionKernel;
+
 struct CrackEvent {
   std::uint64_t step = 0;
   double time = 0.0;
@@ -143,8 +149,11 @@ class Model {
 
  private:
   void bond_forces();
-  template <bool SmoothJoints>
   void disk_contact_forces();
+  BondKernel bond_kernel_arguments();
+  ContactKernel contact_kernel_arguments();
+  GatherKernel gather_kernel_arguments();
+  MotionKernel motion_kernel_arguments();
   void wall_contact_forces();
   void gather_forces();
   void grip_reactions();
@@ -159,6 +168,7 @@ class Model {
     bool any_intact_bond = true;  // bonds never become intact again, so none: skip them all
     std::size_t rest, kn, ks, kb, tension, moment_factor, shear;  // bonds
     std::size_t contact_kn, contact_ks, friction, touch;          // disk contacts
+    std::size_t radius;                                           // disks
   };
   const ConstantMasks& constant_masks();
   ConstantMasks masks_;

@@ -13,6 +13,9 @@
 
 #include "bonds/bond_store.hpp"
 #include "bonds/parallel_bond_law.hpp"
+#include "contact/linear_contact_law.hpp"
+#include "contact/smooth_joint_law.hpp"
+#include "contact/contact_list.hpp"
 #include "core/incidence.hpp"
 #include "core/uniform_array.hpp"
 #include "particles/particle_store.hpp"
@@ -25,7 +28,7 @@ struct BondKernel {
   const double* vx;
   const double* vy;
   const double* omega;
-  const double* radius;
+  UniformArray radius;  // of the disks
   const std::int32_t* i;
   const std::int32_t* j;
   UniformArray rest, kn, ks, kb, tension_limit, moment_factor, shear_limit;
@@ -40,26 +43,26 @@ struct BondKernel {
 
 namespace detail {
 
-// The stiffnesses and strengths of BondKernel, read per bond (scattered bonds) ...
-struct BondConstantsPerItem {
-  UniformArray kn, ks, kb, tension_limit, moment_factor, shear_limit;
+// The stiffnesses and strengths of BondKernel and the disk radii, read per item (plain
+// arrays: contiguous vector loads) ...
+template <class Value>
+struct BondConstants {
+  Value kn, ks, kb, tension_limit, moment_factor, shear_limit;
+  Value radius;  // of the disks, by particle index
 };
-// ... or held in registers when every bond has the same bits (all masks 0). The rest length
-// is always read through its mask: in a packing it differs between bonds by a few ulps.
-struct BondConstantsShared {
-  double kn, ks, kb, tension_limit, moment_factor, shear_limit;
-};
-inline double constant_of(const UniformArray& a, std::size_t k) { return a[k]; }
+// ... or held in registers when every item has the same bits (masks 0). The rest length is
+// chosen apart: in a packing it differs between bonds by a few ulps.
+inline double constant_of(const double* values, std::size_t k) { return values[k]; }
 inline double constant_of(double value, std::size_t) { return value; }
 
-template <class Constants>
-std::uint64_t bond_loop(const BondKernel& K, const Constants C, std::size_t begin, std::size_t end) {
+template <class Constants, class Rest>
+std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest, std::size_t begin,
+                        std::size_t end) {
   const double* __restrict x = K.x;
   const double* __restrict y = K.y;
   const double* __restrict vx = K.vx;
   const double* __restrict vy = K.vy;
   const double* __restrict om = K.omega;
-  const double* __restrict r = K.radius;
   const std::int32_t* __restrict bi = K.i;
   const std::int32_t* __restrict bj = K.j;
   double* __restrict fn_arr = K.fn;
@@ -81,26 +84,30 @@ std::uint64_t bond_loop(const BondKernel& K, const Constants C, std::size_t begi
     const double inv_d = 1.0 / d;
     const double nx = dx * inv_d, ny = dy * inv_d;
     // Arms from the centres to the bond's mid-plane; the shear acts there.
-    const double half_gap = 0.5 * (d - r[a] - r[b]);
-    const double arm_a = r[a] + half_gap, arm_b = r[b] + half_gap;
+    const double ra = constant_of(C.radius, a), rb = constant_of(C.radius, b);
+    const double half_gap = 0.5 * (d - ra - rb);
+    const double arm_a = ra + half_gap, arm_b = rb + half_gap;
     const double slide =
         ((vy[b] - vy[a]) * nx - (vx[b] - vx[a]) * ny - om[b] * arm_b - om[a] * arm_a) * dt;
     const ParallelBondForces f = parallel_bond_update(
-        constant_of(C.kn, k), constant_of(C.ks, k), constant_of(C.kb, k), d - K.rest[k],
+        constant_of(C.kn, k), constant_of(C.ks, k), constant_of(C.kb, k), d - constant_of(rest, k),
         fs_arr[k], mo_arr[k], slide, (om[b] - om[a]) * dt);
     const BondState s = parallel_bond_failure(f, constant_of(C.tension_limit, k),
                                               constant_of(C.moment_factor, k),
                                               constant_of(C.shear_limit, k), tan_friction);
     const bool holds = was_intact && s == BondState::intact;
     broken += (was_intact && !holds) ? 1u : 0u;
-    fn_arr[k] = was_intact ? f.fn : fn_arr[k];
-    fs_arr[k] = was_intact ? f.fs : fs_arr[k];
-    mo_arr[k] = was_intact ? f.moment : mo_arr[k];
-    state[k] = was_intact ? s : state[k];
-    out[k].fx = holds ? f.fn * nx - f.fs * ny : 0.0;
-    out[k].fy = holds ? f.fn * ny + f.fs * nx : 0.0;
-    out[k].torque_i = holds ? arm_a * f.fs + f.moment : 0.0;
-    out[k].torque_j = holds ? arm_b * f.fs - f.moment : 0.0;
+    if (was_intact) {  // masked stores
+      fn_arr[k] = f.fn;
+      fs_arr[k] = f.fs;
+      mo_arr[k] = f.moment;
+      state[k] = s;
+    }
+    PairForce& g = out[k];
+    g.fx = holds ? f.fn * nx - f.fs * ny : 0.0;
+    g.fy = holds ? f.fn * ny + f.fs * nx : 0.0;
+    g.torque_i = holds ? arm_a * f.fs + f.moment : 0.0;
+    g.torque_j = holds ? arm_b * f.fs - f.moment : 0.0;
   }
   return broken;
 }
@@ -113,22 +120,106 @@ std::uint64_t bond_loop(const BondKernel& K, const Constants C, std::size_t begi
 inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::size_t end) {
   if (begin >= end) return 0;
   const bool shared = (K.kn.mask | K.ks.mask | K.kb.mask | K.tension_limit.mask |
-                       K.moment_factor.mask | K.shear_limit.mask) == 0;
-  if (shared)
-    return detail::bond_loop(K,
-                             detail::BondConstantsShared{K.kn.data[0], K.ks.data[0], K.kb.data[0],
-                                                         K.tension_limit.data[0],
-                                                         K.moment_factor.data[0], K.shear_limit.data[0]},
-                             begin, end);
-  return detail::bond_loop(K,
-                           detail::BondConstantsPerItem{K.kn, K.ks, K.kb, K.tension_limit,
-                                                        K.moment_factor, K.shear_limit},
-                           begin, end);
+                       K.moment_factor.mask | K.shear_limit.mask | K.radius.mask) == 0;
+  auto with_rest = [&](auto rest) {
+    if (shared)
+      return detail::bond_loop(
+          K,
+          detail::BondConstants<double>{K.kn.data[0], K.ks.data[0], K.kb.data[0], K.tension_limit.data[0],
+                                        K.moment_factor.data[0], K.shear_limit.data[0], K.radius.data[0]},
+          rest, begin, end);
+    return detail::bond_loop(
+        K,
+        detail::BondConstants<const double*>{K.kn.data, K.ks.data, K.kb.data, K.tension_limit.data,
+                                             K.moment_factor.data, K.shear_limit.data, K.radius.data},
+        rest, begin, end);
+  };
+  return K.rest.mask == 0 ? with_rest(K.rest.data[0]) : with_rest(K.rest.data);
+}
+
+struct ContactKernel {
+  const double* x;
+  const double* y;
+  const double* vx;
+  const double* vy;
+  const double* omega;
+  const double* radius;
+  ContactList* contacts;
+  UniformArray kn, ks, friction, touch;
+  double dt;
+  double tan_dilation;  // smooth joints
+  PairForce* force;
+};
+
+// Disk-disk contact forces of contacts [begin, end): the linear contact law, or for joint
+// contacts with SmoothJoints the smooth-joint law (contact/smooth_joint_law.hpp).
+template <bool SmoothJoints>
+int contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end) {
+  const double* __restrict x = K.x;
+  const double* __restrict y = K.y;
+  const double* __restrict vx = K.vx;
+  const double* __restrict vy = K.vy;
+  const double* __restrict om = K.omega;
+  const double* __restrict r = K.radius;
+  ContactList& C = *K.contacts;
+  const std::int32_t* __restrict ci = C.i.data();
+  const std::int32_t* __restrict cj = C.j.data();
+  double* __restrict fn_arr = C.fn.data();
+  double* __restrict fs_arr = C.fs.data();
+  double* __restrict slip_arr = C.slip_work.data();
+  PairForce* __restrict out = K.force;
+  const double dt = K.dt;
+  for (std::size_t k = begin; k < end; ++k) {
+    const std::int32_t a = ci[k], b = cj[k];
+    const double dx = x[b] - x[a], dy = y[b] - y[a];
+    const double d2 = dx * dx + dy * dy;
+    const double rsum = K.touch[k];
+    if (d2 >= rsum * rsum) {
+      fn_arr[k] = fs_arr[k] = 0.0;  // apart: the shear history is lost
+      if constexpr (SmoothJoints) C.dilation[k] = 0.0;
+      out[k] = PairForce{};
+      continue;
+    }
+    const double d = std::sqrt(d2);
+    const double nx = dx / d, ny = dy / d;
+    const double overlap = rsum - d;
+    const double arm_a = r[a] - 0.5 * overlap, arm_b = r[b] - 0.5 * overlap;
+    if constexpr (SmoothJoints) {
+      if (C.kind[k] == ContactKind::joint) {
+        // Forces in the joint's frame, through the disk centres: the joint's displacements are
+        // those of the centres, so a lever arm would let it work on rotations that no strain
+        // energy accounts for (and a compression run then diverged).
+        const double jx = C.joint_nx[k], jy = C.joint_ny[k];
+        const double tx = -jy, ty = jx;
+        const double closure = C.joint_touch[k] - (dx * jx + dy * jy);
+        const double du = ((vx[b] - vx[a]) * tx + (vy[b] - vy[a]) * ty) * dt;
+        const SmoothJointResult c = smooth_joint(closure, K.kn[k], K.ks[k], K.friction[k],
+                                                 K.tan_dilation, fs_arr[k], C.dilation[k], du);
+        fn_arr[k] = c.fn;
+        fs_arr[k] = c.fs;
+        C.dilation[k] = c.dilation;
+        slip_arr[k] += c.slip_work;
+        out[k] = PairForce{-c.fn * jx + c.fs * tx, -c.fn * jy + c.fs * ty, 0.0, 0.0};  // on i
+        continue;
+      }
+    }
+    const double slide =
+        ((vy[b] - vy[a]) * nx - (vx[b] - vx[a]) * ny - om[b] * arm_b - om[a] * arm_a) * dt;
+    const LinearContactResult c =
+        linear_contact(overlap, K.kn[k], K.ks[k], K.friction[k], fs_arr[k], slide);
+    fn_arr[k] = c.fn;
+    fs_arr[k] = c.fs;
+    // Most pairs stick: adding their zero slip would change nothing but stream the array.
+    if (c.slip_work != 0.0) slip_arr[k] += c.slip_work;
+    // Compression pushes i away from j (along -n).
+    out[k] =
+        PairForce{-c.fn * nx - c.fs * ny, -c.fn * ny + c.fs * nx, arm_a * c.fs, arm_b * c.fs};
+  }
+  return 0;
 }
 
 struct GatherKernel {
   const Incidence* bonds;  // null: no intact bond, the bond table is not read
-  const BondState* bond_state;
   const PairForce* bond_force;
   const Incidence* contacts;
   const PairForce* contact_force;
@@ -142,8 +233,9 @@ struct GatherKernel {
 };
 
 // Sums the forces of each particle in [begin, end): its bonds', then its contacts', then its
-// walls', each in the fixed order of the CSR tables. Bonds that are not intact are skipped:
-// their force is zero, and adding a zero to a sum that starts at +0.0 never changes its bits.
+// walls', each in the fixed order of the CSR tables. A bond that is not intact has a zero force
+// slot (the bond kernel writes it every evaluation), and adding a zero to a sum that starts at
+// +0.0 never changes its bits, so it needs no test.
 inline int gather_kernel(const GatherKernel K, std::size_t begin, std::size_t end) {
   const std::uint32_t* __restrict b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
   const std::uint32_t* __restrict b_ent = K.bonds ? K.bonds->entries.data() : nullptr;
@@ -151,7 +243,6 @@ inline int gather_kernel(const GatherKernel K, std::size_t begin, std::size_t en
   const std::uint32_t* __restrict c_ent = K.contacts->entries.data();
   const std::uint32_t* __restrict w_off = K.walls->offsets.data();
   const std::uint32_t* __restrict w_ent = K.walls->entries.data();
-  const BondState* __restrict state = K.bond_state;
   const PairForce* __restrict bf = K.bond_force;
   const PairForce* __restrict cf = K.contact_force;
   double* __restrict out_fx = K.fx;
@@ -168,10 +259,11 @@ inline int gather_kernel(const GatherKernel K, std::size_t begin, std::size_t en
     if (b_off) {
       for (std::uint32_t e = b_off[p]; e < b_off[p + 1]; ++e) {
         const std::uint32_t entry = b_ent[e];
-        if (state[entry >> 1] == BondState::intact) add(bf[entry >> 1], entry, fx, fy, tq);
+        add(bf[entry >> 1], entry, fx, fy, tq);
       }
     }
-    for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e) add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
+    for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e)
+      add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
     for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
       const std::uint32_t k = w_ent[e] >> 1;
       fx += K.wall_fx[k];
@@ -239,6 +331,7 @@ inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::
   };
   double max_disp2 = 0.0;
   double max_ratio2 = 0.0;
+#pragma omp simd reduction(max : max_disp2, max_ratio2)
   for (std::size_t p = begin; p < end; ++p) {
     // A prescribed degree of freedom (grip) keeps its velocity: its acceleration is masked.
     const double free_x = (fixed[p] & kFixX) ? 0.0 : 1.0;
