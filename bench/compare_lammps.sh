@@ -1,42 +1,62 @@
 #!/usr/bin/env bash
 # Step throughput of demdfn beside LAMMPS (Debian package `lammps`) on the same 2D hex
-# lattice of bonded disks, in the same invocation. Writes bench/results/step_throughput.csv.
+# lattice of bonded disks, in the same invocation. On a shared machine the speed of a core
+# changes from minute to minute, so the two programs run in turn for several rounds and the
+# best rate of each case is kept (DEMDFN_BENCH_ROUNDS, default 3).
+# Writes bench/results/step_throughput.csv (this run) and appends it to
+# bench/results/step_throughput_history.csv.
 # Usage: bench/compare_lammps.sh [build-dir]   (default build/release; needs lmp on PATH)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build/release}
+rounds=${DEMDFN_BENCH_ROUNDS:-3}
 ref=${DEMDFN_SHARED:-../shared}/bench/lammps_hex_bonds_gran.in
 results=bench/results
 mkdir -p "$results"
 command -v lmp >/dev/null || { echo "lmp not found: apt-get install lammps" >&2; exit 1; }
 [ -f "$ref" ] || { echo "LAMMPS reference input not found: $ref" >&2; exit 1; }
+[ -x "$build/bench/demdfn_bench" ] || { echo "$build/bench/demdfn_bench not built" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-lammps() {  # nx ny nsteps -> "atoms particle_steps_per_s"
-  OMP_NUM_THREADS=1 lmp -in "$ref" -log none -screen "$tmp/lmp.txt" -var nx "$1" -var ny "$2" -var nsteps "$3" >/dev/null
-  python3 - "$tmp/lmp.txt" <<'PY'
+lammps() {  # name nx ny nsteps -> appends "name atoms particle_steps_per_s" to lammps.txt
+  OMP_NUM_THREADS=1 lmp -in "$ref" -log none -screen "$tmp/lmp.txt" -var nx "$2" -var ny "$3" -var nsteps "$4" >/dev/null
+  python3 - "$tmp/lmp.txt" "$1" >>"$tmp/lammps.txt" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
 m = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)
 t, steps, atoms = float(m.group(1)), int(m.group(2)), int(m.group(3))
-print(atoms, steps * atoms / t)
+print(sys.argv[2], atoms, steps * atoms / t)
 PY
 }
 
-echo "running LAMMPS (1 thread) ..." >&2
-read -r lmp_small_n lmp_small_rate < <(lammps 100 58 4000)
-read -r lmp_large_n lmp_large_rate < <(lammps 1000 578 100)
-echo "running demdfn ..." >&2
-"$build/bench/demdfn_bench" --benchmark_format=json --benchmark_out="$tmp/demdfn.json" \
-  --benchmark_out_format=json >/dev/null
+for round in $(seq 1 "$rounds"); do
+  echo "round $round of $rounds: LAMMPS (1 thread) ..." >&2
+  lammps paper 100 58 4000
+  lammps million 1000 578 100
+  echo "round $round of $rounds: demdfn ..." >&2
+  "$build/bench/demdfn_bench" --benchmark_format=json --benchmark_out="$tmp/demdfn_$round.json" \
+    --benchmark_out_format=json >/dev/null
+done
 
-python3 - "$tmp/demdfn.json" "$results/step_throughput.csv" "$lmp_small_n" "$lmp_small_rate" \
-  "$lmp_large_n" "$lmp_large_rate" <<'PY'
-import csv, datetime, json, os, platform, sys
-data = json.load(open(sys.argv[1]))
-out = sys.argv[2]
-lmp = {"paper": (int(sys.argv[3]), float(sys.argv[4])), "million": (int(sys.argv[5]), float(sys.argv[6]))}
+native=$(grep -s '^DEMDFN_NATIVE:BOOL=' "$build/CMakeCache.txt" | cut -d= -f2 || true)
+python3 - "$results/step_throughput.csv" "$results/step_throughput_history.csv" "$tmp/lammps.txt" \
+  "${native:-unknown}" "$rounds" "$tmp"/demdfn_*.json <<'PY'
+import csv, datetime, json, os, sys
+out, history, lammps_file, native, rounds = sys.argv[1:6]
+best_lmp = {}
+for line in open(lammps_file):
+    case, atoms, rate = line.split()
+    if case not in best_lmp or float(rate) > best_lmp[case][1]:
+        best_lmp[case] = (int(atoms), float(rate))
+best = {}
+for path in sys.argv[6:]:
+    for b in json.load(open(path))["benchmarks"]:
+        name = b["name"].split("/")[0].replace("BM_", "")
+        key = ("paper" if name.startswith("PaperModel") else "million",
+               "bonded" if name.endswith("Bonded") else "contacts", int(b["threads"]))
+        if key not in best or b["particle_steps_per_s"] > best[key]["particle_steps_per_s"]:
+            best[key] = b
 cpu = "unknown"
 try:
     for line in open("/proc/cpuinfo"):
@@ -45,27 +65,32 @@ try:
 except OSError:
     pass
 rows = []
-for b in data["benchmarks"]:
-    name = b["name"].split("/")[0].replace("BM_", "")
-    size = "paper" if name.startswith("PaperModel") else "million"
-    variant = "bonded" if name.endswith("Bonded") else "contacts"
+for (case, variant, threads), b in sorted(best.items(), key=lambda kv: (kv[0][0] != "paper", kv[0][1], kv[0][2])):
     rate = b["particle_steps_per_s"]
-    lmp_n, lmp_rate = lmp[size]
+    lmp_n, lmp_rate = best_lmp[case]
+    one_thread = best.get((case, variant, 1))
     rows.append({
         "date": datetime.date.today().isoformat(), "cpu": cpu, "cores": os.cpu_count(),
-        "case": size, "variant": variant, "particles": int(b["particles"]),
-        "threads": int(b["threads"]), "demdfn_particle_steps_per_s": f"{rate:.4g}",
+        "demdfn_native": native, "rounds": rounds,
+        "case": case, "variant": variant, "particles": int(b["particles"]), "threads": threads,
+        "demdfn_particle_steps_per_s": f"{rate:.4g}",
         "lammps_particles": lmp_n, "lammps_particle_steps_per_s_1thread": f"{lmp_rate:.4g}",
-        "ratio_per_core": f"{rate / b['threads'] / lmp_rate:.3g}",
+        "ratio_per_core": f"{rate / threads / lmp_rate:.3g}",
         "ratio_vs_lammps_1thread": f"{rate / lmp_rate:.3g}",
+        "speedup_vs_1thread": f"{rate / one_thread['particle_steps_per_s']:.3g}" if one_thread else "",
     })
-new = not os.path.exists(out)
-with open(out, "a", newline="") as f:
+with open(out, "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
+    w.writeheader()
+    w.writerows(rows)
+new = not os.path.exists(history) or os.path.getsize(history) == 0
+with open(history, "a", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
     if new:
         w.writeheader()
     w.writerows(rows)
 for r in rows:
     print(f"{r['case']:8s} {r['variant']:8s} threads={r['threads']} demdfn={r['demdfn_particle_steps_per_s']} "
-          f"lammps(1t)={r['lammps_particle_steps_per_s_1thread']} ratio/core={r['ratio_per_core']}")
+          f"lammps(1t)={r['lammps_particle_steps_per_s_1thread']} ratio/core={r['ratio_per_core']} "
+          f"speedup={r['speedup_vs_1thread']}")
 PY

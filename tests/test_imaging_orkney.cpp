@@ -12,6 +12,7 @@
 
 #include "imaging/image_outputs.hpp"
 #include "imaging/image_pipeline.hpp"
+#include "imaging/pipeline_presets.hpp"
 #include "imaging/image_reader.hpp"
 #include "imaging_test_support.hpp"
 
@@ -35,35 +36,6 @@ const std::vector<Polyline> kMainFractures = {
     {{390, 125}, {430, 180}, {510, 285}},
     {{430, 180}, {455, 118}},
 };
-
-// Settings for the binary map: Otsu (the map has two grey levels), close gaps of a few
-// pixels, drop specks below 30 px, bridge aligned gaps up to 25 px, keep traces >= 20 px.
-ImagePipelineOptions binary_map_options() {
-  ImagePipelineOptions o;
-  o.clean.close = 5;
-  o.clean.min_component = 30;
-  o.graph.bridge_gap = 25.0;
-  o.min_length = 20.0;
-  return o;
-}
-
-// Settings for the photograph: smooth the lichen speckle (sigma 1.5 px), remove the rock's
-// uneven tone with a 41 px median, call fracture what is at least 34 grey levels darker than
-// the local median (corrected level <= 221), drop blobs below 100 px, close 3 px gaps, prune
-// spurs below 15 px, bridge aligned gaps up to 30 px, keep traces >= 25 px.
-ImagePipelineOptions photograph_options() {
-  ImagePipelineOptions o;
-  o.binarise.smooth = 1.5;
-  o.binarise.background_median = 41;
-  o.binarise.method = ThresholdMethod::fixed;
-  o.binarise.value = 221;
-  o.clean.close = 3;
-  o.clean.min_component = 100;
-  o.graph.spur = 15.0;
-  o.graph.bridge_gap = 30.0;
-  o.min_length = 25.0;
-  return o;
-}
 
 struct Extraction {
   Raster image;
@@ -138,7 +110,7 @@ void expect_main_fractures_found(const std::vector<Polyline>& traces, double min
 TEST(ImagingOrkney, BinaryMap) {
   const std::string tif = imaging_test::fracpaq_file("Orkney1aBinary.tif");
   if (tif.empty()) GTEST_SKIP() << "../shared/data/fracpaq/Orkney1aBinary.tif is not available";
-  const Extraction r = run(tif, binary_map_options(), "orkney_binary");
+  const Extraction r = run(tif, binary_fracture_map_options(), "orkney_binary");
   const ImageReport& rep = r.result.report;
   // WhiteIsZero read correctly: the fracture pixels (5.5 %) are the foreground.
   EXPECT_TRUE(rep.white_is_zero);
@@ -151,7 +123,7 @@ TEST(ImagingOrkney, Photograph) {
   const std::string jpg = imaging_test::fracpaq_file("Orkney1a.jpg");
   const std::string tif = imaging_test::fracpaq_file("Orkney1aBinary.tif");
   if (jpg.empty() || tif.empty()) GTEST_SKIP() << "../shared/data/fracpaq/Orkney1a* is not available";
-  const Extraction r = run(jpg, photograph_options(), "orkney_photo");
+  const Extraction r = run(jpg, outcrop_photograph_options(), "orkney_photo");
   const ImageReport& rep = r.result.report;
   EXPECT_EQ(rep.channels, 3);
   EXPECT_GT(rep.cleaned_fraction, 0.03);

@@ -137,7 +137,7 @@ std::vector<std::string> write_stage_pictures(const Raster& original, const Imag
     write_png(draw_cleaning_picture(s.binary, s.cleaned), path("04-cleaned.png"));
   if (!s.skeleton.empty() && !s.cleaned.empty())
     write_png(draw_skeleton_picture(s.cleaned, s.skeleton), path("05-skeleton.png"));
-  write_png(draw_traces_picture(original, result), path("06-traces.png"));
+  write_png(draw_traces_picture(original, result), path(kTracesPictureName));
   return written;
 }
 

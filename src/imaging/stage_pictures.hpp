@@ -19,6 +19,9 @@
 
 namespace demdfn {
 
+// The file name of the last picture: the traces found, over the input.
+inline constexpr const char* kTracesPictureName = "06-traces.png";
+
 ImageRgb draw_mask_picture(const Image8& mask);
 ImageRgb draw_cleaning_picture(const Image8& binary, const Image8& cleaned);
 ImageRgb draw_skeleton_picture(const Image8& cleaned, const Image8& skeleton);

@@ -10,7 +10,9 @@
 #include "dfn/transform.hpp"
 #include "imaging/image_outputs.hpp"
 #include "imaging/image_pipeline.hpp"
+#include "imaging/pipeline_presets.hpp"
 #include "imaging/image_reader.hpp"
+#include "imaging/stage_pictures.hpp"
 #include "imaging/synthetic_image.hpp"
 
 namespace demdfn {
@@ -20,32 +22,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kInput = "input";
-
-// Pipeline settings for photographs of outcrops (tuned on FracPaQ's Orkney photograph,
-// docs/studies.md): background-corrected fixed threshold, cleaning and gap bridging.
-ImagePipelineOptions photograph_options() {
-  ImagePipelineOptions o;
-  o.binarise.smooth = 1.5;
-  o.binarise.background_median = 41;
-  o.binarise.method = ThresholdMethod::fixed;
-  o.binarise.value = 221;
-  o.clean.close = 3;
-  o.clean.min_component = 100;
-  o.graph.spur = 15.0;
-  o.graph.bridge_gap = 30.0;
-  o.min_length = 25.0;
-  return o;
-}
-
-// Binary fracture maps: close small gaps, drop specks, bridge aligned gaps.
-ImagePipelineOptions binary_map_options() {
-  ImagePipelineOptions o;
-  o.clean.close = 5;
-  o.clean.min_component = 30;
-  o.graph.bridge_gap = 25.0;
-  o.min_length = 20.0;
-  return o;
-}
 
 nlohmann::json dfn_facts(const FractureSet& dfn) {
   std::vector<double> lengths;
@@ -96,8 +72,11 @@ ImageDfnResult extract_case_image(const Raster& raster, ImagePipelineOptions opt
   options.scale.image_width = width;
   const ImageDfnResult result = extract_fractures(raster, options);
   const fs::path dir = study_dir / kInput / "image";
-  for (const std::string& file : write_image_dfn_outputs(raster, result, options, dir.string()))
-    if (file.ends_with(".png")) input.pictures.push_back((fs::path(kInput) / "image" / file).string());
+  for (const std::string& file : write_image_dfn_outputs(raster, result, options, dir.string())) {
+    if (!file.ends_with(".png")) continue;
+    input.pictures.push_back((fs::path(kInput) / "image" / file).string());
+    if (fs::path(file).filename() == kTracesPictureName) input.report_pictures.push_back(input.pictures.back());
+  }
   input.sample_width = width;
   input.sample_height = width * static_cast<double>(raster.height) / static_cast<double>(raster.width);
   input.dfn = clip_to_domain(result.dfn, Domain::rectangle(0.0, 0.0, input.sample_width, input.sample_height));
@@ -125,7 +104,7 @@ CaseInput prepare_case_1(const CaseSource& source, double sample_width, const fs
   } else if (!source.image.empty()) {
     if (!fs::exists(source.image)) throw Error(fmt::format("--image '{}': no such file", source.image));
     const Raster raster = read_image(source.image);
-    extract_case_image(raster, source.binary_image ? binary_map_options() : photograph_options(), sample_width,
+    extract_case_image(raster, source.binary_image ? binary_fracture_map_options() : outcrop_photograph_options(), sample_width,
                        study_dir, input);
     input.description = fmt::format("the {} '{}' through the image pipeline ({} settings), {:.0f} mm wide",
                                     source.binary_image ? "binary fracture map" : "photograph", source.image,
@@ -138,6 +117,7 @@ CaseInput prepare_case_1(const CaseSource& source, double sample_width, const fs
     fs::create_directories(study_dir / kInput);
     write_png(raster, (study_dir / kInput / (example.name + ".png")).string());
     input.pictures.push_back((fs::path(kInput) / (example.name + ".png")).string());
+    input.report_pictures.push_back(input.pictures.back());
     extract_case_image(raster, ImagePipelineOptions{}, sample_width, study_dir, input);
     // Ground truth scaled like the extraction: the pipeline's own accuracy, for the report.
     FractureSet truth = example_truth_model(example);

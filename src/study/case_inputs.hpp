@@ -34,7 +34,8 @@ struct CaseInput {
   std::filesystem::path dfn_file;
   FractureSet dfn;          // model coordinates, cut to the sample
   double sample_width = 0.0, sample_height = 0.0;  // case 1: the rectangle the image maps onto
-  std::vector<std::string> pictures;  // input pictures, relative to the study folder
+  std::vector<std::string> pictures;         // input pictures, relative to the study folder
+  std::vector<std::string> report_pictures;  // those of them the report shows
   nlohmann::json facts;     // counts, lengths, pipeline accuracy on the example's ground truth
 };
 

@@ -101,9 +101,8 @@ std::vector<StudyFigure> case_figures(const StudyPlan& plan, const std::vector<M
   std::vector<StudyFigure> figures;
   const ModelResult& r = results.front();
   const std::string stage_name = plan.stage_names[stage];
-  for (const std::string& picture : plan.case_input.pictures)
-    if (picture.find("06-traces") != std::string::npos || picture.find("input/case") == 0)
-      figures.push_back({picture, "Input: " + fs::path(picture).filename().string()});
+  for (const std::string& picture : plan.case_input.report_pictures)
+    figures.push_back({picture, "Input: " + fs::path(picture).filename().string()});
   figures.push_back({fs::relative(r.model->folder / "cracks.png", plan.dir).string(),
                      "The DEM-DFN model after the test: joint disks and the fracture traces, bond breaks."});
   if (!r.available) return figures;
