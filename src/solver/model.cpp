@@ -191,6 +191,8 @@ const Model::ConstantMasks& Model::constant_masks() {
     masks_.moment_factor = uniform_mask(bonds.moment_factor);
     masks_.shear = uniform_mask(bonds.shear_limit);
     masks_.radius = uniform_mask(particles.radius);
+    masks_.inv_mass = uniform_mask(particles.inv_mass);
+    masks_.inv_inertia = uniform_mask(particles.inv_inertia);
     masks_.contact_kn = uniform_mask(contacts.kn);
     masks_.contact_ks = uniform_mask(contacts.ks);
     masks_.friction = uniform_mask(contacts.friction);
@@ -348,19 +350,24 @@ void Model::compute_forces() {
 }
 
 MotionKernel Model::motion_kernel_arguments() {
+  const ConstantMasks& mask = constant_masks();
   return MotionKernel{particles.x.data(), particles.y.data(), particles.theta.data(),
                       particles.vx.data(), particles.vy.data(), particles.omega.data(),
                       damping_work.data(), particles.fx.data(), particles.fy.data(),
-                      particles.torque.data(), particles.inv_mass.data(),
-                      particles.inv_inertia.data(), particles.radius.data(),
+                      particles.torque.data(), {particles.inv_mass.data(), mask.inv_mass},
+                      {particles.inv_inertia.data(), mask.inv_inertia}, {particles.radius.data(), mask.radius},
                       particles.fixed.data(), x_ref_.data(), y_ref_.data(), time_step, damping};
 }
 
 void Model::move_particles() {
   const MotionKernel kernel = motion_kernel_arguments();
+  finish_motion(for_static_ranges<MotionMaxima>(
+      particles.size(), [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); }));
+}
+
+void Model::finish_motion(const std::vector<MotionMaxima>& ranges) {
   MotionMaxima maxima;
-  for (const MotionMaxima& m : for_static_ranges<MotionMaxima>(
-           particles.size(), [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); })) {
+  for (const MotionMaxima& m : ranges) {
     maxima.displacement2 = std::max(maxima.displacement2, m.displacement2);
     maxima.step_ratio2 = std::max(maxima.step_ratio2, m.step_ratio2);
   }

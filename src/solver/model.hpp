@@ -19,6 +19,7 @@ struct BondKernel;
 struct ContactKernel;
 struct GatherKernel;
 struct MotionKernel;
+struct MotionMaxima;
 
 struct CrackEvent {
   std::uint64_t step = 0;
@@ -104,8 +105,13 @@ class Model {
   void run(std::uint64_t n);
   void step();
 
-  // Forces the contact lists to be rebuilt before the next force evaluation.
-  void request_rebuild() { rebuild_needed_ = true; }
+  // Forces the contact lists to be rebuilt before the next force evaluation; also call it
+  // after editing per-item constants (radii, masses, bond or contact stiffnesses and limits),
+  // which the step reads through masks found at each rebuild.
+  void request_rebuild() {
+    rebuild_needed_ = true;
+    masks_.valid = false;
+  }
   // Rebuilds contact lists now (called by step() when needed; public for measurements).
   void rebuild_contacts();
   // Computes forces for the current positions without moving anything.
@@ -154,6 +160,8 @@ class Model {
   ContactKernel contact_kernel_arguments();
   GatherKernel gather_kernel_arguments();
   MotionKernel motion_kernel_arguments();
+  // The step's largest displacement and step ratio from the ranges' maxima.
+  void finish_motion(const std::vector<MotionMaxima>& ranges);
   void wall_contact_forces();
   void gather_forces();
   void grip_reactions();
@@ -168,7 +176,7 @@ class Model {
     bool any_intact_bond = true;  // bonds never become intact again, so none: skip them all
     std::size_t rest, kn, ks, kb, tension, moment_factor, shear;  // bonds
     std::size_t contact_kn, contact_ks, friction, touch;          // disk contacts
-    std::size_t radius;                                           // disks
+    std::size_t radius, inv_mass, inv_inertia;                    // disks
   };
   const ConstantMasks& constant_masks();
   ConstantMasks masks_;

@@ -101,8 +101,8 @@ std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest,
       fn_arr[k] = f.fn;
       fs_arr[k] = f.fs;
       mo_arr[k] = f.moment;
-      state[k] = s;
     }
+    if (was_intact && !holds) state[k] = s;  // rare: the state array is only read
     PairForce& g = out[k];
     g.fx = holds ? f.fn * nx - f.fs * ny : 0.0;
     g.fy = holds ? f.fn * ny + f.fs * nx : 0.0;
@@ -288,9 +288,7 @@ struct MotionKernel {
   const double* fx;
   const double* fy;
   const double* torque;
-  const double* inv_mass;
-  const double* inv_inertia;
-  const double* radius;
+  UniformArray inv_mass, inv_inertia, radius;  // shared in a regular packing
   const std::uint8_t* fixed;
   const double* x_ref;
   const double* y_ref;
@@ -304,8 +302,15 @@ struct MotionMaxima {
   double step_ratio2 = 0.0;
 };
 
-// PFC local damping and the leapfrog update of particles [begin, end) (ARCHITECTURE.md, step 7).
-inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::size_t end) {
+namespace detail {
+
+template <class Value>
+struct DiskConstants {
+  Value inv_mass, inv_inertia, radius;
+};
+
+template <class Constants>
+MotionMaxima motion_loop(const MotionKernel& K, const Constants C, std::size_t begin, std::size_t end) {
   double* __restrict x = K.x;
   double* __restrict y = K.y;
   double* __restrict th = K.theta;
@@ -316,9 +321,6 @@ inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::
   const double* __restrict fx = K.fx;
   const double* __restrict fy = K.fy;
   const double* __restrict tq = K.torque;
-  const double* __restrict im = K.inv_mass;
-  const double* __restrict ii = K.inv_inertia;
-  const double* __restrict r = K.radius;
   const std::uint8_t* __restrict fixed = K.fixed;
   const double* __restrict xr = K.x_ref;
   const double* __restrict yr = K.y_ref;
@@ -340,9 +342,10 @@ inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::
     const double gx = damped(fx[p], vx[p]) * free_x;
     const double gy = damped(fy[p], vy[p]) * free_y;
     const double gt = damped(tq[p], om[p]) * free_r;
-    const double vx_new = vx[p] + gx * im[p] * dt;
-    const double vy_new = vy[p] + gy * im[p] * dt;
-    const double om_new = om[p] + gt * ii[p] * dt;
+    const double im = constant_of(C.inv_mass, p);
+    const double vx_new = vx[p] + gx * im * dt;
+    const double vy_new = vy[p] + gy * im * dt;
+    const double om_new = om[p] + gt * constant_of(C.inv_inertia, p) * dt;
     // Work of the damping forces over the step, with the step's mean velocity.
     dwork[p] -= ((gx - fx[p] * free_x) * (vx[p] + vx_new) + (gy - fy[p] * free_y) * (vy[p] + vy_new) +
                  (gt - tq[p] * free_r) * (om[p] + om_new)) *
@@ -355,11 +358,24 @@ inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::
     th[p] += om_new * dt;
     const double ddx = x[p] - xr[p], ddy = y[p] - yr[p];
     max_disp2 = std::max(max_disp2, ddx * ddx + ddy * ddy);
-    const double ratio2 = (vx_new * vx_new + vy_new * vy_new) * (dt * dt) / (r[p] * r[p]);
+    const double r = constant_of(C.radius, p);
+    const double ratio2 = (vx_new * vx_new + vy_new * vy_new) * (dt * dt) / (r * r);
     // NaN compares false: make it the largest ratio so the guard sees it.
     max_ratio2 = std::max(max_ratio2, ratio2 == ratio2 ? ratio2 : std::numeric_limits<double>::infinity());
   }
   return {max_disp2, max_ratio2};
+}
+
+}  // namespace detail
+
+// PFC local damping and the leapfrog update of particles [begin, end) (ARCHITECTURE.md, step 7).
+inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::size_t end) {
+  if (begin >= end) return {};
+  if ((K.inv_mass.mask | K.inv_inertia.mask | K.radius.mask) == 0)
+    return detail::motion_loop(
+        K, detail::DiskConstants<double>{K.inv_mass.data[0], K.inv_inertia.data[0], K.radius.data[0]}, begin, end);
+  return detail::motion_loop(
+      K, detail::DiskConstants<const double*>{K.inv_mass.data, K.inv_inertia.data, K.radius.data}, begin, end);
 }
 
 }  // namespace demdfn
