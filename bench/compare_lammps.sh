@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Step throughput of demdfn beside LAMMPS (Debian package `lammps`) on the same 2D hex
 # lattice of bonded disks, in the same invocation. On a shared machine the speed of a core
-# changes from minute to minute, so the two programs run in turn for several rounds and the
-# best rate of each case is kept (DEMDFN_BENCH_ROUNDS, default 3).
+# changes from minute to minute, so the two programs run in turn for several rounds
+# (DEMDFN_BENCH_ROUNDS, default 3). Reported: the best rate of each program, and the median
+# over rounds of the ratio within a round (the two measured minutes apart, not hours).
 # Writes bench/results/step_throughput.csv (this run) and appends it to
 # bench/results/step_throughput_history.csv.
 # Usage: bench/compare_lammps.sh [build-dir]   (default build/release; needs lmp on PATH)
@@ -19,21 +20,21 @@ command -v lmp >/dev/null || { echo "lmp not found: apt-get install lammps" >&2;
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
-lammps() {  # name nx ny nsteps -> appends "name atoms particle_steps_per_s" to lammps.txt
+lammps() {  # name nx ny nsteps round -> appends "name atoms particle_steps_per_s round" to lammps.txt
   OMP_NUM_THREADS=1 lmp -in "$ref" -log none -screen "$tmp/lmp.txt" -var nx "$2" -var ny "$3" -var nsteps "$4" >/dev/null
-  python3 - "$tmp/lmp.txt" "$1" >>"$tmp/lammps.txt" <<'PY'
+  python3 - "$tmp/lmp.txt" "$1" "$5" >>"$tmp/lammps.txt" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
 m = re.search(r"Loop time of ([0-9.eE+-]+) on \d+ procs for (\d+) steps with (\d+) atoms", text)
 t, steps, atoms = float(m.group(1)), int(m.group(2)), int(m.group(3))
-print(sys.argv[2], atoms, steps * atoms / t)
+print(sys.argv[2], atoms, steps * atoms / t, sys.argv[3])
 PY
 }
 
 for round in $(seq 1 "$rounds"); do
   echo "round $round of $rounds: LAMMPS (1 thread) ..." >&2
-  lammps paper 100 58 4000
-  lammps million 1000 578 100
+  lammps paper 100 58 4000 "$round"
+  lammps million 1000 578 100 "$round"
   echo "round $round of $rounds: demdfn ..." >&2
   "$build/bench/demdfn_bench" --benchmark_format=json --benchmark_out="$tmp/demdfn_$round.json" \
     --benchmark_out_format=json >/dev/null
@@ -44,19 +45,24 @@ python3 - "$results/step_throughput.csv" "$results/step_throughput_history.csv" 
   "${native:-unknown}" "$rounds" "$tmp"/demdfn_*.json <<'PY'
 import csv, datetime, json, os, sys
 out, history, lammps_file, native, rounds = sys.argv[1:6]
-best_lmp = {}
+import re, statistics
+best_lmp, lmp_by_round = {}, {}
 for line in open(lammps_file):
-    case, atoms, rate = line.split()
+    case, atoms, rate, rnd = line.split()
+    lmp_by_round[(case, rnd)] = float(rate)
     if case not in best_lmp or float(rate) > best_lmp[case][1]:
         best_lmp[case] = (int(atoms), float(rate))
-best = {}
+best, paired = {}, {}
 for path in sys.argv[6:]:
+    rnd = re.search(r"demdfn_(\d+)\.json$", path).group(1)
     for b in json.load(open(path))["benchmarks"]:
         name = b["name"].split("/")[0].replace("BM_", "")
         key = ("paper" if name.startswith("PaperModel") else "million",
                "bonded" if name.endswith("Bonded") else "contacts", int(b["threads"]))
         if key not in best or b["particle_steps_per_s"] > best[key]["particle_steps_per_s"]:
             best[key] = b
+        paired.setdefault(key, []).append(
+            b["particle_steps_per_s"] / key[2] / lmp_by_round[(key[0], rnd)])
 cpu = "unknown"
 try:
     for line in open("/proc/cpuinfo"):
@@ -77,20 +83,27 @@ for (case, variant, threads), b in sorted(best.items(), key=lambda kv: (kv[0][0]
         "lammps_particles": lmp_n, "lammps_particle_steps_per_s_1thread": f"{lmp_rate:.4g}",
         "ratio_per_core": f"{rate / threads / lmp_rate:.3g}",
         "ratio_vs_lammps_1thread": f"{rate / lmp_rate:.3g}",
+        "ratio_per_core_paired_median": f"{statistics.median(paired[(case, variant, threads)]):.3g}",
+        "ratio_per_core_paired_range": "{:.3g}-{:.3g}".format(min(paired[(case, variant, threads)]),
+                                                             max(paired[(case, variant, threads)])),
         "speedup_vs_1thread": f"{rate / one_thread['particle_steps_per_s']:.3g}" if one_thread else "",
     })
 with open(out, "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
     w.writeheader()
     w.writerows(rows)
-new = not os.path.exists(history) or os.path.getsize(history) == 0
-with open(history, "a", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
-    if new:
-        w.writeheader()
-    w.writerows(rows)
+# The history keeps every run; columns added over time are left empty in older rows.
+old_rows = list(csv.DictReader(open(history))) if os.path.exists(history) else []
+fields = list(rows[0].keys())
+for r in old_rows:
+    fields += [k for k in r if k not in fields]
+with open(history, "w", newline="") as f:
+    w = csv.DictWriter(f, fieldnames=fields, restval="")
+    w.writeheader()
+    w.writerows(old_rows + rows)
 for r in rows:
     print(f"{r['case']:8s} {r['variant']:8s} threads={r['threads']} demdfn={r['demdfn_particle_steps_per_s']} "
           f"lammps(1t)={r['lammps_particle_steps_per_s_1thread']} ratio/core={r['ratio_per_core']} "
+          f"paired={r['ratio_per_core_paired_median']} ({r['ratio_per_core_paired_range']}) "
           f"speedup={r['speedup_vs_1thread']}")
 PY
