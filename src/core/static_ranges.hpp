@@ -14,18 +14,30 @@
 
 namespace demdfn {
 
-// Calls body(begin, end) for each thread's range and returns the per-range results in range
-// order. One range (the caller's thread) when n is below parallel_min().
-template <class Result, class Body>
-std::vector<Result> for_static_ranges(std::size_t n, Body body) {
-  if (n <= parallel_min() || omp_get_max_threads() == 1) return {body(std::size_t{0}, n)};
-  std::vector<Result> results(static_cast<std::size_t>(omp_get_max_threads()));
+// Calls body(begin, end) for each thread's range: one range (the caller's thread) when n is
+// below parallel_min(), else n split evenly over the threads.
+template <class Body>
+void for_each_static_range(std::size_t n, Body body) {
+  if (n <= parallel_min() || omp_get_max_threads() == 1) {
+    body(std::size_t{0}, n, std::size_t{0});
+    return;
+  }
 #pragma omp parallel
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto count = static_cast<std::size_t>(omp_get_num_threads());
-    if (t < results.size()) results[t] = body(n * t / count, n * (t + 1) / count);
+    body(n * t / count, n * (t + 1) / count, t);
   }
+}
+
+// As for_each_static_range, with body(begin, end) returning a result per range; returns the
+// results in range order (default-constructed for threads the runtime did not start).
+template <class Result, class Body>
+std::vector<Result> for_static_ranges(std::size_t n, Body body) {
+  std::vector<Result> results(static_cast<std::size_t>(omp_get_max_threads()));
+  for_each_static_range(n, [&](std::size_t begin, std::size_t end, std::size_t t) {
+    if (t < results.size()) results[t] = body(begin, end);
+  });
   return results;
 }
 

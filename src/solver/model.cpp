@@ -202,10 +202,14 @@ const Model::ConstantMasks& Model::constant_masks() {
   return masks_;
 }
 
+DiskMotion Model::disk_motion() const {
+  return DiskMotion{particles.x.data(), particles.y.data(), particles.vx.data(), particles.vy.data(),
+                    particles.omega.data()};
+}
+
 BondKernel Model::bond_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  return BondKernel{particles.x.data(), particles.y.data(), particles.vx.data(),
-                    particles.vy.data(), particles.omega.data(), {particles.radius.data(), mask.radius},
+  return BondKernel{disk_motion(), {particles.radius.data(), mask.radius},
                     bonds.i.data(), bonds.j.data(),
                     {bonds.rest_length.data(), mask.rest}, {bonds.kn.data(), mask.kn},
                     {bonds.ks.data(), mask.ks}, {bonds.kb.data(), mask.kb},
@@ -255,8 +259,7 @@ void Model::record_breaks() {
 
 ContactKernel Model::contact_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  return ContactKernel{particles.x.data(), particles.y.data(), particles.vx.data(),
-                       particles.vy.data(), particles.omega.data(), particles.radius.data(),
+  return ContactKernel{disk_motion(), particles.radius.data(),
                        &contacts, {contacts.kn.data(), mask.contact_kn},
                        {contacts.ks.data(), mask.contact_ks}, {contacts.friction.data(), mask.friction},
                        {contacts.touch_distance.data(), mask.touch}, time_step, joint_law.tan_dilation,
@@ -266,8 +269,11 @@ ContactKernel Model::contact_kernel_arguments() {
 void Model::disk_contact_forces() {
   const ContactKernel kernel = contact_kernel_arguments();
   const bool smooth = joint_law.kind == JointLaw::Kind::smooth;
-  for_static_ranges<int>(contacts.size(), [&](std::size_t begin, std::size_t end) {
-    return smooth ? contact_kernel<true>(kernel, begin, end) : contact_kernel<false>(kernel, begin, end);
+  for_each_static_range(contacts.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+    if (smooth)
+      contact_kernel<true>(kernel, begin, end);
+    else
+      contact_kernel<false>(kernel, begin, end);
   });
 }
 
@@ -321,8 +327,8 @@ GatherKernel Model::gather_kernel_arguments() {
 
 void Model::gather_forces() {
   const GatherKernel kernel = gather_kernel_arguments();
-  for_static_ranges<int>(particles.size(), [&](std::size_t begin, std::size_t end) {
-    return gather_kernel(kernel, begin, end);
+  for_each_static_range(particles.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+    gather_kernel(kernel, begin, end);
   });
 }
 
@@ -361,13 +367,9 @@ MotionKernel Model::motion_kernel_arguments() {
 
 void Model::move_particles() {
   const MotionKernel kernel = motion_kernel_arguments();
-  finish_motion(for_static_ranges<MotionMaxima>(
-      particles.size(), [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); }));
-}
-
-void Model::finish_motion(const std::vector<MotionMaxima>& ranges) {
   MotionMaxima maxima;
-  for (const MotionMaxima& m : ranges) {
+  for (const MotionMaxima& m : for_static_ranges<MotionMaxima>(
+           particles.size(), [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); })) {
     maxima.displacement2 = std::max(maxima.displacement2, m.displacement2);
     maxima.step_ratio2 = std::max(maxima.step_ratio2, m.step_ratio2);
   }

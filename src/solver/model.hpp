@@ -15,11 +15,11 @@
 namespace demdfn {
 
 // The argument structs of the step's kernels (solver/step_kernels.hpp).
+struct DiskMotion;
 struct BondKernel;
 struct ContactKernel;
 struct GatherKernel;
 struct MotionKernel;
-struct MotionMaxima;
 
 struct CrackEvent {
   std::uint64_t step = 0;
@@ -156,12 +156,11 @@ class Model {
  private:
   void bond_forces();
   void disk_contact_forces();
+  DiskMotion disk_motion() const;
   BondKernel bond_kernel_arguments();
   ContactKernel contact_kernel_arguments();
   GatherKernel gather_kernel_arguments();
   MotionKernel motion_kernel_arguments();
-  // The step's largest displacement and step ratio from the ranges' maxima.
-  void finish_motion(const std::vector<MotionMaxima>& ranges);
   void wall_contact_forces();
   void gather_forces();
   void grip_reactions();

@@ -22,12 +22,17 @@
 
 namespace demdfn {
 
-struct BondKernel {
+// The disk centres and velocities that the pair kernels read.
+struct DiskMotion {
   const double* x;
   const double* y;
   const double* vx;
   const double* vy;
   const double* omega;
+};
+
+struct BondKernel {
+  DiskMotion disks;
   UniformArray radius;  // of the disks
   const std::int32_t* i;
   const std::int32_t* j;
@@ -58,11 +63,11 @@ inline double constant_of(double value, std::size_t) { return value; }
 template <class Constants, class Rest>
 std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest, std::size_t begin,
                         std::size_t end) {
-  const double* __restrict x = K.x;
-  const double* __restrict y = K.y;
-  const double* __restrict vx = K.vx;
-  const double* __restrict vy = K.vy;
-  const double* __restrict om = K.omega;
+  const double* __restrict x = K.disks.x;
+  const double* __restrict y = K.disks.y;
+  const double* __restrict vx = K.disks.vx;
+  const double* __restrict vy = K.disks.vy;
+  const double* __restrict om = K.disks.omega;
   const std::int32_t* __restrict bi = K.i;
   const std::int32_t* __restrict bj = K.j;
   double* __restrict fn_arr = K.fn;
@@ -138,11 +143,7 @@ inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::siz
 }
 
 struct ContactKernel {
-  const double* x;
-  const double* y;
-  const double* vx;
-  const double* vy;
-  const double* omega;
+  DiskMotion disks;
   const double* radius;
   ContactList* contacts;
   UniformArray kn, ks, friction, touch;
@@ -154,12 +155,12 @@ struct ContactKernel {
 // Disk-disk contact forces of contacts [begin, end): the linear contact law, or for joint
 // contacts with SmoothJoints the smooth-joint law (contact/smooth_joint_law.hpp).
 template <bool SmoothJoints>
-int contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end) {
-  const double* __restrict x = K.x;
-  const double* __restrict y = K.y;
-  const double* __restrict vx = K.vx;
-  const double* __restrict vy = K.vy;
-  const double* __restrict om = K.omega;
+void contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end) {
+  const double* __restrict x = K.disks.x;
+  const double* __restrict y = K.disks.y;
+  const double* __restrict vx = K.disks.vx;
+  const double* __restrict vy = K.disks.vy;
+  const double* __restrict om = K.disks.omega;
   const double* __restrict r = K.radius;
   ContactList& C = *K.contacts;
   const std::int32_t* __restrict ci = C.i.data();
@@ -215,7 +216,6 @@ int contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end) {
     out[k] =
         PairForce{-c.fn * nx - c.fs * ny, -c.fn * ny + c.fs * nx, arm_a * c.fs, arm_b * c.fs};
   }
-  return 0;
 }
 
 struct GatherKernel {
@@ -236,7 +236,7 @@ struct GatherKernel {
 // walls', each in the fixed order of the CSR tables. A bond that is not intact has a zero force
 // slot (the bond kernel writes it every evaluation), and adding a zero to a sum that starts at
 // +0.0 never changes its bits, so it needs no test.
-inline int gather_kernel(const GatherKernel K, std::size_t begin, std::size_t end) {
+inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t end) {
   const std::uint32_t* __restrict b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
   const std::uint32_t* __restrict b_ent = K.bonds ? K.bonds->entries.data() : nullptr;
   const std::uint32_t* __restrict c_off = K.contacts->offsets.data();
@@ -274,7 +274,6 @@ inline int gather_kernel(const GatherKernel K, std::size_t begin, std::size_t en
     out_fy[p] = fy;
     out_tq[p] = tq;
   }
-  return 0;
 }
 
 struct MotionKernel {
