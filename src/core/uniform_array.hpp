@@ -22,6 +22,11 @@ inline std::size_t uniform_mask(const std::vector<double>& values) {
   return 0;
 }
 
+// A constant of item k in a hot loop: an array read, or one value held in a register when
+// every item shares it.
+inline double constant_of(const double* values, std::size_t k) { return values[k]; }
+inline double constant_of(double value, std::size_t) { return value; }
+
 struct UniformArray {
   const double* data;
   std::size_t mask;

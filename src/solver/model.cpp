@@ -210,7 +210,7 @@ DiskMotion Model::disk_motion() const {
 BondKernel Model::bond_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
   return BondKernel{disk_motion(), {particles.radius.data(), mask.radius},
-                    bonds.i.data(), bonds.j.data(),
+                    static_cast<std::int32_t>(particles.size()), bonds.i.data(), bonds.j.data(),
                     {bonds.rest_length.data(), mask.rest}, {bonds.kn.data(), mask.kn},
                     {bonds.ks.data(), mask.ks}, {bonds.kb.data(), mask.kb},
                     {bonds.tension_limit.data(), mask.tension},

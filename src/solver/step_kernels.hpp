@@ -19,6 +19,7 @@
 #include "core/incidence.hpp"
 #include "core/uniform_array.hpp"
 #include "particles/particle_store.hpp"
+#include "solver/bond_loop_avx512.hpp"
 
 namespace demdfn {
 
@@ -34,6 +35,7 @@ struct DiskMotion {
 struct BondKernel {
   DiskMotion disks;
   UniformArray radius;  // of the disks
+  std::int32_t disk_count;
   const std::int32_t* i;
   const std::int32_t* j;
   UniformArray rest, kn, ks, kb, tension_limit, moment_factor, shear_limit;
@@ -55,10 +57,8 @@ struct BondConstants {
   Value kn, ks, kb, tension_limit, moment_factor, shear_limit;
   Value radius;  // of the disks, by particle index
 };
-// ... or held in registers when every item has the same bits (masks 0). The rest length is
-// chosen apart: in a packing it differs between bonds by a few ulps.
-inline double constant_of(const double* values, std::size_t k) { return values[k]; }
-inline double constant_of(double value, std::size_t) { return value; }
+// ... or held in registers when every item has the same bits (masks 0; constant_of reads
+// either). The rest length is chosen apart: in a packing it differs between bonds by a few ulps.
 
 template <class Constants, class Rest>
 std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest, std::size_t begin,
@@ -119,25 +119,43 @@ std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest,
 
 }  // namespace detail
 
+// How the bond loop is run: the compiler's vectorized loop, or (where the build targets
+// AVX-512) solver/bond_loop_avx512.hpp. Both give the same bits.
+enum class BondLoop { generic, avx512 };
+
+#ifdef DEMDFN_BOND_LOOP_AVX512
+inline constexpr bool kBondLoopAvx512 = true;
+#else
+inline constexpr bool kBondLoopAvx512 = false;
+#endif
+
 // Parallel-bond forces and failure (bonds/parallel_bond_law.hpp) of bonds [begin, end).
 // A bond that is not intact keeps its (zero) forces, state and force slot. Returns the number
-// of bonds that failed.
-inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::size_t end) {
+// of bonds that failed. `loop` avx512 is honoured where the build has it (kBondLoopAvx512)
+// and the model has at least 8 disks.
+inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::size_t end,
+                                 BondLoop loop = kBondLoopAvx512 ? BondLoop::avx512 : BondLoop::generic) {
   if (begin >= end) return 0;
   const bool shared = (K.kn.mask | K.ks.mask | K.kb.mask | K.tension_limit.mask |
                        K.moment_factor.mask | K.shear_limit.mask | K.radius.mask) == 0;
+  auto run = [&](auto constants, auto rest) -> std::uint64_t {
+#ifdef DEMDFN_BOND_LOOP_AVX512
+    if (loop == BondLoop::avx512 && K.disk_count >= 8)
+      return detail::bond_loop_avx512(K, constants, rest, begin, end, [&](std::size_t tail_begin, std::size_t e) {
+        return detail::bond_loop(K, constants, rest, tail_begin, e);
+      });
+#endif
+    (void)loop;
+    return detail::bond_loop(K, constants, rest, begin, end);
+  };
   auto with_rest = [&](auto rest) {
     if (shared)
-      return detail::bond_loop(
-          K,
-          detail::BondConstants<double>{K.kn.data[0], K.ks.data[0], K.kb.data[0], K.tension_limit.data[0],
-                                        K.moment_factor.data[0], K.shear_limit.data[0], K.radius.data[0]},
-          rest, begin, end);
-    return detail::bond_loop(
-        K,
-        detail::BondConstants<const double*>{K.kn.data, K.ks.data, K.kb.data, K.tension_limit.data,
-                                             K.moment_factor.data, K.shear_limit.data, K.radius.data},
-        rest, begin, end);
+      return run(detail::BondConstants<double>{K.kn.data[0], K.ks.data[0], K.kb.data[0], K.tension_limit.data[0],
+                                               K.moment_factor.data[0], K.shear_limit.data[0], K.radius.data[0]},
+                 rest);
+    return run(detail::BondConstants<const double*>{K.kn.data, K.ks.data, K.kb.data, K.tension_limit.data,
+                                                    K.moment_factor.data, K.shear_limit.data, K.radius.data},
+               rest);
   };
   return K.rest.mask == 0 ? with_rest(K.rest.data[0]) : with_rest(K.rest.data);
 }

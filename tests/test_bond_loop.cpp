@@ -1,0 +1,135 @@
+// The AVX-512 bond loop (solver/bond_loop_avx512.hpp) against the generic loop of
+// solver/step_kernels.hpp, which is the plain reading of the parallel-bond law: every output
+// (forces, force slots, states, number of failures) must have the same bits, for regular and
+// polydisperse packings, bonds in any order, ranges that start anywhere, failures in both modes.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <random>
+#include <utility>
+
+#include "core/uniform_array.hpp"
+#include "model_fixtures.hpp"
+#include "solver/step_kernels.hpp"
+
+namespace demdfn {
+namespace {
+
+// Perturbed positions, velocities and bond histories, so that the forces are non-trivial and
+// some bonds fail in tension and some in shear; a few bonds already broken.
+Model stirred(Model m, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  const double r = m.particles.radius[0];
+  for (std::size_t p = 0; p < m.particles.size(); ++p) {
+    m.particles.x[p] += 2e-3 * r * unit(rng);
+    m.particles.y[p] += 2e-3 * r * unit(rng);
+    m.particles.vx[p] = 0.05 * unit(rng);
+    m.particles.vy[p] = 0.05 * unit(rng);
+    m.particles.omega[p] = 50.0 * unit(rng);
+  }
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    m.bonds.fs[k] = 0.7 * m.bonds.shear_limit[k] * unit(rng);
+    m.bonds.moment[k] = 1e-4 * unit(rng);
+    if (k % 37 == 5) m.bonds.state[k] = BondState::broken_shear;
+    if (k % 53 == 7) m.bonds.state[k] = BondState::removed;
+  }
+  m.time_step = 1e-7;
+  return m;
+}
+
+BondKernel kernel_of(Model& m) {
+  auto uniform = [](const std::vector<double>& v) { return UniformArray{v.data(), uniform_mask(v)}; };
+  BondStore& b = m.bonds;
+  return BondKernel{{m.particles.x.data(), m.particles.y.data(), m.particles.vx.data(),
+                     m.particles.vy.data(), m.particles.omega.data()},
+                    uniform(m.particles.radius), static_cast<std::int32_t>(m.particles.size()),
+                    b.i.data(), b.j.data(), uniform(b.rest_length), uniform(b.kn), uniform(b.ks),
+                    uniform(b.kb), uniform(b.tension_limit), uniform(b.moment_factor),
+                    uniform(b.shear_limit), m.time_step, b.tan_friction, b.fn.data(), b.fs.data(),
+                    b.moment.data(), b.state.data(), b.force.data()};
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+// Runs both loops on copies of `m` over [begin, end), three times (states carry over), and
+// expects identical bits; returns the number of failures counted.
+std::uint64_t expect_same_as_generic(const Model& m, std::size_t begin, std::size_t end) {
+  Model generic = m, vector = m;
+  std::uint64_t failures = 0;
+  for (int pass = 0; pass < 3; ++pass) {
+    const std::uint64_t g = bond_kernel(kernel_of(generic), begin, end, BondLoop::generic);
+    const std::uint64_t v = bond_kernel(kernel_of(vector), begin, end, BondLoop::avx512);
+    EXPECT_EQ(g, v) << "pass " << pass;
+    failures += g;
+  }
+  EXPECT_TRUE(same_bits(generic.bonds.fn, vector.bonds.fn));
+  EXPECT_TRUE(same_bits(generic.bonds.fs, vector.bonds.fs));
+  EXPECT_TRUE(same_bits(generic.bonds.moment, vector.bonds.moment));
+  EXPECT_TRUE(same_bits(generic.bonds.state, vector.bonds.state));
+  const auto& fg = generic.bonds.force;
+  const auto& fv = vector.bonds.force;
+  EXPECT_TRUE(fg.size() == fv.size() && std::memcmp(fg.data(), fv.data(), fg.size() * sizeof(PairForce)) == 0);
+  return failures;
+}
+
+std::size_t count_state(const Model& m, BondState s) {
+  std::size_t n = 0;
+  for (BondState t : m.bonds.state) n += t == s;
+  return n;
+}
+
+class BondLoopAvx512 : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!kBondLoopAvx512) GTEST_SKIP() << "this build has no AVX-512 bond loop (not a native AVX-512 build)";
+  }
+};
+
+TEST_F(BondLoopAvx512, HexagonalLatticeSameBitsAsGenericLoop) {
+  const Model m = stirred(build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.012, 0.01, 0.25e-3)), 1);
+  ASSERT_GT(m.bonds.size(), 1000u);
+  const std::uint64_t failures = expect_same_as_generic(m, 0, m.bonds.size());
+  EXPECT_GT(failures, 0u);  // the failure path is exercised
+  // Ranges that start off a block boundary and end in a tail, as thread ranges do.
+  expect_same_as_generic(m, 3, m.bonds.size() - 5);
+  expect_same_as_generic(m, 101, 118);
+}
+
+TEST_F(BondLoopAvx512, PolydispersePackingPerItemConstantsSameBits) {
+  const Model m = stirred(build_model(testing::lattice_config(PackingConfig::Kind::polydisperse, 0.012, 0.012, 0.3e-3)), 2);
+  ASSERT_NE(uniform_mask(m.particles.radius), 0u);  // radii read per disk
+  EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size()), 0u);
+}
+
+TEST_F(BondLoopAvx512, ShuffledBondsFallBackToGathersSameBits) {
+  // Bonds in random order: the ends of a block span many disks, so the loop gathers.
+  Model m = stirred(build_model(testing::lattice_config(PackingConfig::Kind::square, 0.01, 0.01, 0.25e-3)), 3);
+  std::mt19937_64 rng(4);
+  for (std::size_t k = m.bonds.size(); k > 1; --k) {
+    const std::size_t o = rng() % k;
+    std::swap(m.bonds.i[k - 1], m.bonds.i[o]);
+    std::swap(m.bonds.j[k - 1], m.bonds.j[o]);
+  }
+  EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size()), 0u);
+}
+
+TEST_F(BondLoopAvx512, FailureModesAgreeBondByBond) {
+  // Large shear histories: many bonds fail in shear, and (stretched) others in tension.
+  Model m = stirred(build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.006, 0.006, 0.25e-3)), 5);
+  for (std::size_t k = 0; k < m.bonds.size(); ++k) {
+    if (k % 3 == 0) m.bonds.fs[k] = 1.5 * m.bonds.shear_limit[k];
+    if (k % 3 == 1) m.bonds.rest_length[k] *= 0.99;  // stretched by 1 %
+  }
+  Model vector = m;
+  expect_same_as_generic(m, 0, m.bonds.size());
+  bond_kernel(kernel_of(vector), 0, vector.bonds.size(), BondLoop::avx512);
+  EXPECT_GT(count_state(vector, BondState::broken_shear), 0u);
+  EXPECT_GT(count_state(vector, BondState::broken_tension), 0u);
+}
+
+}  // namespace
+}  // namespace demdfn
