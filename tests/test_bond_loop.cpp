@@ -39,19 +39,32 @@ Model stirred(Model m, std::uint64_t seed) {
 }
 
 BondKernel kernel_of(Model& m) {
-  auto uniform = [](const std::vector<double>& v) { return UniformArray{v.data(), uniform_mask(v)}; };
+  auto uniform = [](const Column<double>& v) { return UniformArray{v.data(), uniform_mask(v)}; };
   BondStore& b = m.bonds;
   return BondKernel{{m.particles.x.data(), m.particles.y.data(), m.particles.vx.data(),
                      m.particles.vy.data(), m.particles.omega.data()},
-                    uniform(m.particles.radius), static_cast<std::int32_t>(m.particles.size()),
-                    b.i.data(), b.j.data(), uniform(b.rest_length), uniform(b.kn), uniform(b.ks),
-                    uniform(b.kb), uniform(b.tension_limit), uniform(b.moment_factor),
-                    uniform(b.shear_limit), m.time_step, b.tan_friction, b.fn.data(), b.fs.data(),
-                    b.moment.data(), b.state.data(), b.force.data()};
+                    uniform(m.particles.radius),
+                    static_cast<std::int32_t>(m.particles.size()),
+                    b.i.data(),
+                    b.j.data(),
+                    uniform(b.rest_length),
+                    uniform(b.kn),
+                    uniform(b.ks),
+                    uniform(b.kb),
+                    uniform(b.tension_limit),
+                    uniform(b.moment_factor),
+                    uniform(b.shear_limit),
+                    m.time_step,
+                    b.tan_friction,
+                    b.fn.data(),
+                    b.fs.data(),
+                    b.moment.data(),
+                    b.state.data(),
+                    b.force.data()};
 }
 
 template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+bool same_bits(const Column<T>& a, const Column<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
@@ -72,7 +85,8 @@ std::uint64_t expect_same_as_generic(const Model& m, std::size_t begin, std::siz
   EXPECT_TRUE(same_bits(generic.bonds.state, vector.bonds.state));
   const auto& fg = generic.bonds.force;
   const auto& fv = vector.bonds.force;
-  EXPECT_TRUE(fg.size() == fv.size() && std::memcmp(fg.data(), fv.data(), fg.size() * sizeof(PairForce)) == 0);
+  EXPECT_TRUE(fg.size() == fv.size() &&
+              std::memcmp(fg.data(), fv.data(), fg.size() * sizeof(PairForce)) == 0);
   return failures;
 }
 
@@ -85,12 +99,15 @@ std::size_t count_state(const Model& m, BondState s) {
 class BondLoopAvx512 : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!kBondLoopAvx512) GTEST_SKIP() << "this build has no AVX-512 bond loop (not a native AVX-512 build)";
+    if (!kBondLoopAvx512)
+      GTEST_SKIP() << "this build has no AVX-512 bond loop (not a native AVX-512 build)";
   }
 };
 
 TEST_F(BondLoopAvx512, HexagonalLatticeSameBitsAsGenericLoop) {
-  const Model m = stirred(build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.012, 0.01, 0.25e-3)), 1);
+  const Model m = stirred(
+      build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.012, 0.01, 0.25e-3)),
+      1);
   ASSERT_GT(m.bonds.size(), 1000u);
   const std::uint64_t failures = expect_same_as_generic(m, 0, m.bonds.size());
   EXPECT_GT(failures, 0u);  // the failure path is exercised
@@ -100,14 +117,17 @@ TEST_F(BondLoopAvx512, HexagonalLatticeSameBitsAsGenericLoop) {
 }
 
 TEST_F(BondLoopAvx512, PolydispersePackingPerItemConstantsSameBits) {
-  const Model m = stirred(build_model(testing::lattice_config(PackingConfig::Kind::polydisperse, 0.012, 0.012, 0.3e-3)), 2);
+  const Model m = stirred(
+      build_model(testing::lattice_config(PackingConfig::Kind::polydisperse, 0.012, 0.012, 0.3e-3)),
+      2);
   ASSERT_NE(uniform_mask(m.particles.radius), 0u);  // radii read per disk
   EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size()), 0u);
 }
 
 TEST_F(BondLoopAvx512, ShuffledBondsFallBackToGathersSameBits) {
   // Bonds in random order: the ends of a block span many disks, so the loop gathers.
-  Model m = stirred(build_model(testing::lattice_config(PackingConfig::Kind::square, 0.01, 0.01, 0.25e-3)), 3);
+  Model m = stirred(
+      build_model(testing::lattice_config(PackingConfig::Kind::square, 0.01, 0.01, 0.25e-3)), 3);
   std::mt19937_64 rng(4);
   for (std::size_t k = m.bonds.size(); k > 1; --k) {
     const std::size_t o = rng() % k;
@@ -119,7 +139,9 @@ TEST_F(BondLoopAvx512, ShuffledBondsFallBackToGathersSameBits) {
 
 TEST_F(BondLoopAvx512, FailureModesAgreeBondByBond) {
   // Large shear histories: many bonds fail in shear, and (stretched) others in tension.
-  Model m = stirred(build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.006, 0.006, 0.25e-3)), 5);
+  Model m = stirred(
+      build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.006, 0.006, 0.25e-3)),
+      5);
   for (std::size_t k = 0; k < m.bonds.size(); ++k) {
     if (k % 3 == 0) m.bonds.fs[k] = 1.5 * m.bonds.shear_limit[k];
     if (k % 3 == 1) m.bonds.rest_length[k] *= 0.99;  // stretched by 1 %

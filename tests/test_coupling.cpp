@@ -157,7 +157,7 @@ TEST(Coupling, ResultIsTheSameForAnyThreadCount) {
                                                 rng.uniform(2, 15), rng.uniform(0, 180), k));
   std::vector<std::uint64_t> keys[2];
   std::vector<JointPair> pairs[2];
-  std::vector<BondState> states[2];
+  Column<BondState> states[2];
   const int saved = omp_get_max_threads();
   for (int t = 0; t < 2; ++t) {
     omp_set_num_threads(t == 0 ? 1 : 3);

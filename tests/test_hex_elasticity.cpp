@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
 
 #include "model_fixtures.hpp"
 
@@ -39,7 +40,7 @@ Interior measure_interior(const Model& m, const std::vector<double>& x0,
   s.sxx = sum_xx / area;
   s.syy = sum_yy / area;
   // Strain: slopes of u_x(x) and u_y(y) by least squares.
-  auto slope = [&](const std::vector<double>& pos0, const std::vector<double>& pos) {
+  auto slope = [&](std::span<const double> pos0, std::span<const double> pos) {
     double sx = 0, su = 0, sxx = 0, sxu = 0, n = 0;
     for (std::size_t p = 0; p < P.size(); ++p) {
       if (!in(p)) continue;
@@ -64,7 +65,8 @@ void check_lattice_constants(double stiffness_ratio, double sign) {
   c.material.bond.tensile_strength = c.material.bond.cohesion = 1e15;
   c.solver.damping = 0.7;
   Model m = build_model(c);
-  const std::vector<double> x0 = m.particles.x, y0 = m.particles.y;
+  const std::vector<double> x0(m.particles.x.begin(), m.particles.x.end());
+  const std::vector<double> y0(m.particles.y.begin(), m.particles.y.end());
   // Uniaxial stress: equal and opposite forces on the bottom and top rows.
   double y_min = 1e9, y_max = -1e9;
   for (double y : y0) y_min = std::min(y_min, y), y_max = std::max(y_max, y);

@@ -516,9 +516,10 @@ TEST(VtkWriter, ModelFramesReadByVtk) {
     EXPECT_EQ(force[3 * p + 1], P.fy[p]);
     EXPECT_EQ(force[3 * p + 2], 0.0);
   }
-  EXPECT_EQ(values(pv, "point_arrays", "radius"), P.radius);
-  EXPECT_EQ(values(pv, "point_arrays", "omega"), P.omega);
-  EXPECT_EQ(values(pv, "point_arrays", "theta"), P.theta);
+  auto plain = [](const Column<double>& c) { return std::vector<double>(c.begin(), c.end()); };
+  EXPECT_EQ(values(pv, "point_arrays", "radius"), plain(P.radius));
+  EXPECT_EQ(values(pv, "point_arrays", "omega"), plain(P.omega));
+  EXPECT_EQ(values(pv, "point_arrays", "theta"), plain(P.theta));
   EXPECT_EQ(pv.at("point_arrays").at("contacts").at("values").get<std::vector<std::int32_t>>(),
             counts1);
   EXPECT_EQ(pv.at("point_arrays").at("type").at("values").get<std::vector<int>>(),
@@ -541,9 +542,9 @@ TEST(VtkWriter, ModelFramesReadByVtk) {
   }
   EXPECT_EQ(bv.at("cell_arrays").at("state").at("values").get<std::vector<int>>(),
             (std::vector<int>{1, 0, 0, 3, 0, 0, 2, 0, 0, 0, 0, 0}));
-  EXPECT_EQ(values(bv, "cell_arrays", "fn"), B.fn);
-  EXPECT_EQ(values(bv, "cell_arrays", "fs"), B.fs);
-  EXPECT_EQ(values(bv, "cell_arrays", "moment"), B.moment);
+  EXPECT_EQ(values(bv, "cell_arrays", "fn"), plain(B.fn));
+  EXPECT_EQ(values(bv, "cell_arrays", "fs"), plain(B.fs));
+  EXPECT_EQ(values(bv, "cell_arrays", "moment"), plain(B.moment));
   EXPECT_EQ(bv.at("cell_arrays").at("id").at("tuples"), B.size());
 
   // Contacts: the touching unbonded pairs.
@@ -659,7 +660,7 @@ TEST(VtkWriter, BadArraysAndNonFiniteValuesAreErrors) {
   EXPECT_THROW(arrays.add("a", std::vector<double>{1}), Error);        // duplicate
   EXPECT_THROW(arrays.add("", std::vector<double>{1}), Error);         // unnamed
   EXPECT_THROW(arrays.add("v", std::vector<double>{1, 2}, 3), Error);  // not whole tuples
-  EXPECT_THROW(arrays.add_vector("w", {1, 2}, {1}), Error);            // unequal columns
+  EXPECT_THROW(arrays.add_vector("w", std::vector<double>{1, 2}, std::vector<double>{1}), Error);  // unequal columns
 
   VtkPoints pts;
   pts.add_point(0, 0);

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/column.hpp"
 #include "core/incidence.hpp"
 
 namespace demdfn {
@@ -26,27 +27,27 @@ enum class BondState : std::uint8_t {
 const char* to_string(BondState state);
 
 struct BondStore {
-  std::vector<std::int32_t> i, j;
+  Column<std::int32_t> i, j;
   // geometry and stiffness, fixed at creation
-  std::vector<double> rest_length;  // centre distance when bonded, m
-  std::vector<double> kn, ks;       // per-link normal and shear stiffness, N/m
-  std::vector<double> kb;           // rotational stiffness kn_bar * I, N m / rad
-  std::vector<double> area;         // A = 2 rbar t, m^2
-  std::vector<double> bond_radius;  // rbar, m
-  std::vector<double> second_moment;  // I = 2 rbar^3 t / 3, m^4
-  std::vector<double> tensile_strength, cohesion;  // per bond (scatter), Pa
+  Column<double> rest_length;  // centre distance when bonded, m
+  Column<double> kn, ks;       // per-link normal and shear stiffness, N/m
+  Column<double> kb;           // rotational stiffness kn_bar * I, N m / rad
+  Column<double> area;         // A = 2 rbar t, m^2
+  Column<double> bond_radius;  // rbar, m
+  Column<double> second_moment;  // I = 2 rbar^3 t / 3, m^4
+  Column<double> tensile_strength, cohesion;  // per bond (scatter), Pa
   double tan_friction = 0.0;        // tan(phi) of the shear envelope
   // Failure limits in force units, derived from the above at creation (hot loop, no division):
   // tension when fn + |M| * moment_factor >= tension_limit; shear when
   // |fs| >= shear_limit - fn * tan_friction.
-  std::vector<double> tension_limit;  // sigma_c * A, N
-  std::vector<double> moment_factor;  // rbar * A / I, 1/m
-  std::vector<double> shear_limit;    // c * A, N
+  Column<double> tension_limit;  // sigma_c * A, N
+  Column<double> moment_factor;  // rbar * A / I, 1/m
+  Column<double> shear_limit;    // c * A, N
   // state: normal force (tension positive), shear force on i along t, moment on i
-  std::vector<double> fn, fs, moment;
-  std::vector<BondState> state;
+  Column<double> fn, fs, moment;
+  Column<BondState> state;
   // per-step results of the force stage
-  std::vector<PairForce> force;
+  Column<PairForce> force;
 
   Incidence incidence;
 

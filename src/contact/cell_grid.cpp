@@ -7,7 +7,7 @@
 
 namespace demdfn {
 
-void CellGrid::build(const std::vector<double>& x, const std::vector<double>& y,
+void CellGrid::build(std::span<const double> x, std::span<const double> y,
                      double cell_size) {
   const std::size_t n = x.size();
   if (!(cell_size > 0.0) || !std::isfinite(cell_size))
@@ -55,7 +55,7 @@ std::size_t CellGrid::cell_of(double px, double py) const {
   return static_cast<std::size_t>(cy * nx_ + cx);
 }
 
-void CellGrid::query_disc(const std::vector<double>& x, const std::vector<double>& y, double px,
+void CellGrid::query_disc(std::span<const double> x, std::span<const double> y, double px,
                           double py, double radius, std::vector<std::uint32_t>& out) const {
   out.clear();
   const auto lo_x = static_cast<std::int64_t>(std::floor((px - radius - x0_) / cell_));

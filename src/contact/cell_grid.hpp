@@ -1,9 +1,10 @@
 // Uniform cell grid with counting-sort binning. Used to find all pairs of disks whose
 // centres are closer than a cut-off (contact detection, bond creation, measurements).
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
-#include <algorithm>
+#include <span>
 #include <vector>
 
 namespace demdfn {
@@ -11,17 +12,17 @@ namespace demdfn {
 class CellGrid {
  public:
   // Bins points (x[k], y[k]) into square cells of side >= cell_size.
-  void build(const std::vector<double>& x, const std::vector<double>& y, double cell_size);
+  void build(std::span<const double> x, std::span<const double> y, double cell_size);
 
   // Calls visit(a, b) once for every pair a < b with |p_a - p_b| < cutoff(a, b) where the
   // cut-off never exceeds the cell size. Pairs are visited in increasing (a, b) order of a,
   // and for each a in increasing b.
   template <class Cutoff, class Visit>
-  void for_each_pair(const std::vector<double>& x, const std::vector<double>& y, Cutoff cutoff,
+  void for_each_pair(std::span<const double> x, std::span<const double> y, Cutoff cutoff,
                      Visit visit) const;
 
   // Indices of points within `radius` of (px, py), in increasing index order.
-  void query_disc(const std::vector<double>& x, const std::vector<double>& y, double px,
+  void query_disc(std::span<const double> x, std::span<const double> y, double px,
                   double py, double radius, std::vector<std::uint32_t>& out) const;
 
   double cell_size() const { return cell_; }
@@ -37,7 +38,7 @@ class CellGrid {
 };
 
 template <class Cutoff, class Visit>
-void CellGrid::for_each_pair(const std::vector<double>& x, const std::vector<double>& y,
+void CellGrid::for_each_pair(std::span<const double> x, std::span<const double> y,
                              Cutoff cutoff, Visit visit) const {
   const std::size_t n = x.size();
   std::vector<std::uint32_t> partners;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "bonds/bond_store.hpp"
+#include "core/column.hpp"
 #include "core/incidence.hpp"
 
 namespace demdfn {
@@ -27,20 +28,20 @@ struct JointPlane {
 };
 
 struct ContactList {
-  std::vector<std::int32_t> i, j;
-  std::vector<ContactKind> kind;
-  std::vector<double> kn, ks, friction;  // per pair, fixed for the life of the pair
+  Column<std::int32_t> i, j;
+  Column<ContactKind> kind;
+  Column<double> kn, ks, friction;  // per pair, fixed for the life of the pair
   // Centre distance below which the pair touches: r_i + r_j, or the bonded distance of a
   // pair that was bonded while overlapping.
-  std::vector<double> touch_distance;
-  std::vector<double> fs;                // shear force on i along t (history)
-  std::vector<double> fn;                // normal force (compression positive), 0 when apart
-  std::vector<double> slip_work;         // friction work dissipated by this pair, J
+  Column<double> touch_distance;
+  Column<double> fs;                // shear force on i along t (history)
+  Column<double> fn;                // normal force (compression positive), 0 when apart
+  Column<double> slip_work;         // friction work dissipated by this pair, J
   // Smooth-joint contacts only (zero otherwise): the joint plane, fixed for the life of the pair
   // and carried over by the history merge, and the dilation from slip (history).
-  std::vector<double> joint_nx, joint_ny, joint_touch;
-  std::vector<double> dilation;
-  std::vector<PairForce> force;          // per-step results
+  Column<double> joint_nx, joint_ny, joint_touch;
+  Column<double> dilation;
+  Column<PairForce> force;          // per-step results
   Incidence incidence;
 
   std::size_t size() const { return i.size(); }

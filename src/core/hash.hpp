@@ -16,8 +16,8 @@ class Fnv1a {
       value_ *= 0x100000001b3ULL;
     }
   }
-  template <class T>
-  void add(const std::vector<T>& v) {
+  template <class T, class Allocator>
+  void add(const std::vector<T, Allocator>& v) {
     add_bytes(v.data(), v.size() * sizeof(T));
   }
   template <class T>

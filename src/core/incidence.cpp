@@ -2,8 +2,8 @@
 
 namespace demdfn {
 
-void Incidence::build(std::size_t particle_count, const std::vector<std::int32_t>& i,
-                      const std::vector<std::int32_t>& j) {
+void Incidence::build(std::size_t particle_count, std::span<const std::int32_t> i,
+                      std::span<const std::int32_t> j) {
   offsets.assign(particle_count + 1, 0);
   const std::size_t m = i.size();
   for (std::size_t k = 0; k < m; ++k) {

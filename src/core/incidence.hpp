@@ -5,6 +5,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace demdfn {
@@ -16,8 +17,8 @@ struct Incidence {
 
   // Builds the table for interactions (i[k], j[k]); j[k] < 0 means a one-sided interaction
   // (a wall contact). Entries of each particle are sorted by interaction index.
-  void build(std::size_t particle_count, const std::vector<std::int32_t>& i,
-             const std::vector<std::int32_t>& j);
+  void build(std::size_t particle_count, std::span<const std::int32_t> i,
+             std::span<const std::int32_t> j);
 };
 
 }  // namespace demdfn

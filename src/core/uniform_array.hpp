@@ -7,6 +7,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace demdfn {
@@ -14,7 +15,7 @@ namespace demdfn {
 inline constexpr std::size_t kAllItems = ~std::size_t{0};
 
 // Mask for `values`: 0 when every item has the bits of item 0 (or there are none), else all ones.
-inline std::size_t uniform_mask(const std::vector<double>& values) {
+inline std::size_t uniform_mask(std::span<const double> values) {
   if (values.empty()) return 0;
   const auto first = std::bit_cast<std::uint64_t>(values[0]);
   for (double v : values)

@@ -19,8 +19,8 @@ class BinaryWriter {
     const auto* p = reinterpret_cast<const unsigned char*>(&v);
     bytes_.insert(bytes_.end(), p, p + sizeof(T));
   }
-  template <class T>
-  void vector(const std::vector<T>& v) {
+  template <class T, class Allocator>
+  void vector(const std::vector<T, Allocator>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     value<std::uint64_t>(v.size());
     const auto* p = reinterpret_cast<const unsigned char*>(v.data());
@@ -50,8 +50,8 @@ class BinaryReader {
   void value(T& v) {
     v = value<T>();
   }
-  template <class T>
-  void vector(std::vector<T>& v) {
+  template <class T, class Allocator>
+  void vector(std::vector<T, Allocator>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     const auto n = value<std::uint64_t>();
     if (n > (size_ - pos_) / (sizeof(T) > 0 ? sizeof(T) : 1))

@@ -165,8 +165,7 @@ void VtkArrays::add(std::string name, std::vector<std::uint8_t> values, int comp
   push({std::move(name), components, std::move(values)});
 }
 
-void VtkArrays::add_vector(std::string name, const std::vector<double>& x,
-                           const std::vector<double>& y) {
+void VtkArrays::add_vector(std::string name, std::span<const double> x, std::span<const double> y) {
   if (x.size() != y.size())
     throw Error(
         fmt::format("vtk: vector array '{}' has {} x and {} y values", name, x.size(), y.size()));

@@ -12,10 +12,12 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
 
+#include "core/column.hpp"
 #include "core/vec2.hpp"
 
 namespace demdfn {
@@ -42,8 +44,12 @@ class VtkArrays {
   void add(std::string name, std::vector<std::int32_t> values, int components = 1);
   void add(std::string name, std::vector<std::int64_t> values, int components = 1);
   void add(std::string name, std::vector<std::uint8_t> values, int components = 1);
+  // A copy of a model field.
+  void add(std::string name, const Column<double>& values, int components = 1) {
+    add(std::move(name), std::vector<double>(values.begin(), values.end()), components);
+  }
   // A 3-component Float64 vector array (x, y, 0) from two equally long columns.
-  void add_vector(std::string name, const std::vector<double>& x, const std::vector<double>& y);
+  void add_vector(std::string name, std::span<const double> x, std::span<const double> y);
 
   const std::vector<VtkArray>& arrays() const { return arrays_; }
   const VtkArray* find(const std::string& name) const;

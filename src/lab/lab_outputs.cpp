@@ -69,9 +69,9 @@ void write_cracks_png(const std::filesystem::path& path, const Model& model,
   scene.title = fmt::format("sample with {} crack events", model.cracks.size());
   scene.x_axis = {"x (mm)", 1000.0, {}, {}, 0.02};
   scene.y_axis = {"y (mm)", 1000.0, {}, {}, 0.02};
-  scene.disks.x = P.x;
-  scene.disks.y = P.y;
-  scene.disks.r = P.radius;
+  scene.disks.x.assign(P.x.begin(), P.x.end());
+  scene.disks.y.assign(P.y.begin(), P.y.end());
+  scene.disks.r.assign(P.radius.begin(), P.radius.end());
   for (std::size_t p = 0; p < P.size(); ++p)
     scene.disks.category.push_back(P.type[p] == ParticleType::joint ? 1 : 0);
   scene.disks.category_names = {"disk (type I)", "joint disk (type II)"};

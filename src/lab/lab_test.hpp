@@ -78,7 +78,7 @@ class LabTest {
   void fire(StageConfig::Kind kind, const Model& model, const CurveRow& row,
             const StageCallback& on_stage);
 
-  std::vector<double> x0_, y0_;        // disk positions at set-up (gauge reference)
+  Column<double> x0_, y0_;             // disk positions at set-up (gauge reference)
   std::vector<std::uint32_t> bottom_band_, top_band_;  // tension: the grips' disks
   std::vector<std::uint32_t> gauge_;   // disks in the gauge region
   std::vector<std::uint8_t> in_gauge_;  // per disk: 1 when in the gauge region

@@ -150,8 +150,8 @@ Packing polydisperse_packing(const SampleConfig& s, double mean_radius, double r
     for (std::size_t k = 0; k < count; ++k) m.particles.vx[k] = m.particles.vy[k] = m.particles.omega[k] = 0.0;
   }
   Packing p;
-  p.x = m.particles.x;
-  p.y = m.particles.y;
+  p.x.assign(m.particles.x.begin(), m.particles.x.end());
+  p.y.assign(m.particles.y.begin(), m.particles.y.end());
   p.r = final_r;
   return p;
 }

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/column.hpp"
+
 namespace demdfn {
 
 // Prescribed-velocity flags of ParticleStore::fixed (bit mask): a grip band holds its disks
@@ -17,15 +19,15 @@ enum class ParticleType : std::uint8_t { regular = 1, joint = 2 };
 
 struct ParticleStore {
   // hot: state and forces, touched every step
-  std::vector<double> x, y, theta;
-  std::vector<double> vx, vy, omega;
-  std::vector<double> fx, fy, torque;
-  std::vector<double> radius, inv_mass, inv_inertia;
+  Column<double> x, y, theta;
+  Column<double> vx, vy, omega;
+  Column<double> fx, fy, torque;
+  Column<double> radius, inv_mass, inv_inertia;
   // cold: bookkeeping
-  std::vector<double> mass, inertia;
-  std::vector<std::uint8_t> fixed;  // kFix* bits: velocity prescribed, forces do not change it
-  std::vector<ParticleType> type;
-  std::vector<std::int32_t> group;  // user group id (grip band index, ...), -1 none
+  Column<double> mass, inertia;
+  Column<std::uint8_t> fixed;  // kFix* bits: velocity prescribed, forces do not change it
+  Column<ParticleType> type;
+  Column<std::int32_t> group;  // user group id (grip band index, ...), -1 none
 
   std::size_t size() const { return x.size(); }
 

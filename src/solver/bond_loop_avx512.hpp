@@ -54,7 +54,8 @@ class LaneFetch {
   }
 
   __m512d operator()(const double* values) const {
-    if (windows_ == 1) return _mm512_permutexvar_pd(first_lane_of_, _mm512_loadu_pd(values + first_));
+    if (windows_ == 1)
+      return _mm512_permutexvar_pd(first_lane_of_, _mm512_loadu_pd(values + first_));
     if (windows_ == 2)
       return _mm512_mask_permutexvar_pd(
           _mm512_permutexvar_pd(first_lane_of_, _mm512_loadu_pd(values + first_)), second_lanes_,
@@ -71,10 +72,18 @@ class LaneFetch {
 };
 
 // Constants of 8 bonds or of their end disks: one value in a register, or read per item.
-inline __m512d bond_values(double value, std::size_t) { return _mm512_set1_pd(value); }
-inline __m512d bond_values(const double* values, std::size_t k) { return _mm512_loadu_pd(values + k); }
-inline __m512d disk_values(double value, const LaneFetch&) { return _mm512_set1_pd(value); }
-inline __m512d disk_values(const double* values, const LaneFetch& fetch) { return fetch(values); }
+inline __m512d bond_values(double value, std::size_t) {
+  return _mm512_set1_pd(value);
+}
+inline __m512d bond_values(const double* values, std::size_t k) {
+  return _mm512_loadu_pd(values + k);
+}
+inline __m512d disk_values(double value, const LaneFetch&) {
+  return _mm512_set1_pd(value);
+}
+inline __m512d disk_values(const double* values, const LaneFetch& fetch) {
+  return fetch(values);
+}
 
 // Writes the forces of bonds k..k+7 as their 8 PairForce records {fx, fy, torque_i, torque_j}.
 inline void store_pair_forces(PairForce* out, __m512d fx, __m512d fy, __m512d ti, __m512d tj) {
@@ -96,8 +105,8 @@ inline void store_pair_forces(PairForce* out, __m512d fx, __m512d fy, __m512d ti
 // Bonds [begin, end) in blocks of 8 (the rest by `tail`, the generic loop). Same contract and
 // same bits as detail::bond_loop.
 template <class Kernel, class Constants, class Rest, class Tail>
-std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest rest, std::size_t begin,
-                               std::size_t end, Tail tail) {
+std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest rest,
+                               std::size_t begin, std::size_t end, Tail tail) {
   static_assert(sizeof(BondState) == 1 && sizeof(PairForce) == 4 * sizeof(double));
   const double* x = K.disks.x;
   const double* y = K.disks.y;
@@ -110,7 +119,8 @@ std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest re
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
     const __m128i state = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(K.state + k));
-    const auto was_intact = static_cast<__mmask8>(_mm_cmpeq_epi8_mask(state, _mm_setzero_si128()));  // 8 of 16
+    const auto was_intact =
+        static_cast<__mmask8>(_mm_cmpeq_epi8_mask(state, _mm_setzero_si128()));  // 8 of 16
     const LaneFetch a(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(K.i + k)), K.disk_count);
     const LaneFetch b(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(K.j + k)), K.disk_count);
     const __m512d dx = _mm512_sub_pd(b(x), a(x)), dy = _mm512_sub_pd(b(y), a(y));
@@ -129,7 +139,8 @@ std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest re
         dt);
     // parallel_bond_update
     const __m512d fn = _mm512_mul_pd(bond_values(C.kn, k), _mm512_sub_pd(d, bond_values(rest, k)));
-    const __m512d fs = _mm512_add_pd(_mm512_loadu_pd(K.fs + k), _mm512_mul_pd(bond_values(C.ks, k), slide));
+    const __m512d fs =
+        _mm512_add_pd(_mm512_loadu_pd(K.fs + k), _mm512_mul_pd(bond_values(C.ks, k), slide));
     const __m512d moment = _mm512_add_pd(
         _mm512_loadu_pd(K.moment + k),
         _mm512_mul_pd(bond_values(C.kb, k), _mm512_mul_pd(_mm512_sub_pd(om_b, om_a), dt)));
@@ -148,11 +159,13 @@ std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest re
       broken += static_cast<std::uint64_t>(__builtin_popcount(failed));
       for (int l = 0; l < 8; ++l)
         if ((failed >> l) & 1u)
-          K.state[k + l] = parallel_bond_failure(
-              {K.fn[k + l], K.fs[k + l], K.moment[k + l]}, constant_of(C.tension_limit, k + l),
-              constant_of(C.moment_factor, k + l), constant_of(C.shear_limit, k + l), K.tan_friction);
+          K.state[k + l] = parallel_bond_failure({K.fn[k + l], K.fs[k + l], K.moment[k + l]},
+                                                 constant_of(C.tension_limit, k + l),
+                                                 constant_of(C.moment_factor, k + l),
+                                                 constant_of(C.shear_limit, k + l), K.tan_friction);
     }
-    store_pair_forces(K.force + k, _mm512_maskz_sub_pd(holds, _mm512_mul_pd(fn, nx), _mm512_mul_pd(fs, ny)),
+    store_pair_forces(K.force + k,
+                      _mm512_maskz_sub_pd(holds, _mm512_mul_pd(fn, nx), _mm512_mul_pd(fs, ny)),
                       _mm512_maskz_add_pd(holds, _mm512_mul_pd(fn, ny), _mm512_mul_pd(fs, nx)),
                       _mm512_maskz_add_pd(holds, _mm512_mul_pd(arm_a, fs), moment),
                       _mm512_maskz_sub_pd(holds, _mm512_mul_pd(arm_b, fs), moment));

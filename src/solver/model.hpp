@@ -128,7 +128,7 @@ class Model {
   double last_max_step_ratio() const { return last_max_step_ratio_; }
 
   // Per-particle accumulated damping work (J); part of the saved state.
-  std::vector<double> damping_work;
+  Column<double> damping_work;
   double friction_work_retired = 0.0;  // slip work of contact pairs that left the list
   double bond_break_energy = 0.0;
 
@@ -182,7 +182,7 @@ class Model {
 
   bool rebuild_needed_ = true;
   std::size_t rebuild_count_ = 0;
-  std::vector<double> x_ref_, y_ref_;  // positions at the last rebuild
+  Column<double> x_ref_, y_ref_;  // positions at the last rebuild
   double max_displacement_ = 0.0;
   double last_max_step_ratio_ = 0.0;
   std::uint64_t broken_this_step_ = 0;
