@@ -20,6 +20,7 @@
 #include "core/uniform_array.hpp"
 #include "particles/particle_store.hpp"
 #include "solver/bond_loop_avx512.hpp"
+#include "solver/gather_avx2.hpp"
 
 namespace demdfn {
 
@@ -119,33 +120,39 @@ std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest,
 
 }  // namespace detail
 
-// How the bond loop is run: the compiler's vectorized loop, or (where the build targets
-// AVX-512) solver/bond_loop_avx512.hpp. Both give the same bits.
-enum class BondLoop { generic, avx512 };
+// How a kernel is run: portable C++ (the compiler vectorizes what it can), or hand-written
+// intrinsics where the build targets them (solver/bond_loop_avx512.hpp, gather_avx2.hpp).
+// Both give the same bits; tests compare them.
+enum class KernelCode { portable, intrinsics };
 
 #ifdef DEMDFN_BOND_LOOP_AVX512
-inline constexpr bool kBondLoopAvx512 = true;
+inline constexpr bool kBondIntrinsics = true;
 #else
-inline constexpr bool kBondLoopAvx512 = false;
+inline constexpr bool kBondIntrinsics = false;
+#endif
+#ifdef DEMDFN_GATHER_AVX2
+inline constexpr bool kGatherIntrinsics = true;
+#else
+inline constexpr bool kGatherIntrinsics = false;
 #endif
 
 // Parallel-bond forces and failure (bonds/parallel_bond_law.hpp) of bonds [begin, end).
 // A bond that is not intact keeps its (zero) forces, state and force slot. Returns the number
-// of bonds that failed. `loop` avx512 is honoured where the build has it (kBondLoopAvx512)
-// and the model has at least 8 disks.
+// of bonds that failed. Intrinsics are used where the build has them (kBondIntrinsics) and
+// the model has at least 8 disks.
 inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::size_t end,
-                                 BondLoop loop = kBondLoopAvx512 ? BondLoop::avx512 : BondLoop::generic) {
+                                 KernelCode code = kBondIntrinsics ? KernelCode::intrinsics : KernelCode::portable) {
   if (begin >= end) return 0;
   const bool shared = (K.kn.mask | K.ks.mask | K.kb.mask | K.tension_limit.mask |
                        K.moment_factor.mask | K.shear_limit.mask | K.radius.mask) == 0;
   auto run = [&](auto constants, auto rest) -> std::uint64_t {
 #ifdef DEMDFN_BOND_LOOP_AVX512
-    if (loop == BondLoop::avx512 && K.disk_count >= 8)
+    if (code == KernelCode::intrinsics && K.disk_count >= 8)
       return detail::bond_loop_avx512(K, constants, rest, begin, end, [&](std::size_t tail_begin, std::size_t e) {
         return detail::bond_loop(K, constants, rest, tail_begin, e);
       });
 #endif
-    (void)loop;
+    (void)code;
     return detail::bond_loop(K, constants, rest, begin, end);
   };
   auto with_rest = [&](auto rest) {
@@ -253,8 +260,14 @@ struct GatherKernel {
 // Sums the forces of each particle in [begin, end): its bonds', then its contacts', then its
 // walls', each in the fixed order of the CSR tables. A bond that is not intact has a zero force
 // slot (the bond kernel writes it every evaluation), and adding a zero to a sum that starts at
-// +0.0 never changes its bits, so it needs no test.
-inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t end) {
+// +0.0 never changes its bits, so it needs no test. Intrinsics where the build has them
+// (kGatherIntrinsics).
+inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t end,
+                          KernelCode code = kGatherIntrinsics ? KernelCode::intrinsics : KernelCode::portable) {
+#ifdef DEMDFN_GATHER_AVX2
+  if (code == KernelCode::intrinsics) return detail::gather_avx2(K, begin, end);
+#endif
+  (void)code;
   const std::uint32_t* __restrict b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
   const std::uint32_t* __restrict b_ent = K.bonds ? K.bonds->entries.data() : nullptr;
   const std::uint32_t* __restrict c_off = K.contacts->offsets.data();

@@ -1,9 +1,13 @@
-// The AVX-512 bond loop (solver/bond_loop_avx512.hpp) against the generic loop of
-// solver/step_kernels.hpp, which is the plain reading of the parallel-bond law: every output
-// (forces, force slots, states, number of failures) must have the same bits, for regular and
-// polydisperse packings, bonds in any order, ranges that start anywhere, failures in both modes.
+// The kernels written with intrinsics against the portable kernels of solver/step_kernels.hpp,
+// which are the plain reading of the laws: every output must have the same bits.
+// - AVX-512 bond loop (solver/bond_loop_avx512.hpp): forces, force slots, states and number
+//   of failures, for regular and polydisperse packings, bonds in any order, ranges that start
+//   anywhere, failures in both modes.
+// - AVX2 gather (solver/gather_avx2.hpp): the summed forces and torques of every particle,
+//   with bonds, contacts and walls, any number of each per particle.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <random>
 #include <utility>
@@ -74,8 +78,8 @@ std::uint64_t expect_same_as_generic(const Model& m, std::size_t begin, std::siz
   Model generic = m, vector = m;
   std::uint64_t failures = 0;
   for (int pass = 0; pass < 3; ++pass) {
-    const std::uint64_t g = bond_kernel(kernel_of(generic), begin, end, BondLoop::generic);
-    const std::uint64_t v = bond_kernel(kernel_of(vector), begin, end, BondLoop::avx512);
+    const std::uint64_t g = bond_kernel(kernel_of(generic), begin, end, KernelCode::portable);
+    const std::uint64_t v = bond_kernel(kernel_of(vector), begin, end, KernelCode::intrinsics);
     EXPECT_EQ(g, v) << "pass " << pass;
     failures += g;
   }
@@ -99,7 +103,7 @@ std::size_t count_state(const Model& m, BondState s) {
 class BondLoopAvx512 : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!kBondLoopAvx512)
+    if (!kBondIntrinsics)
       GTEST_SKIP() << "this build has no AVX-512 bond loop (not a native AVX-512 build)";
   }
 };
@@ -148,9 +152,75 @@ TEST_F(BondLoopAvx512, FailureModesAgreeBondByBond) {
   }
   Model vector = m;
   expect_same_as_generic(m, 0, m.bonds.size());
-  bond_kernel(kernel_of(vector), 0, vector.bonds.size(), BondLoop::avx512);
+  bond_kernel(kernel_of(vector), 0, vector.bonds.size(), KernelCode::intrinsics);
   EXPECT_GT(count_state(vector, BondState::broken_shear), 0u);
   EXPECT_GT(count_state(vector, BondState::broken_tension), 0u);
+}
+
+// A polydisperse sample with some bonds broken (their pairs become contacts) and walls along
+// two sides; every force record holds random values, so that a wrong sign, side or order shows.
+Model gather_case(std::uint64_t seed) {
+  Model m =
+      build_model(testing::lattice_config(PackingConfig::Kind::polydisperse, 0.01, 0.01, 0.3e-3));
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  for (std::size_t k = 0; k < m.bonds.size(); ++k)
+    if (rng() % 4 == 0) m.bonds.state[k] = BondState::broken_tension;
+  double x_min = 1e9, y_min = 1e9;
+  for (std::size_t p = 0; p < m.particles.size(); ++p)
+    x_min = std::min(x_min, m.particles.x[p] - m.particles.radius[p]),
+    y_min = std::min(y_min, m.particles.y[p] - m.particles.radius[p]);
+  Wall bottom, left;
+  bottom.p1 = {-1.0, y_min + 1e-5};
+  bottom.p2 = {1.0, y_min + 1e-5};
+  left.p1 = {x_min + 1e-5, -1.0};
+  left.p2 = {x_min + 1e-5, 1.0};
+  m.walls = {bottom, left};
+  m.rebuild_contacts();
+  auto randomize = [&](auto& records) {
+    for (PairForce& f : records) f = {unit(rng), unit(rng), unit(rng), unit(rng)};
+  };
+  randomize(m.bonds.force);
+  randomize(m.contacts.force);
+  for (auto* column : {&m.wall_contacts.force_x, &m.wall_contacts.force_y, &m.wall_contacts.torque})
+    for (double& v : *column) v = unit(rng);
+  return m;
+}
+
+GatherKernel gather_of(Model& m, bool with_bonds) {
+  return GatherKernel{with_bonds ? &m.bonds.incidence : nullptr,
+                      m.bonds.force.data(),
+                      &m.contacts.incidence,
+                      m.contacts.force.data(),
+                      &m.wall_contacts.incidence,
+                      m.wall_contacts.force_x.data(),
+                      m.wall_contacts.force_y.data(),
+                      m.wall_contacts.torque.data(),
+                      m.particles.fx.data(),
+                      m.particles.fy.data(),
+                      m.particles.torque.data()};
+}
+
+TEST(GatherAvx2, SameBitsAsPortableGatherWithBondsContactsAndWalls) {
+  if (!kGatherIntrinsics) GTEST_SKIP() << "this build has no AVX2 gather (not a native AVX2 build)";
+  Model portable = gather_case(6);
+  ASSERT_GT(portable.contacts.size(), 100u);
+  ASSERT_GT(portable.wall_contacts.size(), 10u);
+  std::size_t six = 0, other = 0;  // bond counts per particle: the unrolled case and the loop
+  for (std::size_t p = 0; p < portable.particles.size(); ++p)
+    (portable.bonds.incidence.offsets[p + 1] - portable.bonds.incidence.offsets[p] == 6 ? six
+                                                                                        : other)++;
+  EXPECT_GT(six, 10u);
+  EXPECT_GT(other, 10u);
+  for (const bool with_bonds : {true, false}) {
+    Model vector = portable;
+    const std::size_t n = portable.particles.size();
+    gather_kernel(gather_of(portable, with_bonds), 0, n, KernelCode::portable);
+    gather_kernel(gather_of(vector, with_bonds), 0, n, KernelCode::intrinsics);
+    EXPECT_TRUE(same_bits(portable.particles.fx, vector.particles.fx)) << with_bonds;
+    EXPECT_TRUE(same_bits(portable.particles.fy, vector.particles.fy)) << with_bonds;
+    EXPECT_TRUE(same_bits(portable.particles.torque, vector.particles.torque)) << with_bonds;
+  }
 }
 
 }  // namespace

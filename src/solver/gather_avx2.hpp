@@ -1,0 +1,93 @@
+// The force gather of gather_kernel (solver/step_kernels.hpp) with AVX2 intrinsics, for builds
+// that target AVX2 (the native build on current x86 processors).
+//
+// Why: the portable loop adds each pair's record to three scalar sums with a sign and a select
+// per entry. Here a particle's sums live in one 4-wide register [fx, fy, torque, -]: per entry
+// one 32-byte load of the record {fx, fy, torque_i, torque_j}, one in-lane permute that picks
+// torque_i or torque_j, one multiply by the side's signs (+1 or -1: exact) and one add. The
+// common case of a lattice (6 bonds, no contacts, no walls) runs without a loop.
+//
+// The sums are formed in the same order with the same operations (x + (-1 * y) is x - y), so
+// every result has the same bits as the portable loop; a test compares the two.
+#pragma once
+#if defined(__AVX2__)
+#define DEMDFN_GATHER_AVX2 1
+#include <immintrin.h>
+
+#include <cstddef>
+#include <cstdint>
+
+#include "bonds/bond_store.hpp"
+#include "core/incidence.hpp"
+
+namespace demdfn::detail {
+
+class PairSums {
+ public:
+  PairSums()
+      : pick_{_mm256_setr_epi64x(0, 2, 0, 2),   // side i: fx, fy, torque_i
+              _mm256_setr_epi64x(0, 2, 2, 2)},  // side j: fx, fy, torque_j
+        sign_{_mm256_set1_pd(1.0), _mm256_setr_pd(-1.0, -1.0, 1.0, 1.0)} {}
+
+  __m256d add(__m256d sums, const PairForce* records, std::uint32_t entry) const {
+    const unsigned side = entry & 1u;
+    const __m256d r = _mm256_loadu_pd(&records[entry >> 1].fx);
+    return _mm256_add_pd(sums, _mm256_mul_pd(_mm256_permutevar_pd(r, pick_[side]), sign_[side]));
+  }
+  // Entries [first, last) of a CSR table, in order.
+  __m256d add_range(__m256d sums, const PairForce* records, const std::uint32_t* entries,
+                    std::uint32_t first, std::uint32_t last) const {
+    for (std::uint32_t e = first; e < last; ++e) sums = add(sums, records, entries[e]);
+    return sums;
+  }
+  template <int Count>
+  __m256d add_fixed(__m256d sums, const PairForce* records, const std::uint32_t* entries) const {
+#pragma GCC unroll 8
+    for (int e = 0; e < Count; ++e) sums = add(sums, records, entries[e]);
+    return sums;
+  }
+
+ private:
+  __m256i pick_[2];
+  __m256d sign_[2];
+};
+
+// Same contract and bits as the portable gather_kernel body.
+template <class Kernel>
+void gather_avx2(const Kernel& K, std::size_t begin, std::size_t end) {
+  const std::uint32_t* b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
+  const std::uint32_t* b_ent = K.bonds ? K.bonds->entries.data() : nullptr;
+  const std::uint32_t* c_off = K.contacts->offsets.data();
+  const std::uint32_t* c_ent = K.contacts->entries.data();
+  const std::uint32_t* w_off = K.walls->offsets.data();
+  const std::uint32_t* w_ent = K.walls->entries.data();
+  const PairSums S;
+  for (std::size_t p = begin; p < end; ++p) {
+    __m256d sums = _mm256_setzero_pd();
+    if (b_off) {
+      const std::uint32_t first = b_off[p], count = b_off[p + 1] - first;
+      if (count == 6)
+        sums = S.add_fixed<6>(sums, K.bond_force, b_ent + first);
+      else
+        sums = S.add_range(sums, K.bond_force, b_ent, first, first + count);
+    }
+    if (c_off[p] != c_off[p + 1])
+      sums = S.add_range(sums, K.contact_force, c_ent, c_off[p], c_off[p + 1]);
+    const __m128d low = _mm256_castpd256_pd128(sums);
+    double fx = _mm_cvtsd_f64(low);
+    double fy = _mm_cvtsd_f64(_mm_unpackhi_pd(low, low));
+    double tq = _mm_cvtsd_f64(_mm256_extractf128_pd(sums, 1));
+    for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
+      const std::uint32_t k = w_ent[e] >> 1;
+      fx += K.wall_fx[k];
+      fy += K.wall_fy[k];
+      tq += K.wall_torque[k];
+    }
+    K.fx[p] = fx;
+    K.fy[p] = fy;
+    K.torque[p] = tq;
+  }
+}
+
+}  // namespace demdfn::detail
+#endif
