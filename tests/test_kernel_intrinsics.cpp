@@ -3,6 +3,8 @@
 // - AVX-512 bond loop (solver/bond_loop_avx512.hpp): forces, force slots, states and number
 //   of failures, for regular and polydisperse packings, bonds in any order, ranges that start
 //   anywhere, failures in both modes.
+// - AVX-512 contact loop (solver/contact_loop_avx512.hpp): normal and shear forces, slip
+//   work and force slots of pairs apart, touching, sticking and sliding.
 // - AVX2 gather (solver/gather_avx2.hpp): the summed forces and torques of every particle,
 //   with bonds, contacts and walls, any number of each per particle.
 #include <gtest/gtest.h>
@@ -155,6 +157,79 @@ TEST_F(BondLoopAvx512, FailureModesAgreeBondByBond) {
   bond_kernel(kernel_of(vector), 0, vector.bonds.size(), KernelCode::intrinsics);
   EXPECT_GT(count_state(vector, BondState::broken_shear), 0u);
   EXPECT_GT(count_state(vector, BondState::broken_tension), 0u);
+}
+
+// Unbonded polydisperse disks pressed together (the sample shrunk by 0.2 %), with random
+// velocities and shear histories: some pairs apart, most touching, some sliding.
+Model contact_case(std::uint64_t seed, double shrink) {
+  Model m =
+      build_model(testing::lattice_config(PackingConfig::Kind::polydisperse, 0.01, 0.01, 0.3e-3));
+  for (BondState& s : m.bonds.state) s = BondState::broken_tension;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  for (std::size_t p = 0; p < m.particles.size(); ++p) {
+    m.particles.x[p] *= shrink;
+    m.particles.y[p] *= shrink;
+  }
+  m.rebuild_contacts();
+  for (std::size_t p = 0; p < m.particles.size(); ++p) {
+    m.particles.vx[p] = 0.05 * unit(rng);
+    m.particles.vy[p] = 0.05 * unit(rng);
+    m.particles.omega[p] = 50.0 * unit(rng);
+  }
+  for (std::size_t k = 0; k < m.contacts.size(); ++k) {
+    m.contacts.fs[k] = 5e3 * unit(rng);  // N: some above the friction limit
+    m.contacts.slip_work[k] = std::abs(unit(rng));
+  }
+  m.time_step = 1e-7;
+  return m;
+}
+
+ContactKernel contact_kernel_of(Model& m) {
+  auto uniform = [](const Column<double>& v) { return UniformArray{v.data(), uniform_mask(v)}; };
+  ContactList& c = m.contacts;
+  return ContactKernel{{m.particles.x.data(), m.particles.y.data(), m.particles.vx.data(),
+                        m.particles.vy.data(), m.particles.omega.data()},
+                       static_cast<std::int32_t>(m.particles.size()),
+                       m.particles.radius.data(),
+                       &c,
+                       uniform(c.kn),
+                       uniform(c.ks),
+                       uniform(c.friction),
+                       uniform(c.touch_distance),
+                       m.time_step,
+                       0.0,
+                       c.force.data()};
+}
+
+TEST(ContactLoopAvx512, SameBitsAsPortableLoopApartTouchingSliding) {
+  if (!kContactIntrinsics)
+    GTEST_SKIP() << "this build has no AVX-512 contact loop (not a native AVX-512 build)";
+  for (const double shrink : {0.998, 0.99999}) {
+    const Model start = contact_case(7, shrink);
+    ASSERT_GT(start.contacts.size(), 500u);
+    Model portable = start, vector = start;
+    const std::size_t n = start.contacts.size();
+    for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, n}, {5, n - 3}}) {
+      contact_kernel<false>(contact_kernel_of(portable), begin, end, KernelCode::portable);
+      contact_kernel<false>(contact_kernel_of(vector), begin, end, KernelCode::intrinsics);
+    }
+    EXPECT_TRUE(same_bits(portable.contacts.fn, vector.contacts.fn)) << shrink;
+    EXPECT_TRUE(same_bits(portable.contacts.fs, vector.contacts.fs)) << shrink;
+    EXPECT_TRUE(same_bits(portable.contacts.slip_work, vector.contacts.slip_work)) << shrink;
+    const auto& fp = portable.contacts.force;
+    const auto& fv = vector.contacts.force;
+    EXPECT_EQ(std::memcmp(fp.data(), fv.data(), fp.size() * sizeof(PairForce)), 0) << shrink;
+    // The cases the masks select between all occur.
+    std::size_t apart = 0, touching = 0, slid = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      (portable.contacts.fn[k] > 0.0 ? touching : apart)++;
+      slid += portable.contacts.slip_work[k] != start.contacts.slip_work[k];
+    }
+    EXPECT_GT(touching, 100u) << shrink;
+    EXPECT_GT(apart, 10u) << shrink;
+    EXPECT_GT(slid, 10u) << shrink;
+  }
 }
 
 // A polydisperse sample with some bonds broken (their pairs become contacts) and walls along

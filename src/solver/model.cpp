@@ -259,7 +259,7 @@ void Model::record_breaks() {
 
 ContactKernel Model::contact_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  return ContactKernel{disk_motion(), particles.radius.data(),
+  return ContactKernel{disk_motion(), static_cast<std::int32_t>(particles.size()), particles.radius.data(),
                        &contacts, {contacts.kn.data(), mask.contact_kn},
                        {contacts.ks.data(), mask.contact_ks}, {contacts.friction.data(), mask.friction},
                        {contacts.touch_distance.data(), mask.touch}, time_step, joint_law.tan_dilation,

@@ -20,6 +20,7 @@
 #include "core/uniform_array.hpp"
 #include "particles/particle_store.hpp"
 #include "solver/bond_loop_avx512.hpp"
+#include "solver/contact_loop_avx512.hpp"
 #include "solver/gather_avx2.hpp"
 
 namespace demdfn {
@@ -121,7 +122,8 @@ std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest,
 }  // namespace detail
 
 // How a kernel is run: portable C++ (the compiler vectorizes what it can), or hand-written
-// intrinsics where the build targets them (solver/bond_loop_avx512.hpp, gather_avx2.hpp).
+// intrinsics where the build targets them (solver/bond_loop_avx512.hpp, contact_loop_avx512.hpp,
+// gather_avx2.hpp).
 // Both give the same bits; tests compare them.
 enum class KernelCode { portable, intrinsics };
 
@@ -129,6 +131,11 @@ enum class KernelCode { portable, intrinsics };
 inline constexpr bool kBondIntrinsics = true;
 #else
 inline constexpr bool kBondIntrinsics = false;
+#endif
+#ifdef DEMDFN_CONTACT_LOOP_AVX512
+inline constexpr bool kContactIntrinsics = true;
+#else
+inline constexpr bool kContactIntrinsics = false;
 #endif
 #ifdef DEMDFN_GATHER_AVX2
 inline constexpr bool kGatherIntrinsics = true;
@@ -169,6 +176,7 @@ inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::siz
 
 struct ContactKernel {
   DiskMotion disks;
+  std::int32_t disk_count;
   const double* radius;
   ContactList* contacts;
   UniformArray kn, ks, friction, touch;
@@ -177,10 +185,10 @@ struct ContactKernel {
   PairForce* force;
 };
 
-// Disk-disk contact forces of contacts [begin, end): the linear contact law, or for joint
-// contacts with SmoothJoints the smooth-joint law (contact/smooth_joint_law.hpp).
+namespace detail {
+
 template <bool SmoothJoints>
-void contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end) {
+void contact_loop(const ContactKernel& K, std::size_t begin, std::size_t end) {
   const double* __restrict x = K.disks.x;
   const double* __restrict y = K.disks.y;
   const double* __restrict vx = K.disks.vx;
@@ -241,6 +249,24 @@ void contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end) {
     out[k] =
         PairForce{-c.fn * nx - c.fs * ny, -c.fn * ny + c.fs * nx, arm_a * c.fs, arm_b * c.fs};
   }
+}
+
+}  // namespace detail
+
+// Disk-disk contact forces of contacts [begin, end): the linear contact law, or for joint
+// contacts with SmoothJoints the smooth-joint law (contact/smooth_joint_law.hpp).
+// Intrinsics for the linear law where the build has them (kContactIntrinsics) and the model
+// has at least 8 disks.
+template <bool SmoothJoints>
+void contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end,
+                    KernelCode code = kContactIntrinsics ? KernelCode::intrinsics : KernelCode::portable) {
+#ifdef DEMDFN_CONTACT_LOOP_AVX512
+  if (!SmoothJoints && code == KernelCode::intrinsics && K.disk_count >= 8)
+    return detail::contact_loop_avx512(
+        K, begin, end, [&](std::size_t tail_begin, std::size_t e) { detail::contact_loop<false>(K, tail_begin, e); });
+#endif
+  (void)code;
+  detail::contact_loop<SmoothJoints>(K, begin, end);
 }
 
 struct GatherKernel {

@@ -1,0 +1,115 @@
+// Building blocks of the kernels written with AVX-512 intrinsics (bond_loop_avx512.hpp,
+// contact_loop_avx512.hpp): a block is 8 consecutive pairs (bonds or contacts), one per lane.
+//
+// Pairs are stored in the order of their first disk, and in a packing the 8 pairs of a block
+// join a few nearby disks to a few others, so each end's indices fall in one or two windows
+// of 8 consecutive disks: two plain loads and permutes give the same values as a gather,
+// which on current x86 cores costs several times a load. A block whose indices do not fit
+// falls back to gathers.
+#pragma once
+#if defined(__AVX512F__) && defined(__AVX512VL__) && defined(__AVX512BW__)
+#define DEMDFN_PAIR_BLOCKS_AVX512 1
+#include <immintrin.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+
+#include "bonds/bond_store.hpp"
+#include "core/uniform_array.hpp"
+
+// GCC 12 warns that the intrinsics' own undefined vectors may be used uninitialized.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+
+namespace demdfn::detail {
+
+// Reads values[index[l]] for the 8 lanes of a block: from one or two windows of 8
+// consecutive disks with permutes when every index falls in them, else with a gather.
+class LaneFetch {
+ public:
+  // disk_count >= 8: both windows lie inside the disk arrays.
+  LaneFetch(__m256i index, std::int32_t disk_count) : index_(index) {
+    const __m512i wide = _mm512_castsi256_si512(index);
+    const std::int32_t lowest = _mm512_mask_reduce_min_epi32(0xFF, wide);
+    first_ = std::min(lowest, disk_count - 8);
+    const __m256i in_first = _mm256_sub_epi32(index, _mm256_set1_epi32(first_));
+    const __mmask8 first_lanes = _mm256_cmplt_epu32_mask(in_first, _mm256_set1_epi32(8));
+    first_lane_of_ = _mm512_cvtepu32_epi64(in_first);
+    if (first_lanes == 0xFF) {
+      windows_ = 1;
+      return;
+    }
+    const std::int32_t highest = _mm512_mask_reduce_max_epi32(0xFF, wide);
+    second_ = std::max(highest - 7, 0);
+    const __m256i in_second = _mm256_sub_epi32(index, _mm256_set1_epi32(second_));
+    second_lanes_ = _mm256_cmplt_epu32_mask(in_second, _mm256_set1_epi32(8));
+    second_lane_of_ = _mm512_cvtepu32_epi64(in_second);
+    windows_ = (first_lanes | second_lanes_) == 0xFF ? 2 : 0;
+  }
+
+  __m512d operator()(const double* values) const {
+    if (windows_ == 1)
+      return _mm512_permutexvar_pd(first_lane_of_, _mm512_loadu_pd(values + first_));
+    if (windows_ == 2)
+      return _mm512_mask_permutexvar_pd(
+          _mm512_permutexvar_pd(first_lane_of_, _mm512_loadu_pd(values + first_)), second_lanes_,
+          second_lane_of_, _mm512_loadu_pd(values + second_));
+    return _mm512_i32gather_pd(index_, values, 8);
+  }
+
+ private:
+  __m256i index_;
+  __m512i first_lane_of_, second_lane_of_;  // lane -> position in its window
+  std::int32_t first_ = 0, second_ = 0;     // windows' first disks
+  __mmask8 second_lanes_ = 0;               // lanes read from the second window
+  int windows_ = 0;                         // 1 or 2; 0: gather
+};
+
+// Constants of 8 bonds or of their end disks: one value in a register, or read per item.
+inline __m512d bond_values(double value, std::size_t) {
+  return _mm512_set1_pd(value);
+}
+inline __m512d bond_values(const double* values, std::size_t k) {
+  return _mm512_loadu_pd(values + k);
+}
+inline __m512d disk_values(double value, const LaneFetch&) {
+  return _mm512_set1_pd(value);
+}
+inline __m512d disk_values(const double* values, const LaneFetch& fetch) {
+  return fetch(values);
+}
+
+// Writes the forces of bonds k..k+7 as their 8 PairForce records {fx, fy, torque_i, torque_j}.
+inline void store_pair_forces(PairForce* out, __m512d fx, __m512d fy, __m512d ti, __m512d tj) {
+  const __m512i low_pairs = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
+  const __m512i high_pairs = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
+  const __m512i first_records = _mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11);
+  const __m512i next_records = _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15);
+  const __m512d f_low = _mm512_permutex2var_pd(fx, low_pairs, fy);  // fx0 fy0 .. fx3 fy3
+  const __m512d f_high = _mm512_permutex2var_pd(fx, high_pairs, fy);
+  const __m512d t_low = _mm512_permutex2var_pd(ti, low_pairs, tj);
+  const __m512d t_high = _mm512_permutex2var_pd(ti, high_pairs, tj);
+  double* o = reinterpret_cast<double*>(out);
+  _mm512_storeu_pd(o, _mm512_permutex2var_pd(f_low, first_records, t_low));
+  _mm512_storeu_pd(o + 8, _mm512_permutex2var_pd(f_low, next_records, t_low));
+  _mm512_storeu_pd(o + 16, _mm512_permutex2var_pd(f_high, first_records, t_high));
+  _mm512_storeu_pd(o + 24, _mm512_permutex2var_pd(f_high, next_records, t_high));
+}
+
+// A per-pair constant of the pairs k..k+7 that may be shared by all (mask 0).
+inline __m512d uniform_values(const UniformArray& values, std::size_t k) {
+  return values.mask == 0 ? _mm512_set1_pd(values.data[0]) : _mm512_loadu_pd(values.data + k);
+}
+
+// The mask of lanes whose state byte (8 consecutive bytes at `bytes`) equals `value`.
+inline __mmask8 lanes_equal(const std::uint8_t* bytes, std::uint8_t value) {
+  const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes));
+  return static_cast<__mmask8>(
+      _mm_cmpeq_epi8_mask(b, _mm_set1_epi8(static_cast<char>(value))));  // 8 of 16
+}
+
+}  // namespace demdfn::detail
+
+#pragma GCC diagnostic pop
+#endif
