@@ -26,25 +26,25 @@ namespace demdfn::detail {
 
 // Reads values[index[l]] for the 8 lanes of a block: from one or two windows of 8
 // consecutive disks with permutes when every index falls in them, else with a gather.
+// The first window starts at lane 0's disk, the second at the first lane outside it: for
+// pairs sorted by their first disk that is where each cluster of ends begins, and finding
+// the windows this way costs a few scalar operations where reductions cost as much as the
+// pair law itself.
 class LaneFetch {
  public:
-  // disk_count >= 8: both windows lie inside the disk arrays.
-  LaneFetch(__m256i index, std::int32_t disk_count) : index_(index) {
-    const __m512i wide = _mm512_castsi256_si512(index);
-    const std::int32_t lowest = _mm512_mask_reduce_min_epi32(0xFF, wide);
-    first_ = std::min(lowest, disk_count - 8);
-    const __m256i in_first = _mm256_sub_epi32(index, _mm256_set1_epi32(first_));
-    const __mmask8 first_lanes = _mm256_cmplt_epu32_mask(in_first, _mm256_set1_epi32(8));
-    first_lane_of_ = _mm512_cvtepu32_epi64(in_first);
+  // The 8 indices at `index`; disk_count >= 8, so that both windows lie inside the arrays.
+  LaneFetch(const std::int32_t* index, std::int32_t disk_count)
+      : index_(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(index))) {
+    const std::int32_t last_start = disk_count - 8;
+    first_ = std::min(index[0], last_start);
+    const __mmask8 first_lanes = window_lanes(first_, first_lane_of_);
     if (first_lanes == 0xFF) {
       windows_ = 1;
       return;
     }
-    const std::int32_t highest = _mm512_mask_reduce_max_epi32(0xFF, wide);
-    second_ = std::max(highest - 7, 0);
-    const __m256i in_second = _mm256_sub_epi32(index, _mm256_set1_epi32(second_));
-    second_lanes_ = _mm256_cmplt_epu32_mask(in_second, _mm256_set1_epi32(8));
-    second_lane_of_ = _mm512_cvtepu32_epi64(in_second);
+    const unsigned outside = ~static_cast<unsigned>(first_lanes) & 0xFFu;
+    second_ = std::min(index[__builtin_ctz(outside)], last_start);
+    second_lanes_ = window_lanes(second_, second_lane_of_);
     windows_ = (first_lanes | second_lanes_) == 0xFF ? 2 : 0;
   }
 
@@ -59,6 +59,13 @@ class LaneFetch {
   }
 
  private:
+  // The lanes whose index lies in [start, start + 8), and each lane's position there.
+  __mmask8 window_lanes(std::int32_t start, __m512i& position) const {
+    const __m256i offset = _mm256_sub_epi32(index_, _mm256_set1_epi32(start));
+    position = _mm512_cvtepu32_epi64(offset);
+    return _mm256_cmplt_epu32_mask(offset, _mm256_set1_epi32(8));
+  }
+
   __m256i index_;
   __m512i first_lane_of_, second_lane_of_;  // lane -> position in its window
   std::int32_t first_ = 0, second_ = 0;     // windows' first disks
