@@ -262,12 +262,13 @@ Model gather_case(std::uint64_t seed) {
   return m;
 }
 
-GatherKernel gather_of(Model& m, bool with_bonds) {
+// The gather of `m`; a table left out is passed as null (none of its kind), as the model does.
+GatherKernel gather_of(Model& m, bool with_bonds, bool with_contacts_and_walls) {
   return GatherKernel{with_bonds ? &m.bonds.incidence : nullptr,
                       m.bonds.force.data(),
-                      &m.contacts.incidence,
+                      with_contacts_and_walls ? &m.contacts.incidence : nullptr,
                       m.contacts.force.data(),
-                      &m.wall_contacts.incidence,
+                      with_contacts_and_walls ? &m.wall_contacts.incidence : nullptr,
                       m.wall_contacts.force_x.data(),
                       m.wall_contacts.force_y.data(),
                       m.wall_contacts.torque.data(),
@@ -287,14 +288,14 @@ TEST(GatherAvx2, SameBitsAsPortableGatherWithBondsContactsAndWalls) {
                                                                                         : other)++;
   EXPECT_GT(six, 10u);
   EXPECT_GT(other, 10u);
-  for (const bool with_bonds : {true, false}) {
+  for (const auto& [bonds, others] : {std::pair{true, true}, {false, true}, {true, false}}) {
     Model vector = portable;
     const std::size_t n = portable.particles.size();
-    gather_kernel(gather_of(portable, with_bonds), 0, n, KernelCode::portable);
-    gather_kernel(gather_of(vector, with_bonds), 0, n, KernelCode::intrinsics);
-    EXPECT_TRUE(same_bits(portable.particles.fx, vector.particles.fx)) << with_bonds;
-    EXPECT_TRUE(same_bits(portable.particles.fy, vector.particles.fy)) << with_bonds;
-    EXPECT_TRUE(same_bits(portable.particles.torque, vector.particles.torque)) << with_bonds;
+    gather_kernel(gather_of(portable, bonds, others), 0, n, KernelCode::portable);
+    gather_kernel(gather_of(vector, bonds, others), 0, n, KernelCode::intrinsics);
+    EXPECT_TRUE(same_bits(portable.particles.fx, vector.particles.fx)) << bonds << others;
+    EXPECT_TRUE(same_bits(portable.particles.fy, vector.particles.fy)) << bonds << others;
+    EXPECT_TRUE(same_bits(portable.particles.torque, vector.particles.torque)) << bonds << others;
   }
 }
 

@@ -57,10 +57,10 @@ template <class Kernel>
 void gather_avx2(const Kernel& K, std::size_t begin, std::size_t end) {
   const std::uint32_t* b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
   const std::uint32_t* b_ent = K.bonds ? K.bonds->entries.data() : nullptr;
-  const std::uint32_t* c_off = K.contacts->offsets.data();
-  const std::uint32_t* c_ent = K.contacts->entries.data();
-  const std::uint32_t* w_off = K.walls->offsets.data();
-  const std::uint32_t* w_ent = K.walls->entries.data();
+  const std::uint32_t* c_off = K.contacts ? K.contacts->offsets.data() : nullptr;
+  const std::uint32_t* c_ent = K.contacts ? K.contacts->entries.data() : nullptr;
+  const std::uint32_t* w_off = K.walls ? K.walls->offsets.data() : nullptr;
+  const std::uint32_t* w_ent = K.walls ? K.walls->entries.data() : nullptr;
   const PairSums S;
   for (std::size_t p = begin; p < end; ++p) {
     __m256d sums = _mm256_setzero_pd();
@@ -71,18 +71,19 @@ void gather_avx2(const Kernel& K, std::size_t begin, std::size_t end) {
       else
         sums = S.add_range(sums, K.bond_force, b_ent, first, first + count);
     }
-    if (c_off[p] != c_off[p + 1])
+    if (c_off && c_off[p] != c_off[p + 1])
       sums = S.add_range(sums, K.contact_force, c_ent, c_off[p], c_off[p + 1]);
     const __m128d low = _mm256_castpd256_pd128(sums);
     double fx = _mm_cvtsd_f64(low);
     double fy = _mm_cvtsd_f64(_mm_unpackhi_pd(low, low));
     double tq = _mm_cvtsd_f64(_mm256_extractf128_pd(sums, 1));
-    for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
-      const std::uint32_t k = w_ent[e] >> 1;
-      fx += K.wall_fx[k];
-      fy += K.wall_fy[k];
-      tq += K.wall_torque[k];
-    }
+    if (w_off)
+      for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
+        const std::uint32_t k = w_ent[e] >> 1;
+        fx += K.wall_fx[k];
+        fy += K.wall_fy[k];
+        tq += K.wall_torque[k];
+      }
     K.fx[p] = fx;
     K.fy[p] = fy;
     K.torque[p] = tq;

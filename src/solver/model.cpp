@@ -318,8 +318,8 @@ void Model::wall_contact_forces() {
 
 GatherKernel Model::gather_kernel_arguments() {
   return GatherKernel{constant_masks().any_intact_bond ? &bonds.incidence : nullptr,
-                      bonds.force.data(), &contacts.incidence,
-                      contacts.force.data(), &wall_contacts.incidence,
+                      bonds.force.data(), contacts.size() > 0 ? &contacts.incidence : nullptr,
+                      contacts.force.data(), wall_contacts.size() > 0 ? &wall_contacts.incidence : nullptr,
                       wall_contacts.force_x.data(), wall_contacts.force_y.data(),
                       wall_contacts.torque.data(), particles.fx.data(), particles.fy.data(),
                       particles.torque.data()};

@@ -270,7 +270,8 @@ void contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end,
 }
 
 struct GatherKernel {
-  const Incidence* bonds;  // null: no intact bond, the bond table is not read
+  // A table is null when it has no entry (for bonds: no intact bond); it is then not read.
+  const Incidence* bonds;
   const PairForce* bond_force;
   const Incidence* contacts;
   const PairForce* contact_force;
@@ -296,10 +297,10 @@ inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t e
   (void)code;
   const std::uint32_t* __restrict b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
   const std::uint32_t* __restrict b_ent = K.bonds ? K.bonds->entries.data() : nullptr;
-  const std::uint32_t* __restrict c_off = K.contacts->offsets.data();
-  const std::uint32_t* __restrict c_ent = K.contacts->entries.data();
-  const std::uint32_t* __restrict w_off = K.walls->offsets.data();
-  const std::uint32_t* __restrict w_ent = K.walls->entries.data();
+  const std::uint32_t* __restrict c_off = K.contacts ? K.contacts->offsets.data() : nullptr;
+  const std::uint32_t* __restrict c_ent = K.contacts ? K.contacts->entries.data() : nullptr;
+  const std::uint32_t* __restrict w_off = K.walls ? K.walls->offsets.data() : nullptr;
+  const std::uint32_t* __restrict w_ent = K.walls ? K.walls->entries.data() : nullptr;
   const PairForce* __restrict bf = K.bond_force;
   const PairForce* __restrict cf = K.contact_force;
   double* __restrict out_fx = K.fx;
@@ -319,14 +320,15 @@ inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t e
         add(bf[entry >> 1], entry, fx, fy, tq);
       }
     }
-    for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e)
-      add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
-    for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
-      const std::uint32_t k = w_ent[e] >> 1;
-      fx += K.wall_fx[k];
-      fy += K.wall_fy[k];
-      tq += K.wall_torque[k];
-    }
+    if (c_off)
+      for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e) add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
+    if (w_off)
+      for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
+        const std::uint32_t k = w_ent[e] >> 1;
+        fx += K.wall_fx[k];
+        fy += K.wall_fy[k];
+        tq += K.wall_torque[k];
+      }
     out_fx[p] = fx;
     out_fy[p] = fy;
     out_tq[p] = tq;
