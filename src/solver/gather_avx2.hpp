@@ -19,6 +19,7 @@
 
 #include "bonds/bond_store.hpp"
 #include "core/incidence.hpp"
+#include "solver/gather_prefetch.hpp"
 
 namespace demdfn::detail {
 
@@ -65,14 +66,18 @@ void gather_avx2(const Kernel& K, std::size_t begin, std::size_t end) {
   for (std::size_t p = begin; p < end; ++p) {
     __m256d sums = _mm256_setzero_pd();
     if (b_off) {
+      prefetch_pair_records(b_off, b_ent, K.bond_force, p, end);
       const std::uint32_t first = b_off[p], count = b_off[p + 1] - first;
       if (count == 6)
         sums = S.add_fixed<6>(sums, K.bond_force, b_ent + first);
       else
         sums = S.add_range(sums, K.bond_force, b_ent, first, first + count);
     }
-    if (c_off && c_off[p] != c_off[p + 1])
-      sums = S.add_range(sums, K.contact_force, c_ent, c_off[p], c_off[p + 1]);
+    if (c_off) {
+      prefetch_pair_records(c_off, c_ent, K.contact_force, p, end);
+      if (c_off[p] != c_off[p + 1])
+        sums = S.add_range(sums, K.contact_force, c_ent, c_off[p], c_off[p + 1]);
+    }
     const __m128d low = _mm256_castpd256_pd128(sums);
     double fx = _mm_cvtsd_f64(low);
     double fy = _mm_cvtsd_f64(_mm_unpackhi_pd(low, low));

@@ -22,6 +22,7 @@
 #include "solver/bond_loop_avx512.hpp"
 #include "solver/contact_loop_avx512.hpp"
 #include "solver/gather_avx2.hpp"
+#include "solver/gather_prefetch.hpp"
 
 namespace demdfn {
 
@@ -315,13 +316,16 @@ inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t e
   for (std::size_t p = begin; p < end; ++p) {
     double fx = 0.0, fy = 0.0, tq = 0.0;
     if (b_off) {
+      prefetch_pair_records(b_off, b_ent, bf, p, end);
       for (std::uint32_t e = b_off[p]; e < b_off[p + 1]; ++e) {
         const std::uint32_t entry = b_ent[e];
         add(bf[entry >> 1], entry, fx, fy, tq);
       }
     }
-    if (c_off)
+    if (c_off) {
+      prefetch_pair_records(c_off, c_ent, cf, p, end);
       for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e) add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
+    }
     if (w_off)
       for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
         const std::uint32_t k = w_ent[e] >> 1;

@@ -1,0 +1,30 @@
+// The one prefetch hint of the force gather (portable and AVX2), in its own file so that both
+// include it. A hint changes no value.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "bonds/bond_store.hpp"
+
+namespace demdfn {
+
+// How many particles ahead the gather asks for the force records of their own (side i)
+// bonds and contacts: the hardware prefetcher alone left the gather waiting on memory at
+// 10^6 disks (10.7 -> 8.0 ms per pass with the hint, 32 ahead; 16 to 256 all helped).
+inline constexpr std::size_t kGatherPrefetchAhead = 32;
+
+// Hints the cache to fetch the record of the last pair of particle p + kGatherPrefetchAhead in
+// a CSR table (pairs are stored by first disk, so that is a record of the pairs it owns).
+// (Forced inline: GCC 12 drops the hint of this function when it inlines it by itself.)
+[[gnu::always_inline]] inline void prefetch_pair_records(const std::uint32_t* offsets,
+                                                         const std::uint32_t* entries,
+                                                         const PairForce* records, std::size_t p,
+                                                         std::size_t end) {
+  if (p + kGatherPrefetchAhead >= end) return;
+  const std::uint32_t next = offsets[p + kGatherPrefetchAhead + 1];
+  if (next == 0) return;
+  const PairForce* record = records + (entries[next - 1] >> 1);
+  __builtin_prefetch(record);
+}
+
+}  // namespace demdfn
