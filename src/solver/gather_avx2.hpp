@@ -19,7 +19,7 @@
 
 #include "bonds/bond_store.hpp"
 #include "core/incidence.hpp"
-#include "solver/gather_prefetch.hpp"
+#include "solver/gather_parts.hpp"
 
 namespace demdfn::detail {
 
@@ -82,13 +82,7 @@ void gather_avx2(const Kernel& K, std::size_t begin, std::size_t end) {
     double fx = _mm_cvtsd_f64(low);
     double fy = _mm_cvtsd_f64(_mm_unpackhi_pd(low, low));
     double tq = _mm_cvtsd_f64(_mm256_extractf128_pd(sums, 1));
-    if (w_off)
-      for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
-        const std::uint32_t k = w_ent[e] >> 1;
-        fx += K.wall_fx[k];
-        fy += K.wall_fy[k];
-        tq += K.wall_torque[k];
-      }
+    if (w_off) add_wall_forces(w_off, w_ent, K.wall_fx, K.wall_fy, K.wall_torque, p, fx, fy, tq);
     K.fx[p] = fx;
     K.fy[p] = fy;
     K.torque[p] = tq;

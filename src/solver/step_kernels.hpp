@@ -22,7 +22,7 @@
 #include "solver/bond_loop_avx512.hpp"
 #include "solver/contact_loop_avx512.hpp"
 #include "solver/gather_avx2.hpp"
-#include "solver/gather_prefetch.hpp"
+#include "solver/gather_parts.hpp"
 
 namespace demdfn {
 
@@ -326,13 +326,7 @@ inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t e
       prefetch_pair_records(c_off, c_ent, cf, p, end);
       for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e) add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
     }
-    if (w_off)
-      for (std::uint32_t e = w_off[p]; e < w_off[p + 1]; ++e) {
-        const std::uint32_t k = w_ent[e] >> 1;
-        fx += K.wall_fx[k];
-        fy += K.wall_fy[k];
-        tq += K.wall_torque[k];
-      }
+    if (w_off) add_wall_forces(w_off, w_ent, K.wall_fx, K.wall_fy, K.wall_torque, p, fx, fy, tq);
     out_fx[p] = fx;
     out_fy[p] = fy;
     out_tq[p] = tq;

@@ -1,5 +1,5 @@
-// The one prefetch hint of the force gather (portable and AVX2), in its own file so that both
-// include it. A hint changes no value.
+// Pieces shared by the portable force gather (solver/step_kernels.hpp) and the AVX2 one
+// (solver/gather_avx2.hpp): the prefetch hint (which changes no value) and the wall sums.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -25,6 +25,19 @@ inline constexpr std::size_t kGatherPrefetchAhead = 32;
   if (next == 0) return;
   const PairForce* record = records + (entries[next - 1] >> 1);
   __builtin_prefetch(record);
+}
+
+// Adds the wall contacts of particle p (entries [offsets[p], offsets[p + 1]) of the wall
+// table), in table order, to its sums.
+inline void add_wall_forces(const std::uint32_t* offsets, const std::uint32_t* entries,
+                            const double* wall_fx, const double* wall_fy, const double* wall_torque,
+                            std::size_t p, double& fx, double& fy, double& tq) {
+  for (std::uint32_t e = offsets[p]; e < offsets[p + 1]; ++e) {
+    const std::uint32_t k = entries[e] >> 1;
+    fx += wall_fx[k];
+    fy += wall_fy[k];
+    tq += wall_torque[k];
+  }
 }
 
 }  // namespace demdfn
