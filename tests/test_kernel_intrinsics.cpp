@@ -44,13 +44,21 @@ Model stirred(Model m, std::uint64_t seed) {
   return m;
 }
 
+// The kernels' views of a model, built from its public fields as Model builds them.
+UniformArray uniform(const Column<double>& v) {
+  return UniformArray{v.data(), uniform_mask(v)};
+}
+
+DiskMotion disks_of(const Model& m) {
+  const ParticleStore& p = m.particles;
+  return DiskMotion{p.x.data(),  p.y.data(),     p.vx.data(),
+                    p.vy.data(), p.omega.data(), static_cast<std::int32_t>(p.size())};
+}
+
 BondKernel kernel_of(Model& m) {
-  auto uniform = [](const Column<double>& v) { return UniformArray{v.data(), uniform_mask(v)}; };
   BondStore& b = m.bonds;
-  return BondKernel{{m.particles.x.data(), m.particles.y.data(), m.particles.vx.data(),
-                     m.particles.vy.data(), m.particles.omega.data()},
+  return BondKernel{disks_of(m),
                     uniform(m.particles.radius),
-                    static_cast<std::int32_t>(m.particles.size()),
                     b.i.data(),
                     b.j.data(),
                     uniform(b.rest_length),
@@ -186,20 +194,10 @@ Model contact_case(std::uint64_t seed, double shrink) {
 }
 
 ContactKernel contact_kernel_of(Model& m) {
-  auto uniform = [](const Column<double>& v) { return UniformArray{v.data(), uniform_mask(v)}; };
   ContactList& c = m.contacts;
-  return ContactKernel{{m.particles.x.data(), m.particles.y.data(), m.particles.vx.data(),
-                        m.particles.vy.data(), m.particles.omega.data()},
-                       static_cast<std::int32_t>(m.particles.size()),
-                       m.particles.radius.data(),
-                       &c,
-                       uniform(c.kn),
-                       uniform(c.ks),
-                       uniform(c.friction),
-                       uniform(c.touch_distance),
-                       m.time_step,
-                       0.0,
-                       c.force.data()};
+  return ContactKernel{
+      disks_of(m),         m.particles.radius.data(), &c,          uniform(c.kn), uniform(c.ks),
+      uniform(c.friction), uniform(c.touch_distance), m.time_step, 0.0,           c.force.data()};
 }
 
 TEST(ContactLoopAvx512, SameBitsAsPortableLoopApartTouchingSliding) {

@@ -45,8 +45,8 @@ std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest re
   for (; k + 8 <= end; k += 8) {
     const __mmask8 was_intact = lanes_equal(reinterpret_cast<const std::uint8_t*>(K.state + k),
                                             static_cast<std::uint8_t>(BondState::intact));
-    const LaneFetch a(K.i + k, K.disk_count);
-    const LaneFetch b(K.j + k, K.disk_count);
+    const LaneFetch a(K.i + k, K.disks.count);
+    const LaneFetch b(K.j + k, K.disks.count);
     const __m512d dx = _mm512_sub_pd(b(x), a(x)), dy = _mm512_sub_pd(b(y), a(y));
     const __m512d d = _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)));
     const __m512d inv_d = _mm512_div_pd(one, d);

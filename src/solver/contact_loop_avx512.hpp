@@ -41,8 +41,8 @@ void contact_loop_avx512(const Kernel& K, std::size_t begin, std::size_t end, Ta
   const __m512d sign_bit = _mm512_set1_pd(-0.0);
   std::size_t k = begin;
   for (; k + 8 <= end; k += 8) {
-    const LaneFetch a(C.i.data() + k, K.disk_count);
-    const LaneFetch b(C.j.data() + k, K.disk_count);
+    const LaneFetch a(C.i.data() + k, K.disks.count);
+    const LaneFetch b(C.j.data() + k, K.disks.count);
     const __m512d dx = _mm512_sub_pd(b(x), a(x)), dy = _mm512_sub_pd(b(y), a(y));
     const __m512d d2 = _mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy));
     const __m512d rsum = uniform_values(K.touch, k);

@@ -204,13 +204,13 @@ const Model::ConstantMasks& Model::constant_masks() {
 
 DiskMotion Model::disk_motion() const {
   return DiskMotion{particles.x.data(), particles.y.data(), particles.vx.data(), particles.vy.data(),
-                    particles.omega.data()};
+                    particles.omega.data(), static_cast<std::int32_t>(particles.size())};
 }
 
 BondKernel Model::bond_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
   return BondKernel{disk_motion(), {particles.radius.data(), mask.radius},
-                    static_cast<std::int32_t>(particles.size()), bonds.i.data(), bonds.j.data(),
+                    bonds.i.data(), bonds.j.data(),
                     {bonds.rest_length.data(), mask.rest}, {bonds.kn.data(), mask.kn},
                     {bonds.ks.data(), mask.ks}, {bonds.kb.data(), mask.kb},
                     {bonds.tension_limit.data(), mask.tension},
@@ -259,7 +259,7 @@ void Model::record_breaks() {
 
 ContactKernel Model::contact_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  return ContactKernel{disk_motion(), static_cast<std::int32_t>(particles.size()), particles.radius.data(),
+  return ContactKernel{disk_motion(), particles.radius.data(),
                        &contacts, {contacts.kn.data(), mask.contact_kn},
                        {contacts.ks.data(), mask.contact_ks}, {contacts.friction.data(), mask.friction},
                        {contacts.touch_distance.data(), mask.touch}, time_step, joint_law.tan_dilation,

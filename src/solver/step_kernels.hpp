@@ -26,19 +26,19 @@
 
 namespace demdfn {
 
-// The disk centres and velocities that the pair kernels read.
+// The disk centres and velocities that the pair kernels read, and how many disks there are.
 struct DiskMotion {
   const double* x;
   const double* y;
   const double* vx;
   const double* vy;
   const double* omega;
+  std::int32_t count;
 };
 
 struct BondKernel {
   DiskMotion disks;
   UniformArray radius;  // of the disks
-  std::int32_t disk_count;
   const std::int32_t* i;
   const std::int32_t* j;
   UniformArray rest, kn, ks, kb, tension_limit, moment_factor, shear_limit;
@@ -155,7 +155,7 @@ inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::siz
                        K.moment_factor.mask | K.shear_limit.mask | K.radius.mask) == 0;
   auto run = [&](auto constants, auto rest) -> std::uint64_t {
 #ifdef DEMDFN_BOND_LOOP_AVX512
-    if (code == KernelCode::intrinsics && K.disk_count >= 8)
+    if (code == KernelCode::intrinsics && K.disks.count >= 8)
       return detail::bond_loop_avx512(K, constants, rest, begin, end, [&](std::size_t tail_begin, std::size_t e) {
         return detail::bond_loop(K, constants, rest, tail_begin, e);
       });
@@ -177,7 +177,6 @@ inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::siz
 
 struct ContactKernel {
   DiskMotion disks;
-  std::int32_t disk_count;
   const double* radius;
   ContactList* contacts;
   UniformArray kn, ks, friction, touch;
@@ -262,7 +261,7 @@ template <bool SmoothJoints>
 void contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end,
                     KernelCode code = kContactIntrinsics ? KernelCode::intrinsics : KernelCode::portable) {
 #ifdef DEMDFN_CONTACT_LOOP_AVX512
-  if (!SmoothJoints && code == KernelCode::intrinsics && K.disk_count >= 8)
+  if (!SmoothJoints && code == KernelCode::intrinsics && K.disks.count >= 8)
     return detail::contact_loop_avx512(
         K, begin, end, [&](std::size_t tail_begin, std::size_t e) { detail::contact_loop<false>(K, tail_begin, e); });
 #endif
