@@ -3,7 +3,9 @@
 # lattice of bonded disks, in the same invocation. On a shared machine the speed of a core
 # changes from minute to minute, so the two programs run in turn for several rounds
 # (DEMDFN_BENCH_ROUNDS, default 3). Reported: the best rate of each program, and the median
-# over rounds of the ratio within a round (the two measured minutes apart, not hours).
+# over rounds of the ratio within a round (the two measured minutes apart, not hours); the
+# same for the speed-up from 1 to n threads (the two runs of a case seconds apart, in the same
+# round), beside the ratio of the best rates (which may come from different rounds).
 # Writes bench/results/step_throughput.csv (this run) and appends it to
 # bench/results/step_throughput_history.csv.
 # Usage: bench/compare_lammps.sh [build-dir]   (default build/release; needs lmp on PATH)
@@ -52,17 +54,23 @@ for line in open(lammps_file):
     lmp_by_round[(case, rnd)] = float(rate)
     if case not in best_lmp or float(rate) > best_lmp[case][1]:
         best_lmp[case] = (int(atoms), float(rate))
-best, paired = {}, {}
+best, paired, speedups = {}, {}, {}
 for path in sys.argv[6:]:
     rnd = re.search(r"demdfn_(\d+)\.json$", path).group(1)
+    this_round = {}
     for b in json.load(open(path))["benchmarks"]:
         name = b["name"].split("/")[0].replace("BM_", "")
         key = ("paper" if name.startswith("PaperModel") else "million",
                "bonded" if name.endswith("Bonded") else "contacts", int(b["threads"]))
+        this_round[key] = b["particle_steps_per_s"]
         if key not in best or b["particle_steps_per_s"] > best[key]["particle_steps_per_s"]:
             best[key] = b
         paired.setdefault(key, []).append(
             b["particle_steps_per_s"] / key[2] / lmp_by_round[(key[0], rnd)])
+    for key, rate in this_round.items():
+        one = this_round.get((key[0], key[1], 1))
+        if one:
+            speedups.setdefault(key, []).append(rate / one)
 cpu = "unknown"
 try:
     for line in open("/proc/cpuinfo"):
@@ -87,6 +95,9 @@ for (case, variant, threads), b in sorted(best.items(), key=lambda kv: (kv[0][0]
         "ratio_per_core_paired_range": "{:.3g}-{:.3g}".format(min(paired[(case, variant, threads)]),
                                                              max(paired[(case, variant, threads)])),
         "speedup_vs_1thread": f"{rate / one_thread['particle_steps_per_s']:.3g}" if one_thread else "",
+        "speedup_paired_median": f"{statistics.median(speedups[(case, variant, threads)]):.3g}",
+        "speedup_paired_range": "{:.3g}-{:.3g}".format(min(speedups[(case, variant, threads)]),
+                                                       max(speedups[(case, variant, threads)])),
     })
 with open(out, "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=list(rows[0].keys()))
@@ -105,5 +116,5 @@ for r in rows:
     print(f"{r['case']:8s} {r['variant']:8s} threads={r['threads']} demdfn={r['demdfn_particle_steps_per_s']} "
           f"lammps(1t)={r['lammps_particle_steps_per_s_1thread']} ratio/core={r['ratio_per_core']} "
           f"paired={r['ratio_per_core_paired_median']} ({r['ratio_per_core_paired_range']}) "
-          f"speedup={r['speedup_vs_1thread']}")
+          f"speedup={r['speedup_vs_1thread']} paired={r['speedup_paired_median']} ({r['speedup_paired_range']})")
 PY

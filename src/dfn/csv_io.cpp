@@ -20,26 +20,6 @@ namespace {
 enum Column { c_x1, c_y1, c_x2, c_y2, c_set, c_id, c_aperture, c_count };
 constexpr std::array<const char*, c_count> kNames = {"x1", "y1", "x2", "y2", "set", "id", "aperture"};
 
-struct Field {
-  std::string_view text;
-  std::size_t column;  // 1-based
-};
-
-std::vector<Field> split_fields(std::string_view s) {
-  std::vector<Field> out;
-  std::size_t start = 0;
-  for (std::size_t k = 0; k <= s.size(); ++k) {
-    if (k == s.size() || s[k] == ',') {
-      std::string_view raw = s.substr(start, k - start);
-      std::size_t lead = 0;
-      while (lead < raw.size() && (raw[lead] == ' ' || raw[lead] == '\t')) ++lead;
-      out.push_back({trim(raw), start + lead + 1});
-      start = k + 1;
-    }
-  }
-  return out;
-}
-
 std::string lower(std::string_view s) {
   std::string r(s);
   for (char& c : r) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -62,7 +42,7 @@ FractureSet parse_csv(std::string_view text, const std::string& source,
   for (const TextLine& line : split_lines(text)) {
     const std::string_view t = trim(line.text);
     if (t.empty() || t.front() == '#') continue;
-    const auto fields = split_fields(line.text);
+    const auto fields = split_csv_fields(line.text);
     if (!layout_known) {
       layout_known = true;
       double probe;
@@ -115,22 +95,22 @@ FractureSet parse_csv(std::string_view text, const std::string& source,
     std::optional<double> aperture;
     if (error.empty()) {
       for (int c = c_x1; c <= c_y2; ++c) {
-        const Field& f = fields[col[c]];
+        const CsvField& f = fields[col[c]];
         if (!parse_number(f.text, xy[c]))
           fail(f.column, fmt::format("expected a number for {}, found {}", kNames[c], quoted(f.text)));
       }
       if (col[c_set] >= 0) {
-        const Field& f = fields[col[c_set]];
+        const CsvField& f = fields[col[c_set]];
         if (!parse_integer(f.text, set) || set < INT32_MIN || set > INT32_MAX)
           fail(f.column, fmt::format("expected an integer set id, found {}", quoted(f.text)));
       }
       if (has_id) {
-        const Field& f = fields[col[c_id]];
+        const CsvField& f = fields[col[c_id]];
         if (!parse_integer(f.text, id))
           fail(f.column, fmt::format("expected an integer fracture id, found {}", quoted(f.text)));
       }
       if (col[c_aperture] >= 0 && !fields[col[c_aperture]].text.empty()) {
-        const Field& f = fields[col[c_aperture]];
+        const CsvField& f = fields[col[c_aperture]];
         double a;
         if (!parse_number(f.text, a) || a < 0.0)
           fail(f.column, fmt::format("expected a non-negative aperture (or an empty field), found {}",

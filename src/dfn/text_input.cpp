@@ -36,6 +36,21 @@ std::vector<TextLine> split_lines(std::string_view data) {
   return lines;
 }
 
+std::vector<CsvField> split_csv_fields(std::string_view line) {
+  std::vector<CsvField> out;
+  std::size_t start = 0;
+  for (std::size_t k = 0; k <= line.size(); ++k) {
+    if (k == line.size() || line[k] == ',') {
+      const std::string_view raw = line.substr(start, k - start);
+      std::size_t lead = 0;
+      while (lead < raw.size() && (raw[lead] == ' ' || raw[lead] == '\t')) ++lead;
+      out.push_back({trim(raw), start + lead + 1});
+      start = k + 1;
+    }
+  }
+  return out;
+}
+
 bool parse_number(std::string_view token, double& out) {
   if (!token.empty() && token.front() == '+') token.remove_prefix(1);
   if (token.empty() || token.front() == '+') return false;

@@ -1,6 +1,7 @@
-// Helpers shared by the text readers of fracture files: reading a whole file, splitting it
-// into numbered lines whatever the line endings (LF, CRLF or CR only), strict number parsing,
-// and the "FILE: line L, column C: ..." message every reader uses.
+// Helpers shared by the text readers (fracture files, the optimal-window table): reading a
+// whole file, splitting it into numbered lines whatever the line endings (LF, CRLF or CR
+// only) and a line into comma-separated fields, strict number parsing, and the
+// "FILE: line L, column C: ..." message every reader uses.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -20,6 +21,14 @@ std::string read_text_file(const std::string& path);
 
 // Splits on LF, CRLF and lone CR; a UTF-8 byte-order mark at the start is dropped.
 std::vector<TextLine> split_lines(std::string_view data);
+
+struct CsvField {
+  std::string_view text;  // trimmed of spaces and tabs
+  std::size_t column;     // 1-based character position of the text in the line
+};
+
+// Splits a line at every comma (no quoting); "a,b," has three fields, the last empty.
+std::vector<CsvField> split_csv_fields(std::string_view line);
 
 // Parses the whole token as a finite double (a leading '+' is allowed); false otherwise.
 bool parse_number(std::string_view token, double& out);

@@ -4,32 +4,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "dfn/text_input.hpp"
 
 namespace demdfn {
 
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) out.push_back(field);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
-}
-
-double parse_number(const std::string& text, const std::string& where) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception&) {
-  }
+// The table writes a missing value as nan.
+double parse_value(std::string_view text, const std::string& where) {
+  double v = 0.0;
+  if (parse_number(text, v)) return v;
   if (text == "nan" || text == "NaN") return std::nan("");
   throw Error(fmt::format("{}: expected a number, got '{}'", where, text));
 }
@@ -37,34 +24,33 @@ double parse_number(const std::string& text, const std::string& where) {
 }  // namespace
 
 std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text, const std::string& source) {
-  std::istringstream in(text);
-  std::string line;
-  if (!std::getline(in, line)) throw Error(fmt::format("{}: empty table", source));
-  if (!line.empty() && line.back() == '\r') line.pop_back();
-  const std::vector<std::string> header = split(line);
+  const std::vector<TextLine> lines = split_lines(text);
+  if (lines.empty()) throw Error(fmt::format("{}: empty table", source));
+  const std::vector<CsvField> header = split_csv_fields(lines[0].text);
   const std::vector<std::string> needed{"model", "arrangement", "length_m", "dip_deg", "radius_m", "L_over_2R",
                                         "stage", "optimal_ratio", "optimal_ratio_knee", "error_smallest",
                                         "error_at_optimal"};
-  std::map<std::string, std::size_t> column;
-  for (std::size_t k = 0; k < header.size(); ++k) column[header[k]] = k;
+  std::map<std::string, std::size_t, std::less<>> column;
+  for (std::size_t k = 0; k < header.size(); ++k) column[std::string(header[k].text)] = k;
   for (const std::string& name : needed)
     if (!column.count(name))
       throw Error(fmt::format("{}: line 1: missing column '{}' (an optimal_windows.csv of demdfn study)", source, name));
   std::vector<OptimalWindowRow> rows;
-  for (std::size_t number = 2; std::getline(in, line); ++number) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    const std::vector<std::string> f = split(line);
+  for (std::size_t l = 1; l < lines.size(); ++l) {
+    const TextLine& line = lines[l];
+    if (trim(line.text).empty()) continue;
+    const std::vector<CsvField> f = split_csv_fields(line.text);
     if (f.size() != header.size())
-      throw Error(fmt::format("{}: line {}: expected {} fields, got {}", source, number, header.size(), f.size()));
+      throw Error(fmt::format("{}: line {}: expected {} fields, got {}", source, line.number, header.size(), f.size()));
+    const auto text_of = [&](const char* name) { return std::string(f[column.find(name)->second].text); };
     const auto num = [&](const char* name) {
-      const std::size_t c = column[name];
-      return parse_number(f[c], fmt::format("{}: line {}, column {} ({})", source, number, c + 1, name));
+      const std::size_t c = column.find(name)->second;
+      return parse_value(f[c].text, fmt::format("{}: line {}, column {} ({})", source, line.number, c + 1, name));
     };
     OptimalWindowRow r;
-    r.model = f[column["model"]];
-    r.arrangement = f[column["arrangement"]];
-    r.stage = f[column["stage"]];
+    r.model = text_of("model");
+    r.arrangement = text_of("arrangement");
+    r.stage = text_of("stage");
     r.length = num("length_m");
     r.dip_deg = num("dip_deg");
     r.radius = num("radius_m");
@@ -79,11 +65,7 @@ std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text, con
 }
 
 std::vector<OptimalWindowRow> read_optimal_windows(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("cannot open table '{}'", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_optimal_windows(text.str(), path);
+  return parse_optimal_windows(read_text_file(path), path);
 }
 
 Recommendation recommend_window(const std::vector<OptimalWindowRow>& table, const RecommendationQuery& q) {
