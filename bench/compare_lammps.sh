@@ -3,7 +3,7 @@
 # lattice of bonded disks, in the same invocation. On a shared machine the speed of a core
 # changes from minute to minute, so the two programs run in turn for several rounds
 # (DEMDFN_BENCH_ROUNDS, default 3). Reported: the best rate of each program, and the median
-# over rounds of the ratio within a round (the two measured minutes apart, not hours); the
+# over rounds of the ratio within a round (each size run by LAMMPS, then by demdfn); the
 # same for the speed-up from 1 to n threads (the two runs of a case seconds apart, in the same
 # round), beside the ratio of the best rates (which may come from different rounds).
 # Writes bench/results/step_throughput.csv (this run) and appends it to
@@ -33,13 +33,19 @@ print(sys.argv[2], atoms, steps * atoms / t, sys.argv[3])
 PY
 }
 
+demdfn() {  # case filter round -> demdfn_<round>_<case>.json
+  "$build/bench/demdfn_bench" --benchmark_filter="$2" --benchmark_format=json \
+    --benchmark_out="$tmp/demdfn_$3_$1.json" --benchmark_out_format=json >/dev/null
+}
+
+# Each size: LAMMPS, then demdfn's runs of it right after (seconds apart).
 for round in $(seq 1 "$rounds"); do
-  echo "round $round of $rounds: LAMMPS (1 thread) ..." >&2
+  echo "round $round of $rounds: paper model, LAMMPS (1 thread) then demdfn ..." >&2
   lammps paper 100 58 4000 "$round"
+  demdfn paper 'BM_PaperModel' "$round"
+  echo "round $round of $rounds: 10^6 disks, LAMMPS (1 thread) then demdfn ..." >&2
   lammps million 1000 578 100 "$round"
-  echo "round $round of $rounds: demdfn ..." >&2
-  "$build/bench/demdfn_bench" --benchmark_format=json --benchmark_out="$tmp/demdfn_$round.json" \
-    --benchmark_out_format=json >/dev/null
+  demdfn million 'BM_Million' "$round"
 done
 
 native=$(grep -s '^DEMDFN_NATIVE:BOOL=' "$build/CMakeCache.txt" | cut -d= -f2 || true)
@@ -56,7 +62,7 @@ for line in open(lammps_file):
         best_lmp[case] = (int(atoms), float(rate))
 best, paired, speedups = {}, {}, {}
 for path in sys.argv[6:]:
-    rnd = re.search(r"demdfn_(\d+)\.json$", path).group(1)
+    rnd = re.search(r"demdfn_(\d+)_\w+\.json$", path).group(1)
     this_round = {}
     for b in json.load(open(path))["benchmarks"]:
         name = b["name"].split("/")[0].replace("BM_", "")
