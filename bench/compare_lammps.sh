@@ -33,7 +33,7 @@ print(sys.argv[2], atoms, steps * atoms / t, sys.argv[3])
 PY
 }
 
-demdfn() {  # case filter round -> demdfn_<round>_<case>.json
+demdfn_bench() {  # case filter round -> demdfn_<round>_<case>.json
   "$build/bench/demdfn_bench" --benchmark_filter="$2" --benchmark_format=json \
     --benchmark_out="$tmp/demdfn_$3_$1.json" --benchmark_out_format=json >/dev/null
 }
@@ -42,10 +42,10 @@ demdfn() {  # case filter round -> demdfn_<round>_<case>.json
 for round in $(seq 1 "$rounds"); do
   echo "round $round of $rounds: paper model, LAMMPS (1 thread) then demdfn ..." >&2
   lammps paper 100 58 4000 "$round"
-  demdfn paper 'BM_PaperModel' "$round"
+  demdfn_bench paper 'BM_PaperModel' "$round"
   echo "round $round of $rounds: 10^6 disks, LAMMPS (1 thread) then demdfn ..." >&2
   lammps million 1000 578 100 "$round"
-  demdfn million 'BM_Million' "$round"
+  demdfn_bench million 'BM_Million' "$round"
 done
 
 native=$(grep -s '^DEMDFN_NATIVE:BOOL=' "$build/CMakeCache.txt" | cut -d= -f2 || true)

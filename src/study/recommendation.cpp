@@ -42,9 +42,10 @@ std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text, con
     const std::vector<CsvField> f = split_csv_fields(line.text);
     if (f.size() != header.size())
       throw Error(fmt::format("{}: line {}: expected {} fields, got {}", source, line.number, header.size(), f.size()));
-    const auto text_of = [&](const char* name) { return std::string(f[column.find(name)->second].text); };
+    const auto index_of = [&](const char* name) { return column.find(name)->second; };
+    const auto text_of = [&](const char* name) { return std::string(f[index_of(name)].text); };
     const auto num = [&](const char* name) {
-      const std::size_t c = column.find(name)->second;
+      const std::size_t c = index_of(name);
       return parse_value(f[c].text, fmt::format("{}: line {}, column {} ({})", source, line.number, c + 1, name));
     };
     OptimalWindowRow r;
