@@ -10,7 +10,7 @@
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/parallel.hpp"
-#include "core/static_ranges.hpp"
+#include "core/balanced_ranges.hpp"
 #include "core/uniform_array.hpp"
 #include "solver/step_kernels.hpp"
 
@@ -224,7 +224,7 @@ void Model::bond_forces() {
   broken_this_step_ = 0;
   if (!constant_masks().any_intact_bond) return;
   const BondKernel kernel = bond_kernel_arguments();
-  for (const std::uint64_t b : for_static_ranges<std::uint64_t>(
+  for (const std::uint64_t b : for_balanced_ranges<std::uint64_t>(
            bonds.size(), [&](std::size_t begin, std::size_t end) { return bond_kernel(kernel, begin, end); }))
     broken_this_step_ += b;
 }
@@ -269,7 +269,7 @@ ContactKernel Model::contact_kernel_arguments() {
 void Model::disk_contact_forces() {
   const ContactKernel kernel = contact_kernel_arguments();
   const bool smooth = joint_law.kind == JointLaw::Kind::smooth;
-  for_each_static_range(contacts.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+  for_each_balanced_range(contacts.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
     if (smooth)
       contact_kernel<true>(kernel, begin, end);
     else
@@ -327,7 +327,7 @@ GatherKernel Model::gather_kernel_arguments() {
 
 void Model::gather_forces() {
   const GatherKernel kernel = gather_kernel_arguments();
-  for_each_static_range(particles.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
+  for_each_balanced_range(particles.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
     gather_kernel(kernel, begin, end);
   });
 }
@@ -368,7 +368,7 @@ MotionKernel Model::motion_kernel_arguments() {
 void Model::move_particles() {
   const MotionKernel kernel = motion_kernel_arguments();
   MotionMaxima maxima;
-  for (const MotionMaxima& m : for_static_ranges<MotionMaxima>(
+  for (const MotionMaxima& m : for_balanced_ranges<MotionMaxima>(
            particles.size(), [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); })) {
     maxima.displacement2 = std::max(maxima.displacement2, m.displacement2);
     maxima.step_ratio2 = std::max(maxima.step_ratio2, m.step_ratio2);

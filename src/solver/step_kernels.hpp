@@ -1,6 +1,6 @@
 // The hot loops of one time step (ARCHITECTURE.md, "One time step"), each a kernel over an
 // index range [begin, end) of its items with every array it touches in a struct passed by
-// value. Model::step runs them on static per-thread ranges (core/static_ranges.hpp).
+// value. Model::step runs them over chunks balanced between the threads (core/balanced_ranges.hpp).
 //
 // The bond and motion kernels are written without branches on the data (every item is
 // computed, results are selected), so that the compiler can vectorize them; the selected
