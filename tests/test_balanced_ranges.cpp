@@ -3,6 +3,7 @@
 // chunk order, also when one thread is held up and the other must steal its chunks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdint>
@@ -42,19 +43,30 @@ struct Call {
   int thread;
 };
 
-// Runs the loop over n items, with `slow_thread` sleeping in each of its chunks.
-std::vector<Call> record_calls(std::size_t n, int slow_thread, std::vector<int>& visits) {
+// Runs the loop over n items. With slow_thread >= 0, that thread's first chunk waits until
+// another thread has run more than half of all chunks (so the other one must have taken some
+// from the slow thread's share), whatever the load on the machine; `team` gets the team size.
+std::vector<Call> record_calls(std::size_t n, int slow_thread, std::vector<int>& visits,
+                               std::atomic<int>* team = nullptr) {
   visits.assign(n, 0);
   std::vector<Call> calls;
   std::atomic_flag lock = ATOMIC_FLAG_INIT;
+  std::atomic<std::size_t> others_done{0};
+  std::atomic<bool> waited{false};
   for_each_balanced_range(n, [&](std::size_t begin, std::size_t end, std::size_t chunk) {
     const int t = omp_get_thread_num();
-    if (t == slow_thread) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    if (team) team->store(omp_get_num_threads());
+    if (t == slow_thread && omp_get_num_threads() > 1 && !waited.exchange(true)) {
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+      while (others_done.load() <= n / 2048 / 2 && std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+    }
     for (std::size_t k = begin; k < end; ++k) ++visits[k];
     while (lock.test_and_set(std::memory_order_acquire)) {
     }
     calls.push_back({begin, end, chunk, t});
     lock.clear(std::memory_order_release);
+    if (t != slow_thread) others_done.fetch_add(1);
   });
   return calls;
 }
@@ -85,13 +97,13 @@ TEST_F(BalancedRanges, AnIdleThreadTakesTheChunksOfABusyOne) {
   const std::size_t n = 64 * 2048;  // 64 chunks of 2048, 32 in each share
   for (const int slow : {0, 1}) {
     std::vector<int> visits;
-    const std::vector<Call> calls = record_calls(n, slow, visits);
+    std::atomic<int> team{0};
+    const std::vector<Call> calls = record_calls(n, slow, visits, &team);
+    if (team.load() < 2) GTEST_SKIP() << "the OpenMP runtime started " << team.load() << " thread(s), not 2";
     ASSERT_EQ(calls.size(), 64U);
-    std::size_t by_fast = 0;
-    for (const Call& c : calls) by_fast += c.thread != slow;
-    // The slow thread sleeps 2 ms a chunk: the fast one runs its own 32 and takes some of the
-    // slow one's.
-    EXPECT_GT(by_fast, 32U) << "slow thread " << slow;
+    std::size_t by_other = 0;
+    for (const Call& c : calls) by_other += c.thread != slow;
+    EXPECT_GT(by_other, 32U) << "slow thread " << slow;
     for (int v : visits) ASSERT_EQ(v, 1);
     // The slow thread ran only chunks from the front of its own share, in order.
     std::size_t expected = slow == 0 ? 0 : 32;
@@ -99,6 +111,28 @@ TEST_F(BalancedRanges, AnIdleThreadTakesTheChunksOfABusyOne) {
       if (c.thread == slow) {
         EXPECT_EQ(c.chunk, expected++);
       }
+  }
+}
+
+TEST_F(BalancedRanges, InsideAParallelRegionWithoutNestingEachCallIsOneSerialRange) {
+  const int saved_levels = omp_get_max_active_levels();
+  omp_set_max_active_levels(1);  // nesting off: a loop inside a parallel region cannot fork
+  std::vector<std::size_t> calls(2, 0), items(2, 0);
+  int team = 0;
+#pragma omp parallel num_threads(2)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    if (t == 0) team = omp_get_num_threads();
+    for_each_balanced_range(100000, [&](std::size_t begin, std::size_t end, std::size_t) {
+      ++calls[t];
+      items[t] += end - begin;
+    });
+  }
+  omp_set_max_active_levels(saved_levels);
+  if (team < 2) GTEST_SKIP() << "the OpenMP runtime started " << team << " thread(s), not 2";
+  for (std::size_t t = 0; t < 2; ++t) {
+    EXPECT_EQ(calls[t], 1U) << "thread " << t;
+    EXPECT_EQ(items[t], 100000U) << "thread " << t;
   }
 }
 

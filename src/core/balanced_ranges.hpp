@@ -41,7 +41,7 @@ inline constexpr std::size_t kChunkAlign = 64;
 
 // The chunks [front, back) of one thread's share not yet taken, packed in one word so that
 // the owner (taking the front) and a thief (taking the back) claim with one compare-exchange.
-struct alignas(64) ChunkShare {
+struct alignas(128) ChunkShare {  // 128: adjacent-line prefetch pairs 64-byte lines
   std::atomic<std::uint64_t> range{0};
 
   void reset(std::uint32_t front, std::uint32_t back) {
@@ -62,13 +62,14 @@ struct alignas(64) ChunkShare {
   }
 };
 
-// How [0, n) is cut: one chunk on the caller's thread when n is below parallel_min() or one
-// thread is set, else chunks of `size` items (the last one shorter).
+// How [0, n) is cut: one chunk on the caller's thread when n is at most parallel_min(), one
+// thread is set, or no further level of parallel regions can be active (a call from inside
+// a parallel region with nesting off); else chunks of `size` items (the last one shorter).
 struct ChunkPlan {
   std::size_t threads, size, count;
 
   explicit ChunkPlan(std::size_t n) : threads(static_cast<std::size_t>(omp_get_max_threads())) {
-    if (n <= parallel_min() || threads == 1) {
+    if (n <= parallel_min() || threads == 1 || omp_get_active_level() >= omp_get_max_active_levels()) {
       size = n;
       count = 1;
       return;
@@ -81,18 +82,14 @@ struct ChunkPlan {
   bool serial() const { return count == 1; }
 };
 
-}  // namespace detail
-
-// Calls body(begin, end, chunk) for each chunk of [0, n), chunk = 0, 1, ... in item order.
 template <class Body>
-void for_each_balanced_range(std::size_t n, Body body) {
-  const detail::ChunkPlan plan(n);
+void run_chunks(const ChunkPlan& plan, std::size_t n, Body body) {
   if (plan.serial()) {
     body(std::size_t{0}, n, std::size_t{0});
     return;
   }
   const std::size_t threads = plan.threads, size = plan.size, chunks = plan.count;
-  std::vector<detail::ChunkShare> shares(threads);
+  std::vector<ChunkShare> shares(threads);
   for (std::size_t t = 0; t < threads; ++t)
     shares[t].reset(static_cast<std::uint32_t>(chunks * t / threads),
                     static_cast<std::uint32_t>(chunks * (t + 1) / threads));
@@ -109,12 +106,21 @@ void for_each_balanced_range(std::size_t n, Body body) {
   }
 }
 
+}  // namespace detail
+
+// Calls body(begin, end, chunk) for each chunk of [0, n), chunk = 0, 1, ... in item order.
+template <class Body>
+void for_each_balanced_range(std::size_t n, Body body) {
+  detail::run_chunks(detail::ChunkPlan(n), n, body);
+}
+
 // As for_each_balanced_range, with body(begin, end) returning a result per chunk; returns
 // the results in chunk order.
 template <class Result, class Body>
 std::vector<Result> for_balanced_ranges(std::size_t n, Body body) {
-  std::vector<Result> results(detail::ChunkPlan(n).count);
-  for_each_balanced_range(n, [&](std::size_t begin, std::size_t end, std::size_t c) { results[c] = body(begin, end); });
+  const detail::ChunkPlan plan(n);
+  std::vector<Result> results(plan.count);
+  detail::run_chunks(plan, n, [&](std::size_t begin, std::size_t end, std::size_t c) { results[c] = body(begin, end); });
   return results;
 }
 
