@@ -23,9 +23,12 @@ std::unique_ptr<Model> hex_model(int nx, int ny) {
   auto m = std::make_unique<Model>();
   const double row = std::sqrt(3.0) / 2.0;
   for (int j = 0; j < ny; ++j)
-    for (int i = 0; i < nx; ++i) m->particles.add(i + (j % 2 ? 0.5 : 0.0), j * row, 0.5, 2650.0, 1.0);
+    for (int i = 0; i < nx; ++i)
+      m->particles.add(i + (j % 2 ? 0.5 : 0.0), j * row, 0.5, 2650.0, 1.0);
   auto id = [nx](int i, int j) { return static_cast<std::int32_t>(j * nx + i); };
-  auto bond = [&](std::int32_t a, std::int32_t b) { m->bonds.add(a, b, 1.0, 1, 1, 1, 1, 1, 1, 1, 1); };
+  auto bond = [&](std::int32_t a, std::int32_t b) {
+    m->bonds.add(a, b, 1.0, 1, 1, 1, 1, 1, 1, 1, 1);
+  };
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       if (i + 1 < nx) bond(id(i, j), id(i + 1, j));
@@ -81,11 +84,14 @@ void run(benchmark::State& state, Model& m, const FractureSet& f) {
   state.counters["bonds_s"] = r.seconds_bonds;
   state.counters["contacts_s"] = r.seconds_contacts;
   state.counters["apply_s"] = r.seconds_apply;
-  state.counters["links_per_s"] = benchmark::Counter(
-      static_cast<double>(r.links_tested + r.contacts_tested), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["links_per_s"] =
+      benchmark::Counter(static_cast<double>(r.links_tested + r.contacts_tested),
+                         benchmark::Counter::kIsIterationInvariantRate);
 }
 
-void BM_InsertDfn_1e4Fractures_1e6Disks(benchmark::State& state) { run(state, big_model(), big_dfn()); }
+void BM_InsertDfn_1e4Fractures_1e6Disks(benchmark::State& state) {
+  run(state, big_model(), big_dfn());
+}
 
 void BM_InsertSingleCrack_PaperModel(benchmark::State& state) {
   // 100 mm x 100 mm of R = 0.5 mm disks: 100 x 116 disks; a 50 mm crack at 30 degrees.

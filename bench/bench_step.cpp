@@ -63,16 +63,44 @@ void run_steps(benchmark::State& state, double side, bool contacts) {
   state.counters["rebuilds"] = static_cast<double>(m.rebuild_count());
 }
 
-void BM_PaperModelBonded(benchmark::State& s) { run_steps(s, 0.1, false); }
-void BM_PaperModelContacts(benchmark::State& s) { run_steps(s, 0.1, true); }
-void BM_MillionBonded(benchmark::State& s) { run_steps(s, 1.0, false); }
-void BM_MillionContacts(benchmark::State& s) { run_steps(s, 1.0, true); }
+void BM_PaperModelBonded(benchmark::State& s) {
+  run_steps(s, 0.1, false);
+}
+void BM_PaperModelContacts(benchmark::State& s) {
+  run_steps(s, 0.1, true);
+}
+void BM_MillionBonded(benchmark::State& s) {
+  run_steps(s, 1.0, false);
+}
+void BM_MillionContacts(benchmark::State& s) {
+  run_steps(s, 1.0, true);
+}
 
 }  // namespace
 
-BENCHMARK(BM_PaperModelBonded)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_PaperModelContacts)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
-BENCHMARK(BM_MillionBonded)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
-BENCHMARK(BM_MillionContacts)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
+BENCHMARK(BM_PaperModelBonded)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(BM_PaperModelContacts)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(BM_MillionBonded)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
+BENCHMARK(BM_MillionContacts)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(5.0);
 
 BENCHMARK_MAIN();

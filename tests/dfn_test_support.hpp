@@ -68,8 +68,8 @@ inline Model make_model(const std::vector<Disk>& disks, double bond_gap) {
         const double dx = disks[b].x - disks[a].x, dy = disks[b].y - disks[a].y;
         const double d = std::sqrt(dx * dx + dy * dy);
         if (d - disks[a].r - disks[b].r < bond_gap)
-          m.bonds.add(static_cast<std::int32_t>(a), static_cast<std::int32_t>(b), d, 1, 1, 1, 1,
-                      1, 1, 1, 1);
+          m.bonds.add(static_cast<std::int32_t>(a), static_cast<std::int32_t>(b), d, 1, 1, 1, 1, 1,
+                      1, 1, 1);
       });
   m.bonds.build_incidence(n);
   return m;
@@ -80,8 +80,8 @@ __extension__ typedef __int128 int128;
 // Exact sign of (b - a) x (c - a) for integer-valued coordinates below 2^60.
 inline int orient_i128(std::int64_t ax, std::int64_t ay, std::int64_t bx, std::int64_t by,
                        std::int64_t cx, std::int64_t cy) {
-  const int128 v = static_cast<int128>(bx - ax) * (cy - ay) -
-                   static_cast<int128>(by - ay) * (cx - ax);
+  const int128 v =
+      static_cast<int128>(bx - ax) * (cy - ay) - static_cast<int128>(by - ay) * (cx - ax);
   return (v > 0) - (v < 0);
 }
 
@@ -109,7 +109,11 @@ inline bool intersect_i(const ISeg& p, const ISeg& q) {
   return false;
 }
 
-inline std::string shared_dir() { return std::string(DEMDFN_SOURCE_DIR) + "/../shared"; }
-inline std::string output_dir() { return std::string(DEMDFN_TEST_OUTPUT); }
+inline std::string shared_dir() {
+  return std::string(DEMDFN_SOURCE_DIR) + "/../shared";
+}
+inline std::string output_dir() {
+  return std::string(DEMDFN_TEST_OUTPUT);
+}
 
 }  // namespace demdfn::test

@@ -21,7 +21,8 @@ inline std::vector<Vec2> sample(const Polyline& p, double step = 0.5) {
   for (std::size_t k = 0; k + 1 < p.size(); ++k) {
     const double l = norm(p[k + 1] - p[k]);
     const int n = std::max(1, static_cast<int>(std::ceil(l / step)));
-    for (int i = 0; i < n; ++i) out.push_back(p[k] + (static_cast<double>(i) / n) * (p[k + 1] - p[k]));
+    for (int i = 0; i < n; ++i)
+      out.push_back(p[k] + (static_cast<double>(i) / n) * (p[k + 1] - p[k]));
   }
   if (!p.empty()) out.push_back(p.back());
   return out;
@@ -29,7 +30,8 @@ inline std::vector<Vec2> sample(const Polyline& p, double step = 0.5) {
 
 inline double distance_to(Vec2 q, const Polyline& p) {
   double d = p.size() == 1 ? norm(q - p[0]) : 1e300;
-  for (std::size_t k = 0; k + 1 < p.size(); ++k) d = std::min(d, point_segment_distance(q, p[k], p[k + 1]));
+  for (std::size_t k = 0; k + 1 < p.size(); ++k)
+    d = std::min(d, point_segment_distance(q, p[k], p[k + 1]));
   return d;
 }
 

@@ -2,6 +2,7 @@
 // chunks tile [0, n) in order with aligned boundaries, and per-chunk results come back in
 // chunk order, also when one thread is held up and the other must steal its chunks.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <atomic>
@@ -10,8 +11,6 @@
 #include <numeric>
 #include <thread>
 #include <vector>
-
-#include <omp.h>
 
 #include "core/balanced_ranges.hpp"
 #include "core/parallel.hpp"
@@ -76,7 +75,8 @@ TEST_F(BalancedRanges, EveryItemRunsOnceInAlignedChunksThatTileTheRange) {
     std::vector<int> visits;
     std::vector<Call> calls = record_calls(n, -1, visits);
     for (std::size_t k = 0; k < n; ++k) ASSERT_EQ(visits[k], 1) << "n " << n << " item " << k;
-    std::sort(calls.begin(), calls.end(), [](const Call& a, const Call& b) { return a.chunk < b.chunk; });
+    std::sort(calls.begin(), calls.end(),
+              [](const Call& a, const Call& b) { return a.chunk < b.chunk; });
     std::size_t next = 0;
     for (std::size_t c = 0; c < calls.size(); ++c) {
       EXPECT_EQ(calls[c].chunk, c);
@@ -99,7 +99,8 @@ TEST_F(BalancedRanges, AnIdleThreadTakesTheChunksOfABusyOne) {
     std::vector<int> visits;
     std::atomic<int> team{0};
     const std::vector<Call> calls = record_calls(n, slow, visits, &team);
-    if (team.load() < 2) GTEST_SKIP() << "the OpenMP runtime started " << team.load() << " thread(s), not 2";
+    if (team.load() < 2)
+      GTEST_SKIP() << "the OpenMP runtime started " << team.load() << " thread(s), not 2";
     ASSERT_EQ(calls.size(), 64U);
     std::size_t by_other = 0;
     for (const Call& c : calls) by_other += c.thread != slow;
@@ -142,11 +143,12 @@ TEST_F(BalancedRanges, ResultsComeBackInChunkOrder) {
     std::size_t begin = 0;
     std::uint64_t sum = 0;
   };
-  const std::vector<Part> parts = for_balanced_ranges<Part>(n, [](std::size_t begin, std::size_t end) {
-    Part p{begin, 0};
-    for (std::size_t k = begin; k < end; ++k) p.sum += k;
-    return p;
-  });
+  const std::vector<Part> parts =
+      for_balanced_ranges<Part>(n, [](std::size_t begin, std::size_t end) {
+        Part p{begin, 0};
+        for (std::size_t k = begin; k < end; ++k) p.sum += k;
+        return p;
+      });
   ASSERT_GT(parts.size(), 1U);
   std::uint64_t total = 0;
   for (std::size_t c = 0; c < parts.size(); ++c) {

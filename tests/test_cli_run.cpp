@@ -47,13 +47,15 @@ std::string small_run(int steps) {
 }
 
 TEST(Cli, ValidateAcceptsEveryExampleAndRejectsBadConfigWithFileLineAndRule) {
-  for (const auto& entry : std::filesystem::directory_iterator(std::string(DEMDFN_SOURCE_DIR) + "/examples")) {
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(DEMDFN_SOURCE_DIR) + "/examples")) {
     if (entry.path().extension() != ".toml") continue;
     const auto r = run_demdfn("validate " + entry.path().string());
     EXPECT_EQ(r.exit_code, 0) << entry.path() << ": " << r.output;
   }
   const auto dir = test_dir("cli_validate");
-  const auto bad = write_file(dir / "bad.toml", "[sample]\nwidth = 0.1\n[packing]\nradius = -1.0\n");
+  const auto bad =
+      write_file(dir / "bad.toml", "[sample]\nwidth = 0.1\n[packing]\nradius = -1.0\n");
   const auto r = run_demdfn("validate " + bad.string());
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("bad.toml:4"), std::string::npos) << r.output;
@@ -87,7 +89,8 @@ TEST(Cli, RunWritesTheDocumentedOutputs) {
 TEST(Cli, InterruptedAndResumedRunEqualsUninterruptedRun) {
   const auto dir = test_dir("cli_resume");
   const auto cfg = write_file(dir / "run.toml", small_run(60000));
-  const auto whole = run_demdfn("run " + cfg.string() + " --out " + (dir / "whole").string() + " -q");
+  const auto whole =
+      run_demdfn("run " + cfg.string() + " --out " + (dir / "whole").string() + " -q");
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
 
   // Start the same run, interrupt it with SIGINT part-way, then resume it.
@@ -95,12 +98,13 @@ TEST(Cli, InterruptedAndResumedRunEqualsUninterruptedRun) {
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
-    execl(DEMDFN_BINARY, DEMDFN_BINARY, "run", cfg.c_str(), "--out", out.c_str(), "-q", "--threads", "2",
-          static_cast<char*>(nullptr));
+    execl(DEMDFN_BINARY, DEMDFN_BINARY, "run", cfg.c_str(), "--out", out.c_str(), "-q", "--threads",
+          "2", static_cast<char*>(nullptr));
     _exit(127);
   }
   // Wait until the run is under way (its first VTK frame exists), then interrupt.
-  for (int k = 0; k < 200 && !std::filesystem::exists(dir / "parts" / "vtk" / "particles_000000500.vtu"); ++k)
+  for (int k = 0;
+       k < 200 && !std::filesystem::exists(dir / "parts" / "vtk" / "particles_000000500.vtu"); ++k)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, SIGINT);
   int status = 0;
@@ -125,7 +129,10 @@ TEST(Cli, InterruptedAndResumedRunEqualsUninterruptedRun) {
 TEST(Cli, TruncatedOrCorruptCheckpointIsRefused) {
   const auto dir = test_dir("cli_corrupt");
   const auto cfg = write_file(dir / "run.toml", small_run(4000));
-  ASSERT_EQ(run_demdfn("run " + cfg.string() + " --out " + (dir / "out").string() + " -q --time-limit 0.000001").exit_code, 0);
+  ASSERT_EQ(run_demdfn("run " + cfg.string() + " --out " + (dir / "out").string() +
+                       " -q --time-limit 0.000001")
+                .exit_code,
+            0);
   const auto ck = dir / "out" / "checkpoint.bin";
   ASSERT_TRUE(std::filesystem::exists(ck));
   std::string bytes = read_file(ck);

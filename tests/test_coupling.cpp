@@ -6,8 +6,8 @@
 
 #include <algorithm>
 
-#include "coupling/crack_aperture.hpp"
 #include "core/error.hpp"
+#include "coupling/crack_aperture.hpp"
 #include "coupling/fracture_coupling.hpp"
 #include "dfn/placements.hpp"
 #include "dfn_test_support.hpp"
@@ -16,7 +16,9 @@ namespace demdfn {
 namespace {
 
 // 10 x 10 square lattice, spacing 1, radius 0.5: 2 * 10 * 9 = 180 bonds.
-Model square_lattice() { return test::make_model(test::square_disks(10, 10, 1.0, 0.5), 1e-6); }
+Model square_lattice() {
+  return test::make_model(test::square_disks(10, 10, 1.0, 0.5), 1e-6);
+}
 
 FractureSet one_segment(double x1, double y1, double x2, double y2, std::int64_t id = 7) {
   FractureSet s = explicit_segments({{x1, y1, x2, y2}}, id);
@@ -95,7 +97,7 @@ TEST(Coupling, TipJustShortOfALinkDependsOnTheTolerance) {
   EXPECT_EQ(couple_fractures(strict, f, exact).removed_links, 2u);  // columns 1, 2
   Model loose = square_lattice();
   CouplingOptions tol;
-  tol.crossing_tolerance = 2e-6;  // x mean radius 0.5 = 1e-6 > 5e-7
+  tol.crossing_tolerance = 2e-6;                                 // x mean radius 0.5 = 1e-6 > 5e-7
   EXPECT_EQ(couple_fractures(loose, f, tol).removed_links, 3u);  // and column 3
 }
 

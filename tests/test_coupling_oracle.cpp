@@ -25,7 +25,9 @@ struct Expected {
   std::vector<std::set<std::int32_t>> particles_per_fracture;
 };
 
-std::int64_t as_int(double v) { return static_cast<std::int64_t>(v); }
+std::int64_t as_int(double v) {
+  return static_cast<std::int64_t>(v);
+}
 
 Expected oracle(const Model& m, const FractureSet& f, double touch_tolerance) {
   const ParticleStore& ps = m.particles;
@@ -44,7 +46,8 @@ Expected oracle(const Model& m, const FractureSet& f, double touch_tolerance) {
   };
   std::vector<L> links;
   for (std::size_t k = 0; k < m.bonds.size(); ++k)
-    if (m.bonds.state[k] == BondState::intact) links.push_back({m.bonds.i[k], m.bonds.j[k], static_cast<long>(k)});
+    if (m.bonds.state[k] == BondState::intact)
+      links.push_back({m.bonds.i[k], m.bonds.j[k], static_cast<long>(k)});
   double rsum = 0.0;
   for (double r : ps.radius) rsum += r;
   const double extra = touch_tolerance * (rsum / static_cast<double>(n));
@@ -62,8 +65,8 @@ Expected oracle(const Model& m, const FractureSet& f, double touch_tolerance) {
       const auto& p = f.fractures[fi].points;
       bool hit = false;
       for (std::size_t s = 0; s + 1 < p.size() && !hit; ++s)
-        hit = test::intersect_i(link, {as_int(p[s].x), as_int(p[s].y), as_int(p[s + 1].x),
-                                       as_int(p[s + 1].y)});
+        hit = test::intersect_i(
+            link, {as_int(p[s].x), as_int(p[s].y), as_int(p[s + 1].x), as_int(p[s + 1].y)});
       if (!hit) continue;
       if (l.bond >= 0) {
         e.removed_bonds.insert(static_cast<std::size_t>(l.bond));
@@ -94,7 +97,8 @@ FractureSet random_fractures(const std::vector<Disk>& disks, std::uint64_t seed,
   }
   auto ri = [&](double lo, double hi) { return std::floor(rng.uniform(lo, hi)); };
   auto centre = [&]() {
-    const Disk& d = disks[static_cast<std::size_t>(rng.uniform() * static_cast<double>(disks.size()))];
+    const Disk& d =
+        disks[static_cast<std::size_t>(rng.uniform() * static_cast<double>(disks.size()))];
     return Vec2{d.x, d.y};
   };
   FractureSet set;

@@ -217,7 +217,8 @@ TEST(DfnBaecher, TargetsAndCountsStopWhereTheySay) {
   const FractureSet s = generate_baecher(p, d, &rep);
   EXPECT_EQ(s.size(), 77u);
   EXPECT_EQ(rep.drawn, 77u + rep.missed_domain);
-  for (std::size_t k = 0; k < s.size(); ++k) EXPECT_EQ(s.fractures[k].id, static_cast<std::int64_t>(k));
+  for (std::size_t k = 0; k < s.size(); ++k)
+    EXPECT_EQ(s.fractures[k].id, static_cast<std::int64_t>(k));
 }
 
 TEST(DfnBaecher, CircleDomainKeepsFracturesInside) {

@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 
 // One folder per test: ctest runs tests in parallel processes.
 std::string dir() {
-  const std::string d =
-      test::output_dir() + "/dfn_cli/" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string d = test::output_dir() + "/dfn_cli/" +
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(d);
   return d;
 }
@@ -44,15 +44,19 @@ int demdfn(const std::string& args, std::string* out = nullptr, std::string* err
 TEST(DfnCli, GenerateFromOptionsAndFromASpecFile) {
   const std::string csv = dir() + "/single.csv";
   std::string out;
-  ASSERT_EQ(demdfn("dfn generate --kind single --length 0.03 --dip 30 --domain 0 0 0.1 0.1 --out " + csv, &out), 0);
+  ASSERT_EQ(
+      demdfn("dfn generate --kind single --length 0.03 --dip 30 --domain 0 0 0.1 0.1 --out " + csv,
+             &out),
+      0);
   EXPECT_NE(out.find("wrote 1 fractures"), std::string::npos) << out;
   EXPECT_NEAR(read_fractures(csv).fractures[0].length(), 0.03, 1e-15);
 
   const std::string spec = dir() + "/spec.toml";
-  std::ofstream(spec) << "[domain]\nrectangle = [0, 0, 0.1, 0.1]\n\n[[dfn]]\nkind = \"baecher\"\n"
-                         "count = 40\nlength = { distribution = \"uniform\", min = 0.005, max = 0.02 }\n"
-                         "orientation = { distribution = \"von_mises\", mean = 45, kappa = 8 }\n"
-                         "\n[[dfn]]\nkind = \"double\"\narrangement = \"stacked\"\nlength = 0.03\n";
+  std::ofstream(spec)
+      << "[domain]\nrectangle = [0, 0, 0.1, 0.1]\n\n[[dfn]]\nkind = \"baecher\"\n"
+         "count = 40\nlength = { distribution = \"uniform\", min = 0.005, max = 0.02 }\n"
+         "orientation = { distribution = \"von_mises\", mean = 45, kappa = 8 }\n"
+         "\n[[dfn]]\nkind = \"double\"\narrangement = \"stacked\"\nlength = 0.03\n";
   const std::string json = dir() + "/gen.json";
   ASSERT_EQ(demdfn("dfn generate " + spec + " --seed 5 --out " + json, &out), 0) << out;
   const FractureSet s = read_fractures(json);
@@ -65,8 +69,11 @@ TEST(DfnCli, GenerateFromOptionsAndFromASpecFile) {
   EXPECT_EQ(slurp(json), slurp(again));
   EXPECT_NE(slurp(json), slurp(other));
   // Baecher from options, written as GeoJSON and VTP.
-  ASSERT_EQ(demdfn("dfn generate --kind baecher --p21 30 --length-dist exponential --length-mean 0.01 "
-                   "--domain-circle 0.05 0.05 0.05 --out " + dir() + "/b.geojson"), 0);
+  ASSERT_EQ(
+      demdfn("dfn generate --kind baecher --p21 30 --length-dist exponential --length-mean 0.01 "
+             "--domain-circle 0.05 0.05 0.05 --out " +
+             dir() + "/b.geojson"),
+      0);
   EXPECT_EQ(read_fractures(dir() + "/b.geojson").domain->shape, Domain::Shape::circle);
   ASSERT_EQ(demdfn("dfn export " + dir() + "/b.geojson --out " + dir() + "/b.vtp"), 0);
   EXPECT_NE(slurp(dir() + "/b.vtp").find("<PolyData>"), std::string::npos);
@@ -77,17 +84,22 @@ TEST(DfnCli, ImportWithFitAndStatsWithMauldonCircles) {
   std::ofstream(traces) << "0 0 100 0\r\n50 -50 50 50\r\n";
   const std::string json = dir() + "/traces.json";
   std::string out, err;
-  ASSERT_EQ(demdfn("dfn import " + traces + " --fit 0.1 0.1 --flip-y --out " + json, &out, &err), 0) << err;
+  ASSERT_EQ(demdfn("dfn import " + traces + " --fit 0.1 0.1 --flip-y --out " + json, &out, &err), 0)
+      << err;
   EXPECT_NE(out.find("2 records -> 2 fractures"), std::string::npos) << out;
   const FractureSet s = read_fractures(json);
   EXPECT_NEAR(s.fractures[0].length(), 0.1, 1e-15);
   const std::string stats = dir() + "/stats.json";
-  ASSERT_EQ(demdfn("dfn stats " + json + " --circle 0.05 0.05 0.02 --circle 0.03 0.05 0.01 --json " + stats,
-                   &out, &err), 0) << err;
+  ASSERT_EQ(demdfn("dfn stats " + json +
+                       " --circle 0.05 0.05 0.02 --circle 0.03 0.05 0.01 --json " + stats,
+                   &out, &err),
+            0)
+      << err;
   EXPECT_NE(out.find("X 1"), std::string::npos) << out;
   const std::string j = slurp(stats);
   EXPECT_NE(j.find("\"mauldon\""), std::string::npos);
-  EXPECT_NE(j.find("\"intersections\": 4"), std::string::npos) << j;  // both traces cross the first circle
+  EXPECT_NE(j.find("\"intersections\": 4"), std::string::npos)
+      << j;  // both traces cross the first circle
 }
 
 TEST(DfnCli, BadValuesGiveAClearMessageAndNonZeroExit) {
@@ -95,17 +107,30 @@ TEST(DfnCli, BadValuesGiveAClearMessageAndNonZeroExit) {
   const std::string traces = dir() + "/bad.txt";
   std::ofstream(traces) << "0 0 1 1\n0 0 1\n";
   EXPECT_EQ(demdfn("dfn import " + traces + " --out " + dir() + "/x.csv", nullptr, &err), 1);
-  EXPECT_NE(err.find("line 2, column 5: expected an even number of coordinates"), std::string::npos) << err;
-  EXPECT_EQ(demdfn("dfn import " + traces + " --skip-invalid --out " + dir() + "/x.csv", nullptr, &err), 0) << err;
+  EXPECT_NE(err.find("line 2, column 5: expected an even number of coordinates"), std::string::npos)
+      << err;
+  EXPECT_EQ(
+      demdfn("dfn import " + traces + " --skip-invalid --out " + dir() + "/x.csv", nullptr, &err),
+      0)
+      << err;
   EXPECT_NE(demdfn("dfn stats " + traces + " --skip-invalid", nullptr, &err), 0);  // unknown option
-  EXPECT_EQ(demdfn("dfn generate --kind single --domain 0 0 1 1 --out " + dir() + "/y.csv", nullptr, &err), 1);
+  EXPECT_EQ(demdfn("dfn generate --kind single --domain 0 0 1 1 --out " + dir() + "/y.csv", nullptr,
+                   &err),
+            1);
   EXPECT_NE(err.find("--kind single needs --length"), std::string::npos) << err;
-  EXPECT_EQ(demdfn("dfn generate --kind single --length 1 --out " + dir() + "/y.csv", nullptr, &err), 1);
+  EXPECT_EQ(
+      demdfn("dfn generate --kind single --length 1 --out " + dir() + "/y.csv", nullptr, &err), 1);
   EXPECT_NE(err.find("no domain"), std::string::npos) << err;
-  EXPECT_EQ(demdfn("dfn generate --kind single --length 1 --domain 0 0 1 1 --out " + dir() + "/y.xyz", nullptr, &err), 1);
+  EXPECT_EQ(
+      demdfn("dfn generate --kind single --length 1 --domain 0 0 1 1 --out " + dir() + "/y.xyz",
+             nullptr, &err),
+      1);
   EXPECT_NE(err.find("cannot tell the fracture format"), std::string::npos) << err;
-  EXPECT_EQ(demdfn("dfn generate --kind baecher --count 3 --length-dist weird --domain 0 0 1 1 --out " + dir() + "/y.csv",
-                   nullptr, &err), 1);
+  EXPECT_EQ(
+      demdfn("dfn generate --kind baecher --count 3 --length-dist weird --domain 0 0 1 1 --out " +
+                 dir() + "/y.csv",
+             nullptr, &err),
+      1);
   EXPECT_NE(err.find("unknown length distribution 'weird'"), std::string::npos) << err;
   const std::string ok = dir() + "/ok.csv";
   std::ofstream(ok) << "0,0,1,1\n";
@@ -113,7 +138,8 @@ TEST(DfnCli, BadValuesGiveAClearMessageAndNonZeroExit) {
   EXPECT_NE(err.find("not inside the mapped area"), std::string::npos) << err;
   EXPECT_EQ(demdfn("dfn stats " + ok + " --area 0 0 -1 1", nullptr, &err), 1);
   EXPECT_NE(err.find("--area"), std::string::npos) << err;
-  EXPECT_EQ(demdfn("dfn export " + dir() + "/missing.csv --out " + dir() + "/z.json", nullptr, &err), 1);
+  EXPECT_EQ(
+      demdfn("dfn export " + dir() + "/missing.csv --out " + dir() + "/z.json", nullptr, &err), 1);
   EXPECT_NE(err.find("cannot open"), std::string::npos) << err;
 }
 

@@ -1,9 +1,8 @@
 // The FracPaQ sample files in ../shared/data/fracpaq: trace counts (checked independently
 // with a separate script when the test was written: 2161, 445 and 13), topology of the
 // I/Y/X test file, and corrupted copies failing with file, line and column.
-#include <gtest/gtest.h>
-
 #include <fmt/core.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,11 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fracpaq_dir() { return test::shared_dir() + "/data/fracpaq"; }
+std::string fracpaq_dir() {
+  return test::shared_dir() + "/data/fracpaq";
+}
 
-#define REQUIRE_SHARED_DATA()                                                              \
-  if (!fs::is_directory(fracpaq_dir()))                                                    \
-  GTEST_SKIP() << "shared data not found at " << fracpaq_dir()                             \
+#define REQUIRE_SHARED_DATA()                                  \
+  if (!fs::is_directory(fracpaq_dir()))                        \
+  GTEST_SKIP() << "shared data not found at " << fracpaq_dir() \
                << " (the FracPaQ sample files live beside the repository, in ../shared)"
 
 std::string slurp(const std::string& path) {
@@ -44,7 +45,8 @@ TEST(DfnFracPaq, EverySampleImportsWithItsTraceCount) {
   REQUIRE_SHARED_DATA();
   for (const Sample& s : kSamples) {
     ImportReport rep;
-    const FractureSet set = read_fractures(fracpaq_dir() + "/" + s.name, FractureFormat::fracpaq, {}, &rep);
+    const FractureSet set =
+        read_fractures(fracpaq_dir() + "/" + s.name, FractureFormat::fracpaq, {}, &rep);
     EXPECT_EQ(set.size(), s.traces) << s.name;
     EXPECT_EQ(rep.records, s.traces) << s.name;
     EXPECT_EQ(rep.skipped, 0u) << s.name;
@@ -94,7 +96,8 @@ std::size_t token_column(const std::string& line, int n, std::size_t* length) {
   int seen = -1;
   for (std::size_t k = 0; k < line.size(); ++k) {
     const bool sep = line[k] == ' ' || line[k] == '\t' || line[k] == ',';
-    const bool start = !sep && (k == 0 || line[k - 1] == ' ' || line[k - 1] == '\t' || line[k - 1] == ',');
+    const bool start =
+        !sep && (k == 0 || line[k - 1] == ' ' || line[k - 1] == '\t' || line[k - 1] == ',');
     if (start && ++seen == n) {
       std::size_t e = k;
       while (e < line.size() && line[e] != ' ' && line[e] != '\t' && line[e] != ',') ++e;
@@ -146,7 +149,7 @@ TEST(DfnFracPaq, CorruptedCopiesFailWithFileLineAndColumn) {
       auto bad = lines;
       std::string& l = bad[target].first;
       while (!l.empty() && (l.back() == '\t' || l.back() == ' ')) l.pop_back();
-      l.erase(l.find_last_of("\t ") );
+      l.erase(l.find_last_of("\t "));
       std::size_t values = 0, len = 0, last_col = 0;
       for (int n = 0;; ++n) {
         const std::size_t c = token_column(l, n, &len);

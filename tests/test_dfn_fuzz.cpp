@@ -21,11 +21,21 @@ std::string mutate(const std::string& s, Rng& rng) {
     const auto at = static_cast<std::size_t>(rng.uniform() * static_cast<double>(m.size()));
     const char c = alphabet[static_cast<std::size_t>(rng.uniform() * (sizeof(alphabet) - 1))];
     switch (static_cast<int>(rng.uniform() * 5)) {
-      case 0: m[at] = c; break;
-      case 1: m.insert(m.begin() + static_cast<std::ptrdiff_t>(at), c); break;
-      case 2: m.erase(at, 1 + static_cast<std::size_t>(rng.uniform() * 8)); break;
-      case 3: m.resize(at); break;
-      default: m[at] = static_cast<char>(rng.next_u64() & 0xff); break;
+      case 0:
+        m[at] = c;
+        break;
+      case 1:
+        m.insert(m.begin() + static_cast<std::ptrdiff_t>(at), c);
+        break;
+      case 2:
+        m.erase(at, 1 + static_cast<std::size_t>(rng.uniform() * 8));
+        break;
+      case 3:
+        m.resize(at);
+        break;
+      default:
+        m[at] = static_cast<char>(rng.next_u64() & 0xff);
+        break;
     }
   }
   return m;
@@ -70,10 +80,11 @@ TEST(DfnFuzz, FractureReadersOnlyThrowDemdfnErrors) {
     for (bool skip : {false, true}) {
       ImportOptions o;
       o.skip_invalid = skip;
-      fuzz(text, [&](const std::string& in) { parse_fractures(in, f, "fuzz", o); },
-           static_cast<std::uint64_t>(f) * 10 + skip, 1500,
-           /* line-based readers skip every bad record */ !skip || f == FractureFormat::geojson ||
-               f == FractureFormat::json);
+      fuzz(
+          text, [&](const std::string& in) { parse_fractures(in, f, "fuzz", o); },
+          static_cast<std::uint64_t>(f) * 10 + skip, 1500,
+          /* line-based readers skip every bad record */ !skip || f == FractureFormat::geojson ||
+              f == FractureFormat::json);
     }
   }
 }
@@ -95,16 +106,17 @@ weight = 1
 orientation = { distribution = "von_mises", mean = 30, kappa = 10 }
 )";
   const Domain d = Domain::rectangle(0, 0, 0.1, 0.1);
-  fuzz(spec,
-       [&](const std::string& in) {
-         const DfnSpecFile f = parse_dfn_spec_document(in, "fuzz.toml");
-         // Build the entries that stay small (a mutated count may ask for millions).
-         for (const DfnSpec& e : f.entries)
-           if (e.kind != DfnSpec::Kind::baecher ||
-               (e.baecher.stop == BaecherParams::Stop::count && e.baecher.count <= 1000))
-             build_fractures(e, f.domain.value_or(d));
-       },
-       77, 1500);
+  fuzz(
+      spec,
+      [&](const std::string& in) {
+        const DfnSpecFile f = parse_dfn_spec_document(in, "fuzz.toml");
+        // Build the entries that stay small (a mutated count may ask for millions).
+        for (const DfnSpec& e : f.entries)
+          if (e.kind != DfnSpec::Kind::baecher ||
+              (e.baecher.stop == BaecherParams::Stop::count && e.baecher.count <= 1000))
+            build_fractures(e, f.domain.value_or(d));
+      },
+      77, 1500);
 }
 
 }  // namespace

@@ -14,8 +14,12 @@ namespace {
 
 using test::ISeg;
 
-Vec2 v(double x, double y) { return {x, y}; }
-Vec2 vi(std::int64_t x, std::int64_t y) { return {static_cast<double>(x), static_cast<double>(y)}; }
+Vec2 v(double x, double y) {
+  return {x, y};
+}
+Vec2 vi(std::int64_t x, std::int64_t y) {
+  return {static_cast<double>(x), static_cast<double>(y)};
+}
 
 TEST(DfnOrient, NearlyCollinearPointsAgreeWithExactDyadicOracle) {
   // Classic failure case of the naive determinant (Kettner et al. 2008): points within a few
@@ -67,7 +71,8 @@ TEST(DfnIntersect, LargeNearlyParallelIntegerSegmentsMatchOracle) {
     const ISeg q{dx / 3 + jit(), dy / 3 + jit(), 2 * (dx / 3) + jit(), 2 * (dy / 3) + jit()};
     const bool expect = test::intersect_i(p, q);
     exact_cases += expect;
-    ASSERT_EQ(segments_intersect(vi(p.x1, p.y1), vi(p.x2, p.y2), vi(q.x1, q.y1), vi(q.x2, q.y2)), expect)
+    ASSERT_EQ(segments_intersect(vi(p.x1, p.y1), vi(p.x2, p.y2), vi(q.x1, q.y1), vi(q.x2, q.y2)),
+              expect)
         << trial;
   }
   EXPECT_GT(exact_cases, 1000);
@@ -113,7 +118,8 @@ TEST(DfnIntersect, EndPointOnInteriorIsTouching) {
   EXPECT_DOUBLE_EQ(r.t, 0.5);
   EXPECT_DOUBLE_EQ(r.u, 0.0);
   // shared end point, non-collinear
-  EXPECT_EQ(intersect_segments(v(0, 0), v(1, 0), v(1, 0), v(1, 1)).kind, IntersectionKind::touching);
+  EXPECT_EQ(intersect_segments(v(0, 0), v(1, 0), v(1, 0), v(1, 1)).kind,
+            IntersectionKind::touching);
 }
 
 TEST(DfnIntersect, NearlyParallelCrossingIsFound) {

@@ -40,7 +40,8 @@ constexpr double kTolerance = 1e-12;
 // A bonded sample of 0.5 mm disks without a test: the run inserts the DFN and takes a few
 // steps. SHAPE is the [sample] table's body.
 std::string run_config(const std::string& sample, const std::string& dfn, int steps = 10) {
-  return "[sample]\n" + sample + "\n[packing]\ntype = \"hexagonal\"\nradius = 0.5e-3\n[solver]\nsteps = " +
+  return "[sample]\n" + sample +
+         "\n[packing]\ntype = \"hexagonal\"\nradius = 0.5e-3\n[solver]\nsteps = " +
          std::to_string(steps) + "\n[output]\nvtk_interval = 0\n\n" + dfn;
 }
 const char* kSquare20 = "width = 0.02\nheight = 0.02";
@@ -52,7 +53,8 @@ const char* kDisc20 = "shape = \"disc\"\ndiameter = 0.02";
 fs::path example_images(const fs::path& dir, bool disc = false) {
   const ExampleImage e = disc ? example_disc_map() : example_crossed_fractures();
   fs::create_directories(dir / "images");
-  write_png(render_fracture_image(e.truth_px, e.render), (dir / "images" / (e.name + ".png")).string());
+  write_png(render_fracture_image(e.truth_px, e.render),
+            (dir / "images" / (e.name + ".png")).string());
   return dir / "images";
 }
 
@@ -90,26 +92,30 @@ void expect_same_fractures(const fs::path& a, const fs::path& b) {
 }
 
 // A shortest round-trip decimal, so that the command line gets exactly the double.
-std::string exact(double v) { return nlohmann::json(v).dump(); }
+std::string exact(double v) {
+  return nlohmann::json(v).dump();
+}
 
 TEST(DfnImageConfig, SameFracturesAndRemovedLinksAsFromImageThenFile) {
   const fs::path dir = test_dir("dfn_image_config/equal");
   const fs::path image = example_images(dir) / "case1_crossed.png";
   // Non-default settings throughout, written once as command-line flags and once as keys.
   const double pixel_size = 0.02 / 400.0;
-  const auto cli = run_demdfn("dfn from-image " + quoted(image) + " --out " + quoted(dir / "cli") +
-                              " --crop 50 60 450 460 --pixel-size " + exact(pixel_size) +
-                              " --smooth 0.5 --threshold 120 --close 3 --min-component 20 --fill-holes 12"
-                              " --thinning guo-hall --spur 12 --tolerance 0.8 --min-length 12 --join-angle 35");
+  const auto cli =
+      run_demdfn("dfn from-image " + quoted(image) + " --out " + quoted(dir / "cli") +
+                 " --crop 50 60 450 460 --pixel-size " + exact(pixel_size) +
+                 " --smooth 0.5 --threshold 120 --close 3 --min-component 20 --fill-holes 12"
+                 " --thinning guo-hall --spur 12 --tolerance 0.8 --min-length 12 --join-angle 35");
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
   write_file(dir / "file.toml",
              run_config(kSquare20, "[[dfn]]\nkind = \"file\"\npath = \"cli/dfn.csv\"\n"));
   write_file(dir / "image.toml",
-             run_config(kSquare20, "[[dfn]]\nkind = \"image\"\npath = " + quoted(image) +
-                                       "\ncrop = [50, 60, 450, 460]\npixel_size = " + exact(pixel_size) +
-                                       "\nsmooth = 0.5\nthreshold = 120\nclose = 3\nmin_component = 20\n"
-                                       "fill_holes = 12\nthinning = \"guo-hall\"\nspur = 12\ntolerance = 0.8\n"
-                                       "min_length = 12\njoin_angle = 35\n"));
+             run_config(kSquare20,
+                        "[[dfn]]\nkind = \"image\"\npath = " + quoted(image) +
+                            "\ncrop = [50, 60, 450, 460]\npixel_size = " + exact(pixel_size) +
+                            "\nsmooth = 0.5\nthreshold = 120\nclose = 3\nmin_component = 20\n"
+                            "fill_holes = 12\nthinning = \"guo-hall\"\nspur = 12\ntolerance = 0.8\n"
+                            "min_length = 12\njoin_angle = 35\n"));
   const auto from_file = run(dir / "file.toml", dir / "run_file");
   const auto from_image = run(dir / "image.toml", dir / "run_image");
   expect_same_fractures(dir / "run_file", dir / "run_image");
@@ -118,9 +124,11 @@ TEST(DfnImageConfig, SameFracturesAndRemovedLinksAsFromImageThenFile) {
   EXPECT_EQ(from_image["fractures"], from_file["fractures"]);
   // The pipeline ran with the same options, and its pictures and report are in the run folder.
   const auto cli_report = nlohmann::json::parse(read_file(dir / "cli" / "report.json"));
-  const auto run_report = nlohmann::json::parse(read_file(dir / "run_image" / "dfn_image" / "report.json"));
+  const auto run_report =
+      nlohmann::json::parse(read_file(dir / "run_image" / "dfn_image" / "report.json"));
   EXPECT_EQ(run_report["options"], cli_report["options"]);
-  for (const char* f : {"01-grey.png", "03-binary.png", "04-cleaned.png", "05-skeleton.png", "06-traces.png"})
+  for (const char* f :
+       {"01-grey.png", "03-binary.png", "04-cleaned.png", "05-skeleton.png", "06-traces.png"})
     EXPECT_TRUE(fs::exists(dir / "run_image" / "dfn_image" / f)) << f;
 }
 
@@ -128,11 +136,13 @@ TEST(DfnImageConfig, FitPlacesTheImageOnARectangularSample) {
   // Default placement: the 500 x 500 px image fills the 20 mm square sample, as --width 0.02.
   const fs::path dir = test_dir("dfn_image_config/fit");
   const fs::path image = example_images(dir) / "case1_crossed.png";
-  const auto cli = run_demdfn("dfn from-image " + quoted(image) + " --width 0.02 --out " + quoted(dir / "cli"));
+  const auto cli =
+      run_demdfn("dfn from-image " + quoted(image) + " --width 0.02 --out " + quoted(dir / "cli"));
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
-  write_file(dir / "file.toml", run_config(kSquare20, "[[dfn]]\nkind = \"file\"\npath = \"cli/dfn.csv\"\n"));
-  write_file(dir / "image.toml",
-             run_config(kSquare20, "[[dfn]]\nkind = \"image\"\npath = " + quoted(image) + "\npictures = false\n"));
+  write_file(dir / "file.toml",
+             run_config(kSquare20, "[[dfn]]\nkind = \"file\"\npath = \"cli/dfn.csv\"\n"));
+  write_file(dir / "image.toml", run_config(kSquare20, "[[dfn]]\nkind = \"image\"\npath = " +
+                                                           quoted(image) + "\npictures = false\n"));
   const auto from_file = run(dir / "file.toml", dir / "run_file");
   const auto from_image = run(dir / "image.toml", dir / "run_image");
   expect_same_fractures(dir / "run_file", dir / "run_image");
@@ -145,12 +155,15 @@ TEST(DfnImageConfig, FitCutsTheImageToADiscSample) {
   // disc, as --disc 280 280 280 --pixel-size 0.02/560.
   const fs::path dir = test_dir("dfn_image_config/disc");
   const fs::path image = example_images(dir, true) / "case2_disc.png";
-  const auto cli = run_demdfn("dfn from-image " + quoted(image) + " --background-median 31 --disc 280 280 280 " +
-                              "--pixel-size " + exact(0.02 / 560.0) + " --out " + quoted(dir / "cli"));
+  const auto cli =
+      run_demdfn("dfn from-image " + quoted(image) + " --background-median 31 --disc 280 280 280 " +
+                 "--pixel-size " + exact(0.02 / 560.0) + " --out " + quoted(dir / "cli"));
   ASSERT_EQ(cli.exit_code, 0) << cli.output;
-  write_file(dir / "file.toml", run_config(kDisc20, "[[dfn]]\nkind = \"file\"\npath = \"cli/dfn.csv\"\n"));
-  write_file(dir / "image.toml", run_config(kDisc20, "[[dfn]]\nkind = \"image\"\npath = " + quoted(image) +
-                                                         "\nbackground_median = 31\n"));
+  write_file(dir / "file.toml",
+             run_config(kDisc20, "[[dfn]]\nkind = \"file\"\npath = \"cli/dfn.csv\"\n"));
+  write_file(dir / "image.toml",
+             run_config(kDisc20, "[[dfn]]\nkind = \"image\"\npath = " + quoted(image) +
+                                     "\nbackground_median = 31\n"));
   const auto from_file = run(dir / "file.toml", dir / "run_file");
   const auto from_image = run(dir / "image.toml", dir / "run_image");
   expect_same_fractures(dir / "run_file", dir / "run_image");
@@ -163,10 +176,15 @@ TEST(DfnImageConfig, FitCutsTheImageToADiscSample) {
 TEST(DfnImageConfig, ResumedRunKeepsTheImageFractures) {
   const fs::path dir = test_dir("dfn_image_config/resume");
   const fs::path image = example_images(dir) / "case1_crossed.png";
-  write_file(dir / "run.toml", run_config(kSquare20, "[[dfn]]\nkind = \"image\"\npath = " + quoted(image) + "\n", 300));
+  write_file(
+      dir / "run.toml",
+      run_config(kSquare20, "[[dfn]]\nkind = \"image\"\npath = " + quoted(image) + "\n", 300));
   const auto whole = run(dir / "run.toml", dir / "whole");
   const std::string parts = quoted(dir / "parts");
-  ASSERT_EQ(run_demdfn("run " + quoted(dir / "run.toml") + " --out " + parts + " -q --threads 1 --time-limit 1e-9").exit_code, 0);
+  ASSERT_EQ(run_demdfn("run " + quoted(dir / "run.toml") + " --out " + parts +
+                       " -q --threads 1 --time-limit 1e-9")
+                .exit_code,
+            0);
   ASSERT_FALSE(fs::exists(dir / "parts" / "summary.json"));  // stopped before the end
   const auto resumed = run_demdfn("run --resume " + parts + " -q --threads 1");
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
@@ -175,7 +193,8 @@ TEST(DfnImageConfig, ResumedRunKeepsTheImageFractures) {
   EXPECT_EQ(summary["fractures"], whole["fractures"]);
   EXPECT_EQ(summary["removed_links"], whole["removed_links"]);
   EXPECT_EQ(summary["joint_contact_pairs"], whole["joint_contact_pairs"]);
-  EXPECT_EQ(read_file(dir / "parts" / "fracture_coupling.csv"), read_file(dir / "whole" / "fracture_coupling.csv"));
+  EXPECT_EQ(read_file(dir / "parts" / "fracture_coupling.csv"),
+            read_file(dir / "whole" / "fracture_coupling.csv"));
   expect_same_fractures(dir / "whole", dir / "parts");
 }
 
@@ -193,32 +212,41 @@ TEST(DfnImageConfig, ConfigErrorsNameFileLineKeyAndRule) {
   const fs::path dir = test_dir("dfn_image_config/errors");
   const std::string image = quoted(example_images(dir) / "case1_crossed.png");
   const std::string header = run_config(kSquare20, "[[dfn]]\nkind = \"image\"\n");
-  const int first = static_cast<int>(std::count(header.begin(), header.end(), '\n')) + 1;  // line after kind
+  const int first =
+      static_cast<int>(std::count(header.begin(), header.end(), '\n')) + 1;  // line after kind
   const std::vector<ErrorCase> cases = {
       {"", "[[dfn]]: missing key 'path' (the image", first - 2, true},
-      {"path = " + image + "\ntreshold = 200\n", "[[dfn]] treshold: unknown key; allowed here:", first + 1, true},
+      {"path = " + image + "\ntreshold = 200\n",
+       "[[dfn]] treshold: unknown key; allowed here:", first + 1, true},
       {"path = " + image + "\nbackground-median = 41\n",
-       "[[dfn]] background-median: unknown key; TOML keys use '_' where the command line uses '-': write "
+       "[[dfn]] background-median: unknown key; TOML keys use '_' where the command line uses '-': "
+       "write "
        "background_median",
        first + 1},
-      {"path = \"nope.png\"\n", "[[dfn]] path: no such image file '" + (dir / "nope.png").string() + "'", first,
-       true},
+      {"path = \"nope.png\"\n",
+       "[[dfn]] path: no such image file '" + (dir / "nope.png").string() + "'", first, true},
       {"path = " + image + "\nthreshold = 300\n",
-       "[[dfn]] threshold: threshold 300: expected a grey level between 0 and 255", first + 1, true},
+       "[[dfn]] threshold: threshold 300: expected a grey level between 0 and 255", first + 1,
+       true},
       {"path = " + image + "\nthreshold = \"bright\"\n",
        "[[dfn]] threshold: threshold 'bright': expected otsu, adaptive or a grey level", first + 1},
-      {"path = " + image + "\nthreshold = true\n", "[[dfn]] threshold: expected \"otsu\"", first + 1},
+      {"path = " + image + "\nthreshold = true\n", "[[dfn]] threshold: expected \"otsu\"",
+       first + 1},
       {"path = " + image + "\nthreshold = \"adaptive\"\nadaptive_block = 4\n",
-       "[[dfn]] adaptive_block: adaptive threshold block 4 px: expected an odd size >= 3", first + 2},
-      {"path = " + image + "\nthinning = \"fast\"\n", "[[dfn]] thinning: thinning 'fast'", first + 1},
-      {"path = " + image + "\nclose = 2.5\n", "[[dfn]] close: expected an integer, found a float", first + 1},
-      {"path = " + image + "\npixel_size = 1e-4\nfit = true\n", "[[dfn]] fit: fit = true scales the image",
+       "[[dfn]] adaptive_block: adaptive threshold block 4 px: expected an odd size >= 3",
        first + 2},
-      {"path = " + image + "\nfit = false\n", "[[dfn]] fit: fit = false needs the scale", first + 1},
+      {"path = " + image + "\nthinning = \"fast\"\n", "[[dfn]] thinning: thinning 'fast'",
+       first + 1},
+      {"path = " + image + "\nclose = 2.5\n", "[[dfn]] close: expected an integer, found a float",
+       first + 1},
+      {"path = " + image + "\npixel_size = 1e-4\nfit = true\n",
+       "[[dfn]] fit: fit = true scales the image", first + 2},
+      {"path = " + image + "\nfit = false\n", "[[dfn]] fit: fit = false needs the scale",
+       first + 1},
       {"path = " + image + "\ncrop = [0, 0, 10, 10]\ndisc = [50, 50, 10]\n",
        "[[dfn]] disc: give either crop or disc, not both", first + 2},
-      {"path = " + image + "\ncrop = [10, 10, 5, 50]\n", "[[dfn]] crop: crop rectangle (10, 10) - (5, 50): expected x0 < x1",
-       first + 1},
+      {"path = " + image + "\ncrop = [10, 10, 5, 50]\n",
+       "[[dfn]] crop: crop rectangle (10, 10) - (5, 50): expected x0 < x1", first + 1},
   };
   for (const ErrorCase& c : cases) {
     const std::string text = header + c.dfn;
@@ -234,7 +262,8 @@ TEST(DfnImageConfig, ConfigErrorsNameFileLineKeyAndRule) {
     if (!c.cli) continue;  // the program for a few (each call costs a process start)
     const auto r = run_demdfn("validate " + quoted(cfg));
     EXPECT_EQ(r.exit_code, 1) << c.dfn << r.output;
-    EXPECT_THAT(r.output, HasSubstr("demdfn: error: " + cfg.string() + ": line " + std::to_string(c.line)))
+    EXPECT_THAT(r.output,
+                HasSubstr("demdfn: error: " + cfg.string() + ": line " + std::to_string(c.line)))
         << r.output;
   }
 }
@@ -248,26 +277,32 @@ TEST(DfnImageConfig, ImageErrorsAtRunTimeNameTheEntry) {
   const std::string image = quoted(example_images(dir) / "case1_crossed.png");
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"path = \"fake.png\"\n", "[[dfn]] kind = \"image\": path: " + (dir / "fake.png").string()},
-      {"path = " + image + "\ncrop = [0, 0, 600, 400]\n", "[[dfn]] kind = \"image\": crop: crop rectangle (0, 0) - "
-                                                          "(600, 400) px: not inside the 500 x 500 image"},
-      {"path = " + image + "\nthreshold = 0\nfill_holes = 0\n", "[[dfn]] kind = \"image\": no fracture traces found in"},
+      {"path = " + image + "\ncrop = [0, 0, 600, 400]\n",
+       "[[dfn]] kind = \"image\": crop: crop rectangle (0, 0) - "
+       "(600, 400) px: not inside the 500 x 500 image"},
+      {"path = " + image + "\nthreshold = 0\nfill_holes = 0\n",
+       "[[dfn]] kind = \"image\": no fracture traces found in"},
   };
   for (const auto& [dfn, message] : cases) {
     const fs::path cfg = write_file(dir / "cfg.toml", header + dfn);
-    const auto r = run_demdfn("run " + quoted(cfg) + " --out " + quoted(dir / "out") + " -q --threads 1");
+    const auto r =
+        run_demdfn("run " + quoted(cfg) + " --out " + quoted(dir / "out") + " -q --threads 1");
     EXPECT_EQ(r.exit_code, 1) << dfn << r.output;
-    EXPECT_THAT(r.output, HasSubstr(cfg.string() + ": line " + std::to_string(entry) + ": " + message)) << r.output;
+    EXPECT_THAT(r.output,
+                HasSubstr(cfg.string() + ": line " + std::to_string(entry) + ": " + message))
+        << r.output;
   }
 }
 
 TEST(DfnImageConfig, ResolvedConfigParsesBackEqualWithAnAbsolutePath) {
   const fs::path dir = test_dir("dfn_image_config/round_trip");
   fs::copy_file(example_images(dir) / "case1_crossed.png", dir / "map.png");
-  const std::string text = run_config(kSquare20,
-                                      "[[dfn]]\nkind = \"image\"\npath = \"map.png\"\nset = 2\naperture = 1e-4\n"
-                                      "threshold = \"otsu\"\nfractures = \"dark\"\nclose = 3\nspur = 12.5\n"
-                                      "join = false\ncrop = [10, 20, 490, 480]\noffset = [0.001, -0.002]\n"
-                                      "clip = true\npictures = false\n");
+  const std::string text =
+      run_config(kSquare20,
+                 "[[dfn]]\nkind = \"image\"\npath = \"map.png\"\nset = 2\naperture = 1e-4\n"
+                 "threshold = \"otsu\"\nfractures = \"dark\"\nclose = 3\nspur = 12.5\n"
+                 "join = false\ncrop = [10, 20, 490, 480]\noffset = [0.001, -0.002]\n"
+                 "clip = true\npictures = false\n");
   const Config c = parse_config(text, (dir / "cfg.toml").string());
   ASSERT_EQ(c.dfn.size(), 1u);
   EXPECT_THAT(c.dfn[0], HasSubstr("path = '" + (dir / "map.png").string() + "'")) << c.dfn[0];
@@ -298,9 +333,11 @@ TEST(DfnImageConfig, UnsetSettingsKeepThePipelineDefaults) {
 TEST(DfnImageConfig, ImageEntriesInDfnSpecFiles) {
   // `dfn generate` builds image entries too, fitted to the spec file's domain.
   const fs::path dir = test_dir("dfn_image_config/generate");
-  write_file(dir / "spec.toml", "[domain]\nrectangle = [0, 0, 0.1, 0.1]\n[[dfn]]\nkind = \"image\"\npath = " +
-                                    quoted(example_images(dir) / "case1_crossed.png") + "\n");
-  const auto r = run_demdfn("dfn generate " + quoted(dir / "spec.toml") + " --out " + quoted(dir / "dfn.csv"));
+  write_file(dir / "spec.toml",
+             "[domain]\nrectangle = [0, 0, 0.1, 0.1]\n[[dfn]]\nkind = \"image\"\npath = " +
+                 quoted(example_images(dir) / "case1_crossed.png") + "\n");
+  const auto r =
+      run_demdfn("dfn generate " + quoted(dir / "spec.toml") + " --out " + quoted(dir / "dfn.csv"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const FractureSet truth = example_truth_model(example_crossed_fractures());
   const FractureSet got = read_fractures((dir / "dfn.csv").string());
@@ -326,7 +363,7 @@ TEST(DfnImageConfig, OrkneyPhotographInASmallModel) {
   EXPECT_EQ(summary["steps"].get<int>(), 300);
   const FractureSet inserted = read_fractures((dir / "out" / "fractures.csv").string());
   EXPECT_EQ(summary["fractures"].get<std::size_t>(), inserted.size());
-  EXPECT_GE(inserted.size(), 20u);                 // docs/imaging.md: 24 traces
+  EXPECT_GE(inserted.size(), 20u);  // docs/imaging.md: 24 traces
   EXPECT_NEAR(inserted.total_length(), 1987.0 * 0.04 / 512.0, 0.05 * 1987.0 * 0.04 / 512.0);
   // A line crossing a hexagonal lattice of spacing d = 2R cuts on average 4 sqrt(3) / (pi d)
   // links per unit length (bond density 2 sqrt(3) / d^2 times mean projected length 2d / pi):

@@ -36,8 +36,14 @@ void expect_same(const FractureSet& a, const FractureSet& b) {
 FractureSet tricky_set(std::uint64_t seed, int n) {
   Rng rng(seed);
   FractureSet s;
-  const double specials[] = {0.1, 1.0 / 3.0, -0.0, 1e-300, 123456789.12345679, -2.5e17,
-                             std::numeric_limits<double>::denorm_min(), 5e-324 * 7};
+  const double specials[] = {0.1,
+                             1.0 / 3.0,
+                             -0.0,
+                             1e-300,
+                             123456789.12345679,
+                             -2.5e17,
+                             std::numeric_limits<double>::denorm_min(),
+                             5e-324 * 7};
   for (int k = 0; k < n; ++k) {
     Fracture f;
     f.id = k * 3 - 7;
@@ -81,9 +87,9 @@ TEST(DfnIo, CsvWithoutHeaderAndOptionalColumns) {
   EXPECT_EQ(six.fractures[0].id, 10);
   EXPECT_EQ(six.fractures[1].set, 1);
   // Named columns in any order, with apertures, comments and CRLF.
-  const FractureSet named =
-      parse("# traces\r\nid, y1, x1, y2, x2, aperture\r\n3, 0, 1, 2, 3, 0.001\r\n\r\n4, 1, 1, 1, 9,\r\n",
-            FractureFormat::csv);
+  const FractureSet named = parse(
+      "# traces\r\nid, y1, x1, y2, x2, aperture\r\n3, 0, 1, 2, 3, 0.001\r\n\r\n4, 1, 1, 1, 9,\r\n",
+      FractureFormat::csv);
   ASSERT_EQ(named.size(), 2u);
   EXPECT_EQ(named.fractures[0].points[0].x, 1.0);
   EXPECT_EQ(named.fractures[0].points[1].x, 3.0);
@@ -105,9 +111,11 @@ TEST(DfnIo, CsvErrorsNameLineColumnAndExpectation) {
   expect_error("0,0,1,1\n0,zero,1,1\n", FractureFormat::csv,
                "test.txt: line 2, column 3: expected a number for y1, found 'zero'");
   expect_error("0,0,1,1\n0,0,1\n", FractureFormat::csv, "line 2, column 6: expected 4 fields");
-  expect_error("x1,y1,x2,y2,colour\n", FractureFormat::csv, "line 1, column 13: unknown column 'colour'");
+  expect_error("x1,y1,x2,y2,colour\n", FractureFormat::csv,
+               "line 1, column 13: unknown column 'colour'");
   expect_error("x1,y1,x2\n", FractureFormat::csv, "the header has no y2 column");
-  expect_error("0,0,1,1,0,1.5\n", FractureFormat::csv, "column 11: expected an integer fracture id");
+  expect_error("0,0,1,1,0,1.5\n", FractureFormat::csv,
+               "column 11: expected an integer fracture id");
   expect_error("0,0,1,0,0,7\n1,0,2,0,0,8\n2,0,3,0,0,7\n", FractureFormat::csv,
                "line 3, column 11: id 7 was already used by the fracture starting at line 1");
   expect_error("0,0,1,0,0,7\n1,1,2,0,0,7\n", FractureFormat::csv,
@@ -150,13 +158,15 @@ TEST(DfnIo, JsonRoundTripIsLossless) {
 }
 
 TEST(DfnIo, JsonErrorsNameThePath) {
-  expect_error("{\"format\": \"demdfn-fractures\", \"version\": 1, \"fractures\": [{\"id\": 1, "
-               "\"points\": [[0, 0], [1, \"a\"]]}]}",
-               FractureFormat::json, "fractures[0].points[1][1]: expected a number");
-  expect_error("{\"format\": \"demdfn-fractures\", \"version\": 1, \"fractures\": [], \"extra\": 1}",
-               FractureFormat::json, "(root).extra: unknown key");
-  expect_error("{\n  \"format\": \"demdfn-fractures\",\n  \"version\": 1,,\n}", FractureFormat::json,
-               "line 3, column 16: invalid JSON");
+  expect_error(
+      "{\"format\": \"demdfn-fractures\", \"version\": 1, \"fractures\": [{\"id\": 1, "
+      "\"points\": [[0, 0], [1, \"a\"]]}]}",
+      FractureFormat::json, "fractures[0].points[1][1]: expected a number");
+  expect_error(
+      "{\"format\": \"demdfn-fractures\", \"version\": 1, \"fractures\": [], \"extra\": 1}",
+      FractureFormat::json, "(root).extra: unknown key");
+  expect_error("{\n  \"format\": \"demdfn-fractures\",\n  \"version\": 1,,\n}",
+               FractureFormat::json, "line 3, column 16: invalid JSON");
 }
 
 TEST(DfnIo, GeoJsonRoundTripWithArea) {
@@ -202,10 +212,8 @@ TEST(DfnIo, GeoJsonMultiLineStringsAndPolygonAreas) {
 }
 
 TEST(DfnIo, FracPaqLineEndingsSeparatorsAndTrailingSeparators) {
-  const char* variants[] = {"1 2 3 4\n5 6 7 8 9 10\n",
-                            "1\t2\t3\t4\t\r\n5\t6\t7\t8\t9\t10\t\r\n",
-                            "1,2,3,4\r5, 6, 7, 8, 9, 10,\r",
-                            "\n  1  2   3 4  \n\n5 6\t7,8 9 10"};
+  const char* variants[] = {"1 2 3 4\n5 6 7 8 9 10\n", "1\t2\t3\t4\t\r\n5\t6\t7\t8\t9\t10\t\r\n",
+                            "1,2,3,4\r5, 6, 7, 8, 9, 10,\r", "\n  1  2   3 4  \n\n5 6\t7,8 9 10"};
   for (const char* v : variants) {
     const FractureSet s = parse(v, FractureFormat::fracpaq);
     ASSERT_EQ(s.size(), 2u) << v;

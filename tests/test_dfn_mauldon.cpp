@@ -47,7 +47,8 @@ TEST(DfnMauldon, RefusesCirclesOutsideTheMappedArea) {
     mauldon_estimate(s, {{0.5, 0.5}, 0.6}, Domain::rectangle(0, 0, 1, 1));
     FAIL() << "expected an error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("not inside the mapped area"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not inside the mapped area"), std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(mauldon_estimate(s, {{0.5, 0.5}, 0.0}, Domain::rectangle(0, 0, 1, 1)), Error);
   EXPECT_THROW(mauldon_estimate(s, {{0.0, 0.0}, 0.5}, Domain::circle({0, 0}, 0.49)), Error);

@@ -41,7 +41,8 @@ TEST(DfnPlacements, CollinearCracksHaveTheTipGap) {
   const Vec2 tip1 = s.fractures[0].points[1], tip2 = s.fractures[1].points[0];
   EXPECT_NEAR(norm(tip2 - tip1), 0.2 * 0.02, 1e-15);  // default gap 0.2 L
   // on one line (up to rounding of the end points)
-  EXPECT_LT(std::abs(cross(tip1 - s.fractures[0].points[0], s.fractures[1].points[1] - tip1)), 1e-18);
+  EXPECT_LT(std::abs(cross(tip1 - s.fractures[0].points[0], s.fractures[1].points[1] - tip1)),
+            1e-18);
   p.gap = 0.001;
   const FractureSet g = double_cracks(p, kSample);
   EXPECT_NEAR(norm(g.fractures[1].points[0] - g.fractures[0].points[1]), 0.001, 1e-15);
@@ -107,7 +108,8 @@ weight = 1
 id = 7
 orientation = { distribution = "uniform", min = 80, max = 100 }
 length = 0.02
-)", "b.toml");
+)",
+                                          "b.toml");
   EXPECT_EQ(b.kind, DfnSpec::Kind::baecher);
   EXPECT_EQ(b.baecher.stop, BaecherParams::Stop::p21);
   EXPECT_EQ(b.baecher.seed, 4u);
@@ -120,8 +122,10 @@ length = 0.02
   for (const auto& f : bs.fractures) len += f.length();
   EXPECT_GE(len / kSample.area(), 50.0 - 1e-9);
 
-  const DfnSpec list =
-      parse_dfn_spec_string("kind = \"list\"\nsegments = [[0, 0, 1, 1], [0.05, -1, 0.05, 1], [2, 2, 3, 3]]\nclip = true\n", "l.toml");
+  const DfnSpec list = parse_dfn_spec_string(
+      "kind = \"list\"\nsegments = [[0, 0, 1, 1], [0.05, -1, 0.05, 1], [2, 2, 3, 3]]\nclip = "
+      "true\n",
+      "l.toml");
   const FractureSet ls = build_fractures(list, kSample);
   ASSERT_EQ(ls.size(), 2u);  // the third lies outside the sample
   EXPECT_NEAR(ls.fractures[0].length(), 0.1 * std::sqrt(2.0), 1e-15);  // clipped to the sample
@@ -160,34 +164,41 @@ TEST(DfnSpec, BadEntriesNameFileLineKeyAndRule) {
                "cfg.toml: line 3, column 10: [[dfn]] lenght: unknown key; allowed here:");
   expect_error("kind = \"single\"\nlength = \"long\"\n",
                "cfg.toml: line 2, column 10: [[dfn]] length: expected a number, found a string");
-  expect_error("kind = \"single\"\nlength = -1\n", "line 2, column 10: [[dfn]] length: must be > 0");
+  expect_error("kind = \"single\"\nlength = -1\n",
+               "line 2, column 10: [[dfn]] length: must be > 0");
   expect_error("kind = \"single\"\n", "missing key 'length'");
   expect_error("kind = \"triple\"\n", "line 1, column 8: [[dfn]] kind: unknown kind 'triple'");
   expect_error("kind = \"double\"\narrangement = \"stacked\"\nlength = 1\ngap = 0.1\n",
                "line 4, column 7: [[dfn]] gap: applies to arrangement = \"collinear\" only");
   expect_error("kind = \"baecher\"\ncount = 5\np21 = 3\nlength = 1\n",
                "give exactly one of count, intensity, p20, p21 (found 2)");
-  expect_error("kind = \"baecher\"\ncount = 5\nlength = { distribution = \"uniform\", min = 2, max = 1 }\n",
-               "max = 1 must be finite and >= min = 2");
-  expect_error("kind = \"baecher\"\ncount = 5\nlength = 1\norientation = { distribution = \"von_mises\", mean = 0 }\n",
-               "missing key 'kappa'");
+  expect_error(
+      "kind = \"baecher\"\ncount = 5\nlength = { distribution = \"uniform\", min = 2, max = 1 }\n",
+      "max = 1 must be finite and >= min = 2");
+  expect_error(
+      "kind = \"baecher\"\ncount = 5\nlength = 1\norientation = { distribution = \"von_mises\", "
+      "mean = 0 }\n",
+      "missing key 'kappa'");
   expect_error("kind = \"file\"\n", "missing key 'path'");
   expect_error("kind = \"list\"\nsegments = [[0, 0, 1]]\n", "each segment is [x1, y1, x2, y2]");
-  expect_error("kind = \"single\"\nlength = 1\ncentre = [1, 2, 3]\n", "centre: expected an array of 2 numbers");
+  expect_error("kind = \"single\"\nlength = 1\ncentre = [1, 2, 3]\n",
+               "centre: expected an array of 2 numbers");
   expect_error("kind = = 3", "cfg.toml: line 1, column 8: invalid TOML");
 }
 
 TEST(DfnSpec, SpecFilesNeedEntriesAndAValidDomain) {
   EXPECT_THROW(parse_dfn_spec_document("[domain]\nrectangle = [0, 0, 1, 1]\n", "s.toml"), Error);
   try {
-    parse_dfn_spec_document("[domain]\nrectangle = [0, 0, -1, 1]\n[[dfn]]\nkind = \"single\"\nlength = 1\n",
-                            "s.toml");
+    parse_dfn_spec_document(
+        "[domain]\nrectangle = [0, 0, -1, 1]\n[[dfn]]\nkind = \"single\"\nlength = 1\n", "s.toml");
     FAIL();
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("s.toml: line 2"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("is empty"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(parse_dfn_spec_document("[domain]\ncircle = [0, 0, 1]\nsquare = 2\n[[dfn]]\n", "s.toml"), Error);
+  EXPECT_THROW(
+      parse_dfn_spec_document("[domain]\ncircle = [0, 0, 1]\nsquare = 2\n[[dfn]]\n", "s.toml"),
+      Error);
 }
 
 }  // namespace

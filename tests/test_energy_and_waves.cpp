@@ -32,7 +32,8 @@ TEST(Energy, UndampedBondedLatticeConservesTotalEnergy) {
     for (std::size_t p = 0; p < m.particles.size(); ++p) {
       const double vx = 0.5 * (vx0[p] + m.particles.vx[p]), vy = 0.5 * (vy0[p] + m.particles.vy[p]);
       const double om = 0.5 * (om0[p] + m.particles.omega[p]);
-      kinetic += 0.5 * (m.particles.mass[p] * (vx * vx + vy * vy) + m.particles.inertia[p] * om * om);
+      kinetic +=
+          0.5 * (m.particles.mass[p] * (vx * vx + vy * vy) + m.particles.inertia[p] * om * om);
     }
     return kinetic + e.bond_strain + e.contact_strain;
   };
@@ -74,7 +75,8 @@ TEST(Waves, ChainFundamentalModeMatchesDispersionRelation) {
   m.damping = 0.0;
   m.skin = 0.1 * r;
   const double mass = m.particles.mass[0];
-  const double omega_exact = 2.0 * std::sqrt(kn / mass) * std::sin(std::numbers::pi / (2.0 * (n_free + 1)));
+  const double omega_exact =
+      2.0 * std::sqrt(kn / mass) * std::sin(std::numbers::pi / (2.0 * (n_free + 1)));
   const double period = 2.0 * std::numbers::pi / omega_exact;
   m.time_step = period / 4000.0;
   const double amp = 1e-7;

@@ -82,7 +82,8 @@ void check_lattice_constants(double stiffness_ratio, double sign) {
     m.advance();
   }
   m.compute_forces();
-  const Interior s = measure_interior(m, x0, y0, 0.3 * width, 0.7 * width, 0.3 * height, 0.7 * height);
+  const Interior s =
+      measure_interior(m, x0, y0, 0.3 * width, 0.7 * width, 0.3 * height, 0.7 * height);
   // Plane isotropic elasticity: eyy = (syy - nu sxx)/E, exx = (sxx - nu syy)/E.
   const double nu = (s.sxx * s.eyy - s.syy * s.exx) / (s.syy * s.eyy - s.sxx * s.exx);
   const double e = (s.syy - nu * s.sxx) / s.eyy;
@@ -94,8 +95,12 @@ void check_lattice_constants(double stiffness_ratio, double sign) {
   EXPECT_LT(std::abs(s.sxx), 0.05 * std::abs(s.syy));  // the interior is in uniaxial stress
 }
 
-TEST(HexLattice, ElasticConstantsInTensionMatchClosedForm) { check_lattice_constants(2.5, 1.0); }
-TEST(HexLattice, ElasticConstantsInCompressionMatchClosedForm) { check_lattice_constants(2.5, -1.0); }
+TEST(HexLattice, ElasticConstantsInTensionMatchClosedForm) {
+  check_lattice_constants(2.5, 1.0);
+}
+TEST(HexLattice, ElasticConstantsInCompressionMatchClosedForm) {
+  check_lattice_constants(2.5, -1.0);
+}
 TEST(HexLattice, ElasticConstantsWithEqualStiffnessesMatchClosedForm) {
   check_lattice_constants(1.0, 1.0);  // nu = 0 when kn = ks
 }

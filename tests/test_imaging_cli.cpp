@@ -28,7 +28,8 @@ struct CommandResult {
 
 CommandResult run_demdfn(const std::string& args, const std::string& dir) {
   const std::string log = (fs::path(dir) / "command.log").string();
-  const std::string cmd = std::string("\"") + DEMDFN_BINARY + "\" " + args + " > \"" + log + "\" 2>&1";
+  const std::string cmd =
+      std::string("\"") + DEMDFN_BINARY + "\" " + args + " > \"" + log + "\" 2>&1";
   CommandResult r;
   const int raw = std::system(cmd.c_str());
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -52,11 +53,13 @@ std::string FromImageCli::dir_;
 
 TEST_F(FromImageCli, WritesTheDfnReportAndPictures) {
   const std::string out = (fs::path(dir_) / "case1_out").string();
-  const CommandResult r = run_demdfn("dfn from-image \"" + image() + "\" --pixel-size 2e-4 --out \"" + out + "\"", dir_);
+  const CommandResult r = run_demdfn(
+      "dfn from-image \"" + image() + "\" --pixel-size 2e-4 --out \"" + out + "\"", dir_);
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("7 traces"));
-  for (const char* f : {"dfn.csv", "dfn.txt", "dfn.geojson", "dfn.json", "dfn.vtp", "report.json",
-                        "01-grey.png", "03-binary.png", "04-cleaned.png", "05-skeleton.png", "06-traces.png"})
+  for (const char* f :
+       {"dfn.csv", "dfn.txt", "dfn.geojson", "dfn.json", "dfn.vtp", "report.json", "01-grey.png",
+        "03-binary.png", "04-cleaned.png", "05-skeleton.png", "06-traces.png"})
     EXPECT_TRUE(fs::exists(fs::path(out) / f)) << f;
   std::ifstream in(fs::path(out) / "report.json");
   const nlohmann::json report = nlohmann::json::parse(in);
@@ -77,7 +80,10 @@ TEST_F(FromImageCli, WritesTheDfnReportAndPictures) {
 TEST_F(FromImageCli, DiscAndWidthScaling) {
   const std::string out = (fs::path(dir_) / "case2_out").string();
   const std::string img = (fs::path(dir_) / "case2_disc.png").string();
-  const CommandResult r = run_demdfn("dfn from-image \"" + img + "\" --width 0.112 --background-median 31 --disc 280 280 250 --out \"" + out + "\"", dir_);
+  const CommandResult r = run_demdfn(
+      "dfn from-image \"" + img +
+          "\" --width 0.112 --background-median 31 --disc 280 280 250 --out \"" + out + "\"",
+      dir_);
   ASSERT_EQ(r.status, 0) << r.output;
   const FractureSet dfn = read_fractures((fs::path(out) / "dfn.json").string());
   ASSERT_TRUE(dfn.domain.has_value());
@@ -94,7 +100,8 @@ TEST_F(FromImageCli, BadValuesFailWithAClearMessage) {
   };
   for (const Case& c : std::vector<Case>{
            {"--threshold 300", "threshold 300: expected a grey level between 0 and 255"},
-           {"--threshold bright", "--threshold: threshold 'bright': expected otsu, adaptive or a grey level"},
+           {"--threshold bright",
+            "--threshold: threshold 'bright': expected otsu, adaptive or a grey level"},
            {"--fractures grey", "fractures 'grey': expected dark or bright"},
            {"--pixel-size 0", "pixel size 0 m: expected a positive number"},
            {"--pixel-size 1e-4 --width 0.05", "either the pixel size or the image width"},
@@ -111,7 +118,8 @@ TEST_F(FromImageCli, BadValuesFailWithAClearMessage) {
     EXPECT_THAT(r.output, HasSubstr(c.message)) << c.args;
   }
   const std::string missing = (fs::path(dir_) / "missing.png").string();
-  const CommandResult m = run_demdfn("dfn from-image \"" + missing + "\" --out \"" + out + "\"", dir_);
+  const CommandResult m =
+      run_demdfn("dfn from-image \"" + missing + "\" --out \"" + out + "\"", dir_);
   EXPECT_EQ(m.status, 1);
   EXPECT_THAT(m.output, HasSubstr(missing + ": no such image file"));
   const CommandResult three = run_demdfn(base + "--crop 1 2 3", dir_);

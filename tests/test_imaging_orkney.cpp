@@ -12,8 +12,8 @@
 
 #include "imaging/image_outputs.hpp"
 #include "imaging/image_pipeline.hpp"
-#include "imaging/pipeline_presets.hpp"
 #include "imaging/image_reader.hpp"
+#include "imaging/pipeline_presets.hpp"
 #include "imaging_test_support.hpp"
 
 namespace demdfn {
@@ -69,7 +69,8 @@ void expect_length_accounted(const ImageReport& r) {
 }
 
 // Fraction of the main fracture's length within `tol` px of a trace at least `min_trace` long.
-double coverage(const Polyline& main, const std::vector<Polyline>& traces, double tol, double min_trace) {
+double coverage(const Polyline& main, const std::vector<Polyline>& traces, double tol,
+                double min_trace) {
   std::vector<Polyline> long_traces;
   for (const Polyline& t : traces)
     if (length(t) >= min_trace) long_traces.push_back(t);
@@ -98,7 +99,8 @@ void expect_main_fractures_found(const std::vector<Polyline>& traces, double min
   for (std::size_t i = 0; i < kMainFractures.size(); ++i) {
     const double c = coverage(kMainFractures[i], traces, 6.0, 30.0);
     EXPECT_GE(c, min_coverage) << "main fracture " << i << " covered over " << c;
-    ::testing::Test::RecordProperty("main_fracture_" + std::to_string(i) + "_coverage", std::to_string(c));
+    ::testing::Test::RecordProperty("main_fracture_" + std::to_string(i) + "_coverage",
+                                    std::to_string(c));
   }
   // The five longest traces follow main fractures.
   for (const Polyline& t : longest(traces, 5))
@@ -122,7 +124,8 @@ TEST(ImagingOrkney, BinaryMap) {
 TEST(ImagingOrkney, Photograph) {
   const std::string jpg = imaging_test::fracpaq_file("Orkney1a.jpg");
   const std::string tif = imaging_test::fracpaq_file("Orkney1aBinary.tif");
-  if (jpg.empty() || tif.empty()) GTEST_SKIP() << "../shared/data/fracpaq/Orkney1a* is not available";
+  if (jpg.empty() || tif.empty())
+    GTEST_SKIP() << "../shared/data/fracpaq/Orkney1a* is not available";
   const Extraction r = run(jpg, outcrop_photograph_options(), "orkney_photo");
   const ImageReport& rep = r.result.report;
   EXPECT_EQ(rep.channels, 3);

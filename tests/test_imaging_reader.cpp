@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 
 void write_bytes(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   std::ofstream out(path, std::ios::binary);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
 }
 
 std::vector<std::uint8_t> read_bytes(const std::string& path) {
@@ -44,10 +45,12 @@ std::string read_error(const std::string& path, const ImageLimits& limits = {}) 
 // A PNG signature and an IHDR chunk claiming w x h (no image data: the header is checked
 // before any decoding).
 std::vector<std::uint8_t> png_header_only(std::uint32_t w, std::uint32_t h) {
-  std::vector<std::uint8_t> b = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A, 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  std::vector<std::uint8_t> b = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A,
+                                 0,    0,   0,   13,  'I',  'H',  'D',  'R'};
   for (std::uint32_t v : {w, h})
     for (int k = 3; k >= 0; --k) b.push_back(static_cast<std::uint8_t>((v >> (8 * k)) & 0xFF));
-  for (int v : {8, 0, 0, 0, 0, 0, 0, 0, 0}) b.push_back(static_cast<std::uint8_t>(v));  // depth, type, ..., CRC
+  for (int v : {8, 0, 0, 0, 0, 0, 0, 0, 0})
+    b.push_back(static_cast<std::uint8_t>(v));  // depth, type, ..., CRC
   return b;
 }
 
@@ -59,9 +62,14 @@ std::vector<std::uint8_t> tiff_row(const std::vector<std::uint16_t>& samples, in
   const std::uint32_t data_at = 8 + 2 + 8 * 12 + 4;
   const std::uint32_t w = static_cast<std::uint32_t>(samples.size());
   const std::uint32_t bytes = bits == 1 ? (w + 7) / 8 : w * static_cast<std::uint32_t>(bits / 8);
-  const std::uint32_t entries[8][3] = {{256, 3, w}, {257, 3, 1}, {258, 3, static_cast<std::uint32_t>(bits)},
-                                       {259, 3, 1}, {262, 3, static_cast<std::uint32_t>(photometric)},
-                                       {273, 4, data_at}, {278, 3, 1}, {279, 4, bytes}};
+  const std::uint32_t entries[8][3] = {{256, 3, w},
+                                       {257, 3, 1},
+                                       {258, 3, static_cast<std::uint32_t>(bits)},
+                                       {259, 3, 1},
+                                       {262, 3, static_cast<std::uint32_t>(photometric)},
+                                       {273, 4, data_at},
+                                       {278, 3, 1},
+                                       {279, 4, bytes}};
   for (const auto& e : entries) {
     b.push_back(static_cast<std::uint8_t>(e[0] >> 8));
     b.push_back(static_cast<std::uint8_t>(e[0] & 0xFF));
@@ -267,7 +275,8 @@ TEST_F(ImageReaderTest, EmptyFileAndEmptyImage) {
 TEST_F(ImageReaderTest, AbsurdlyLargeImageIsRefusedBeforeDecoding) {
   const std::string wide = path("wide.png");
   write_bytes(wide, png_header_only(30000, 10));
-  EXPECT_THAT(read_error(wide), AllOf(HasSubstr(wide), HasSubstr("30000 x 10 pixels is too large")));
+  EXPECT_THAT(read_error(wide),
+              AllOf(HasSubstr(wide), HasSubstr("30000 x 10 pixels is too large")));
   const std::string big = path("big.png");
   write_bytes(big, png_header_only(19000, 19000));  // 3.6e8 pixels
   EXPECT_THAT(read_error(big), HasSubstr("too large"));

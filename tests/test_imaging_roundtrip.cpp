@@ -64,8 +64,9 @@ void expect_matches_truth(const RoundTrip& rt, double tol) {
   for (std::size_t i = 0; i < rt.truth.size(); ++i) {
     double best = 1e300;
     for (const Polyline& t : traces) best = std::min(best, hausdorff(rt.truth[i], t));
-    EXPECT_LE(best, tol) << "true fracture " << i << " (length " << imaging_test::length(rt.truth[i])
-                         << " px) has no trace within " << tol << " px";
+    EXPECT_LE(best, tol) << "true fracture " << i << " (length "
+                         << imaging_test::length(rt.truth[i]) << " px) has no trace within " << tol
+                         << " px";
   }
   for (std::size_t k = 0; k < traces.size(); ++k)
     EXPECT_LE(directed_hausdorff(traces[k], rt.truth), tol)
@@ -90,8 +91,9 @@ void expect_junctions(const RoundTrip& rt, double tol) {
     double best = 1e300;
     for (const ImageNodeInfo& m : rt.result.report.nodes)
       if (m.degree == want) best = std::min(best, norm(m.pixel - n.position));
-    EXPECT_LE(best, tol) << to_string(n.type) << " node at (" << n.position.x << ", " << n.position.y
-                         << ") has no node of degree " << want << " within " << tol << " px";
+    EXPECT_LE(best, tol) << to_string(n.type) << " node at (" << n.position.x << ", "
+                         << n.position.y << ") has no node of degree " << want << " within " << tol
+                         << " px";
   }
   const auto& by_degree = rt.result.report.nodes_by_degree;
   auto count = [&](int d) { return by_degree.count(d) ? by_degree.at(d) : std::size_t{0}; };
@@ -202,13 +204,15 @@ TEST(ImagingExamples, ShippedImagesMatchTheGenerator) {
     write_example_images(dir);
     GTEST_SKIP() << "wrote the example images to " << dir;
   }
-  const std::filesystem::path shipped = std::filesystem::path(DEMDFN_SOURCE_DIR) / "examples" / "images";
+  const std::filesystem::path shipped =
+      std::filesystem::path(DEMDFN_SOURCE_DIR) / "examples" / "images";
   for (const ExampleImage& ex : {example_crossed_fractures(), example_disc_map()}) {
     const std::filesystem::path png = shipped / (ex.name + ".png");
     ASSERT_TRUE(std::filesystem::exists(png)) << png;
     const Raster file = read_image(png.string());
     const Raster made = render_fracture_image(ex.truth_px, ex.render);
-    EXPECT_EQ(file.samples, made.samples) << png << " differs from the generator: run scripts/make-example-images.sh";
+    EXPECT_EQ(file.samples, made.samples)
+        << png << " differs from the generator: run scripts/make-example-images.sh";
     const FractureSet truth = read_fractures((shipped / (ex.name + "_truth_px.csv")).string());
     ASSERT_EQ(truth.size(), ex.truth_px.size());
     EXPECT_NEAR(truth.total_length(), ex.truth_px.total_length(), 1e-6);

@@ -120,7 +120,8 @@ TEST(ImagingThinning, ThickLineBecomesOnePixelWideWithItsEnds) {
     EXPECT_EQ(g.live_edges(), 1u) << to_string(method);
     ASSERT_EQ(g.degree_histogram().at(1), 2u);
     // The skeleton runs along the centre line and ends near the end points.
-    for (const Vec2& p : g.edges[0].points) EXPECT_LT(point_segment_distance(p, {10, 10}, {70, 30}), 1.0);
+    for (const Vec2& p : g.edges[0].points)
+      EXPECT_LT(point_segment_distance(p, {10, 10}, {70, 30}), 1.0);
     const Vec2 a = g.nodes[0].position, b = g.nodes[1].position;
     EXPECT_LT(std::min(norm(a - Vec2{10, 10}), norm(b - Vec2{10, 10})), 3.5);
     EXPECT_LT(std::min(norm(a - Vec2{70, 30}), norm(b - Vec2{70, 30})), 3.5);
@@ -269,15 +270,18 @@ TEST(ImagingTraces, JoinsStraightThroughCrossingsAndTs) {
 
 TEST(ImagingTraces, DouglasPeuckerKeepsEndsAndTolerance) {
   std::vector<Vec2> staircase;
-  for (int k = 0; k <= 40; ++k) staircase.push_back({static_cast<double>(k), (k % 2) * 0.5 + 0.3 * k});
+  for (int k = 0; k <= 40; ++k)
+    staircase.push_back({static_cast<double>(k), (k % 2) * 0.5 + 0.3 * k});
   const std::vector<Vec2> s = simplify_douglas_peucker(staircase, 1.0);
   EXPECT_EQ(s.front(), staircase.front());
   EXPECT_EQ(s.back(), staircase.back());
   EXPECT_LT(s.size(), 4u);
   EXPECT_LE(max_deviation(staircase, s), 1.0);
-  const std::vector<Vec2> corner = simplify_douglas_peucker({{0, 0}, {5, 0.1}, {10, 0}, {10, 10}}, 0.5);
+  const std::vector<Vec2> corner =
+      simplify_douglas_peucker({{0, 0}, {5, 0.1}, {10, 0}, {10, 10}}, 0.5);
   EXPECT_EQ(corner.size(), 3u);
-  const std::vector<Vec2> closed = simplify_douglas_peucker({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}}, 0.5);
+  const std::vector<Vec2> closed =
+      simplify_douglas_peucker({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0}}, 0.5);
   EXPECT_EQ(closed.size(), 5u);
 }
 

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_support.hpp"
 #include "job/run_job.hpp"
@@ -38,8 +38,12 @@ nlohmann::json run(const Config& c, const std::string& name) {
   return nlohmann::json::parse(read_file(o.out / "summary.json"));
 }
 
-double hex_youngs_modulus(double kn, double ks) { return 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3.0 * kn + ks); }
-double hex_poisson_ratio(double kn, double ks) { return (kn - ks) / (3.0 * kn + ks); }
+double hex_youngs_modulus(double kn, double ks) {
+  return 2.0 * std::sqrt(3.0) * kn * (kn + ks) / (3.0 * kn + ks);
+}
+double hex_poisson_ratio(double kn, double ks) {
+  return (kn - ks) / (3.0 * kn + ks);
+}
 
 void expect_elastic_constants(TestConfig::Kind kind, const std::string& name) {
   Config c = lab_config(kind, 0.02, 0.04);  // 2:1, so that the ends do not disturb the gauge
@@ -122,7 +126,8 @@ TEST(LabTest, BrazilianStrengthFromTheFormulaAndCracksAlongTheLoadedDiameter) {
     central += std::abs(x - 0.015) < 0.25 * 0.03;
   }
   ASSERT_EQ(first, 20);
-  EXPECT_GE(central, 15) << "of the first 20 crack events, " << central << " lie in the central band";
+  EXPECT_GE(central, 15) << "of the first 20 crack events, " << central
+                         << " lie in the central band";
 }
 
 TEST(LabTest, HorizontalCrackLowersTensilePeakVerticalMuchLess) {
@@ -148,12 +153,10 @@ TEST(LabTest, HorizontalCrackLowersTensilePeakVerticalMuchLess) {
 TEST(LabTest, MeasurementStagesAreSavedWhereConfigured) {
   Config c = lab_config(TestConfig::Kind::tension, 0.02, 0.02);
   c.test.post_peak_fraction = 0.5;
-  c.stages = {{"start", StageConfig::Kind::initial, 0.0},
-              {"half", StageConfig::Kind::pre_peak, 0.5},
-              {"top", StageConfig::Kind::peak, 0.0},
-              {"after", StageConfig::Kind::post_peak, 0.8},
-              {"strain", StageConfig::Kind::strain, 1e-4},
-              {"last", StageConfig::Kind::end, 0.0}};
+  c.stages = {
+      {"start", StageConfig::Kind::initial, 0.0},  {"half", StageConfig::Kind::pre_peak, 0.5},
+      {"top", StageConfig::Kind::peak, 0.0},       {"after", StageConfig::Kind::post_peak, 0.8},
+      {"strain", StageConfig::Kind::strain, 1e-4}, {"last", StageConfig::Kind::end, 0.0}};
   const auto dir = test_dir("lab_stages");
   RunJobOptions o;
   o.out = dir;
@@ -196,8 +199,8 @@ TEST(LabTest, StoppedAndResumedTestEqualsUninterruptedTest) {
   o.stop_requested = nullptr;
   const RunJobResult b = resume_job(parts, o);
   EXPECT_EQ(a.state_hash, b.state_hash);
-  for (const char* f : {"stress_strain.csv", "cracks.csv", "particles.csv", "stages/half/particles.csv",
-                        "stages/top/bonds.csv"})
+  for (const char* f : {"stress_strain.csv", "cracks.csv", "particles.csv",
+                        "stages/half/particles.csv", "stages/top/bonds.csv"})
     EXPECT_EQ(read_file(whole / f), read_file(parts / f)) << f;
 }
 
@@ -213,8 +216,9 @@ TEST(LabTest, StagesAreMeasuredWithTheConfiguredWindows) {
   o.progress = false;
   run_job(c, o);
   const auto stage = dir / "stages" / "start";
-  for (const char* f : {"maps/coordination_rw0.60.csv", "maps/coordination_rw0.60.png", "maps/coordination_rw0.60.vti",
-                        "maps/coordination_rw1.00.csv", "window_sweep.csv", "window_sweep.png", "window_sweep.json"})
+  for (const char* f : {"maps/coordination_rw0.60.csv", "maps/coordination_rw0.60.png",
+                        "maps/coordination_rw0.60.vti", "maps/coordination_rw1.00.csv",
+                        "window_sweep.csv", "window_sweep.png", "window_sweep.json"})
     EXPECT_TRUE(std::filesystem::exists(stage / f)) << f;
   const auto sweep = nlohmann::json::parse(read_file(stage / "window_sweep.json"));
   ASSERT_EQ(sweep["points"].size(), 2u);
@@ -235,7 +239,8 @@ TEST(TestCurve, ModuliPeakAndMismatchOfASyntheticCurve) {
     const double strain = 1e-5 * k;
     r.axial_strain = r.gauge_axial_strain = strain;
     r.gauge_lateral_strain = -nu * strain;
-    r.axial_stress = r.gauge_axial_stress = k <= 80 ? e * strain : e * 8e-4 * (1.0 - 0.02 * (k - 80));
+    r.axial_stress = r.gauge_axial_stress =
+        k <= 80 ? e * strain : e * 8e-4 * (1.0 - 0.02 * (k - 80));
     r.force_top = r.axial_stress * 1.02;
     r.force_bottom = r.axial_stress * 0.98;
     rows.push_back(r);

@@ -660,7 +660,8 @@ TEST(VtkWriter, BadArraysAndNonFiniteValuesAreErrors) {
   EXPECT_THROW(arrays.add("a", std::vector<double>{1}), Error);        // duplicate
   EXPECT_THROW(arrays.add("", std::vector<double>{1}), Error);         // unnamed
   EXPECT_THROW(arrays.add("v", std::vector<double>{1, 2}, 3), Error);  // not whole tuples
-  EXPECT_THROW(arrays.add_vector("w", std::vector<double>{1, 2}, std::vector<double>{1}), Error);  // unequal columns
+  EXPECT_THROW(arrays.add_vector("w", std::vector<double>{1, 2}, std::vector<double>{1}),
+               Error);  // unequal columns
 
   VtkPoints pts;
   pts.add_point(0, 0);

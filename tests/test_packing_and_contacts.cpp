@@ -93,14 +93,15 @@ TEST(Packing, PolydisperseIsDenseReproducibleAndWithinRadiusBounds) {
     }
   }
   EXPECT_GT(solid / (0.02 * 0.02), 0.78);  // dense: porosity below 0.22
-  EXPECT_LT(max_overlap, 0.1);  // relaxed: overlaps below a tenth of the smaller radius
+  EXPECT_LT(max_overlap, 0.1);             // relaxed: overlaps below a tenth of the smaller radius
   // Bonded, most disks have at least 3 neighbours (a connected skeleton).
   Config cfg = testing::lattice_config(PackingConfig::Kind::polydisperse, 0.02, 0.02, mean);
   cfg.packing.seed = 42;
   cfg.packing.bond_gap_tolerance = 0.02;
   Model m = build_model(cfg);
   const auto counts = intact_bond_counts(m);
-  const auto well_connected = std::count_if(counts.begin(), counts.end(), [](int n) { return n >= 3; });
+  const auto well_connected =
+      std::count_if(counts.begin(), counts.end(), [](int n) { return n >= 3; });
   EXPECT_GT(static_cast<double>(well_connected) / static_cast<double>(counts.size()), 0.8);
 }
 
@@ -116,8 +117,9 @@ TEST(CellGrid, PairsEqualBruteForceOnRandomPolydisperseSet) {
   CellGrid grid;
   grid.build(x, y, 2 * 0.5e-3 + skin);
   std::vector<std::pair<std::size_t, std::size_t>> found, brute;
-  grid.for_each_pair(x, y, [&](std::size_t a, std::size_t b) { return r[a] + r[b] + skin; },
-                     [&](std::size_t a, std::size_t b) { found.emplace_back(a, b); });
+  grid.for_each_pair(
+      x, y, [&](std::size_t a, std::size_t b) { return r[a] + r[b] + skin; },
+      [&](std::size_t a, std::size_t b) { found.emplace_back(a, b); });
   for (std::size_t a = 0; a < x.size(); ++a)
     for (std::size_t b = a + 1; b < x.size(); ++b)
       if (std::hypot(x[b] - x[a], y[b] - y[a]) < r[a] + r[b] + skin) brute.emplace_back(a, b);
@@ -142,7 +144,8 @@ TEST(ContactList, UnbondedCandidatesEqualBruteForceAfterRebuild) {
       if (std::hypot(P.x[b] - P.x[a], P.y[b] - P.y[a]) < P.radius[a] + P.radius[b] + m.skin &&
           !bonded.count({a, b}))
         brute.emplace_back(a, b);
-  for (std::size_t k = 0; k < m.contacts.size(); ++k) listed.emplace_back(m.contacts.i[k], m.contacts.j[k]);
+  for (std::size_t k = 0; k < m.contacts.size(); ++k)
+    listed.emplace_back(m.contacts.i[k], m.contacts.j[k]);
   EXPECT_EQ(listed, brute);
   EXPECT_GT(listed.size(), m.bonds.size() / 4);
 }

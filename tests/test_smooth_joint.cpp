@@ -9,13 +9,12 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "cli_support.hpp"
 #include "core/error.hpp"
@@ -36,8 +35,8 @@ using testing::read_file;
 using testing::test_dir;
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kR = 1e-3;       // disk radius, m
-constexpr double kKn = 1e8;       // contact stiffness, N/m
+constexpr double kR = 1e-3;  // disk radius, m
+constexpr double kKn = 1e8;  // contact stiffness, N/m
 constexpr double kKs = 4e7;
 constexpr double kMu = 0.5;
 
@@ -62,7 +61,9 @@ Model two_disks_across_joint(double a, JointLaw::Kind law) {
   return m;
 }
 
-Vec2 force_on(const Model& m, int p) { return {m.particles.fx[p], m.particles.fy[p]}; }
+Vec2 force_on(const Model& m, int p) {
+  return {m.particles.fx[p], m.particles.fy[p]};
+}
 
 // Moves disk 1 by `shift` and gives it velocity `v`, then computes the forces once.
 Vec2 push(Model& m, Vec2 shift, Vec2 v = {}) {
@@ -221,7 +222,8 @@ TEST(SmoothJoint, CouplingRecordsTheFracturePlaneAndRebuildsKeepIt) {
   m.joint_law.kind = JointLaw::Kind::smooth;
   const double dip = 30.0 * kPi / 180.0;
   const Vec2 c{kR, 0.0}, d{std::cos(dip), std::sin(dip)};
-  couple_fractures(m, explicit_segments({{c.x - kR * d.x, c.y - kR * d.y, c.x + kR * d.x, c.y + kR * d.y}}));
+  couple_fractures(
+      m, explicit_segments({{c.x - kR * d.x, c.y - kR * d.y, c.x + kR * d.x, c.y + kR * d.y}}));
   ASSERT_EQ(m.joint_pairs.size(), 1u);
   ASSERT_EQ(m.joint_planes.size(), 1u);
   // The fracture normal perp(d) = (-sin, cos), turned to point from disk 0 to disk 1.
@@ -257,8 +259,8 @@ TEST(SmoothJoint, ARegularContactMadeJointByAFractureTakesTheFracturePlane) {
   ASSERT_GT(m.contacts.fn[0], 0.0);
   // A fracture through the contact at 60 deg: the next rebuild gives the contact its plane.
   const double dip = 60.0 * kPi / 180.0;
-  couple_fractures(m, explicit_segments({{kR - kR * std::cos(dip), -kR * std::sin(dip), kR + kR * std::cos(dip),
-                                          kR * std::sin(dip)}}));
+  couple_fractures(m, explicit_segments({{kR - kR * std::cos(dip), -kR * std::sin(dip),
+                                          kR + kR * std::cos(dip), kR * std::sin(dip)}}));
   m.compute_forces();
   ASSERT_EQ(m.contacts.kind[0], ContactKind::joint);
   EXPECT_NEAR(m.contacts.joint_nx[0], std::sin(dip), 1e-15);
@@ -286,7 +288,8 @@ Slide slide_down_the_fracture(JointLaw::Kind law, double dip_deg, double mu) {
   const double dip = dip_deg * kPi / 180.0;
   const Vec2 d{std::cos(dip), std::sin(dip)};
   const Vec2 o{0.5 * w, 0.5 * h + 0.123 * r};  // no disk centre on the fracture
-  couple_fractures(m, explicit_segments({{o.x - w * d.x, o.y - w * d.y, o.x + w * d.x, o.y + w * d.y}}));
+  couple_fractures(
+      m, explicit_segments({{o.x - w * d.x, o.y - w * d.y, o.x + w * d.x, o.y + w * d.y}}));
   auto& P = m.particles;
   std::vector<std::size_t> upper;
   for (std::size_t p = 0; p < P.size(); ++p) {
@@ -320,20 +323,22 @@ TEST(SmoothJoint, BlockSlidesAlongAnInclinedFracture) {
   const Vec2 downhill{-std::cos(dip), -std::sin(dip)};
   const Slide smooth = slide_down_the_fracture(JointLaw::Kind::smooth, dip_deg, mu);
   ASSERT_GT(norm(smooth.displacement), 0.19 * 0.5e-3) << "the block must slide";
-  const double smooth_error =
-      std::acos(std::clamp(dot(smooth.displacement, downhill) / norm(smooth.displacement), -1.0, 1.0));
+  const double smooth_error = std::acos(
+      std::clamp(dot(smooth.displacement, downhill) / norm(smooth.displacement), -1.0, 1.0));
   EXPECT_LT(smooth_error * 180.0 / kPi, 3.0) << "slides along the plane";
   // The frictional law on the same fracture: the disks ride over each other, so the block
   // moves off the plane's direction (or not at all).
   const Slide frictional = slide_down_the_fracture(JointLaw::Kind::frictional, dip_deg, mu);
   const double f_norm = norm(frictional.displacement);
   const double frictional_error =
-      f_norm > 0.0 ? std::acos(std::clamp(dot(frictional.displacement, downhill) / f_norm, -1.0, 1.0)) : kPi;
+      f_norm > 0.0
+          ? std::acos(std::clamp(dot(frictional.displacement, downhill) / f_norm, -1.0, 1.0))
+          : kPi;
   RecordProperty("smooth_error_deg", std::to_string(smooth_error * 180.0 / kPi));
   RecordProperty("frictional_error_deg", std::to_string(frictional_error * 180.0 / kPi));
-  std::cout << "direction error: smooth " << smooth_error * 180.0 / kPi << " deg after " << smooth.steps
-            << " steps; frictional " << frictional_error * 180.0 / kPi << " deg, |u| = " << f_norm << " m after "
-            << frictional.steps << " steps\n";
+  std::cout << "direction error: smooth " << smooth_error * 180.0 / kPi << " deg after "
+            << smooth.steps << " steps; frictional " << frictional_error * 180.0 / kPi
+            << " deg, |u| = " << f_norm << " m after " << frictional.steps << " steps\n";
   EXPECT_GT(frictional_error, 2.0 * smooth_error);
 }
 
@@ -341,7 +346,9 @@ TEST(SmoothJoint, BlockSlidesAlongAnInclinedFracture) {
 // Runs with smooth joints
 
 // A config as a run folder holds it (resume reads it back from there): [[dfn]] texts resolved.
-Config resolved(const Config& c) { return parse_config(to_toml(c), "resolved.toml"); }
+Config resolved(const Config& c) {
+  return parse_config(to_toml(c), "resolved.toml");
+}
 
 Config smooth_compression_config() {
   Config c = testing::lattice_config(PackingConfig::Kind::hexagonal, 0.01, 0.012, 0.5e-3);
@@ -382,7 +389,8 @@ TEST(SmoothJointRun, StoppedAndResumedRunEqualsUninterruptedRun) {
   const RunJobResult b = resume_job(parts, o);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.state_hash, b.state_hash);
-  for (const char* f : {"stress_strain.csv", "particles.csv", "fracture_apertures.csv", "fracture_coupling.csv"})
+  for (const char* f :
+       {"stress_strain.csv", "particles.csv", "fracture_apertures.csv", "fracture_coupling.csv"})
     EXPECT_EQ(read_file(whole / f), read_file(parts / f)) << f;
 }
 
@@ -418,8 +426,8 @@ std::vector<ApertureCsvRow> read_apertures(const std::filesystem::path& path) {
     std::istringstream f(line);
     std::string cell[8];
     for (auto& s : cell) std::getline(f, s, ',');
-    rows.push_back({std::stoull(cell[0]), std::stod(cell[1]), std::stod(cell[4]), std::stod(cell[5]),
-                    std::stoll(cell[2]), std::stoull(cell[3])});
+    rows.push_back({std::stoull(cell[0]), std::stod(cell[1]), std::stod(cell[4]),
+                    std::stod(cell[5]), std::stoll(cell[2]), std::stoull(cell[3])});
   }
   return rows;
 }
@@ -467,7 +475,8 @@ TEST(ApertureSeries, OpeningGrowsInATensionRunAcrossTheLoadAndResumeGivesTheSame
   RunJobOptions o;
   o.progress = false;
   resume_job(parts, o);
-  EXPECT_EQ(read_file(whole / "fracture_apertures.csv"), read_file(parts / "fracture_apertures.csv"));
+  EXPECT_EQ(read_file(whole / "fracture_apertures.csv"),
+            read_file(parts / "fracture_apertures.csv"));
 }
 
 // ---------------------------------------------------------------------------------------
@@ -490,7 +499,8 @@ std::string parse_error(std::string_view text) {
 
 TEST(JointConfig, SmoothJointKeysParseAndRoundTrip) {
   const Config c = parse_config(
-      "[material.joint]\nmodel = \"smooth\"\nfriction = 0.3\nnormal_stiffness = 2e9\nshear_stiffness = 8e8\n"
+      "[material.joint]\nmodel = \"smooth\"\nfriction = 0.3\nnormal_stiffness = "
+      "2e9\nshear_stiffness = 8e8\n"
       "dilation_deg = 7.5\n[output]\naperture_interval = 40\n",
       "test.toml");
   EXPECT_EQ(c.material.joint.law, JointConfig::Law::smooth);
@@ -514,16 +524,23 @@ TEST(JointConfig, SmoothJointKeysParseAndRoundTrip) {
 
 TEST(JointConfig, BadModelNameNegativeStiffnessAndOtherErrors) {
   EXPECT_THAT(parse_error("[material.joint]\nmodel = \"smoth\"\n"),
-              names(2, "material.joint.model", "expected one of \"frictional\", \"smooth\", got \"smoth\""));
-  EXPECT_THAT(parse_error("[material.joint]\nmodel = 1\n"), names(2, "material.joint.model", "expected one of"));
-  EXPECT_THAT(parse_error("[material.joint]\nmodel = \"smooth\"\nnormal_stiffness = -1e9\nshear_stiffness = 4e8\n"),
-              names(3, "material.joint.normal_stiffness", "expected a positive number (N/m), got -1000000000"));
-  EXPECT_THAT(parse_error("[material.joint]\nnormal_stiffness = 1e9\nshear_stiffness = 0\n"),
-              names(3, "material.joint.shear_stiffness", "expected a positive number (N/m), got 0"));
+              names(2, "material.joint.model",
+                    "expected one of \"frictional\", \"smooth\", got \"smoth\""));
+  EXPECT_THAT(parse_error("[material.joint]\nmodel = 1\n"),
+              names(2, "material.joint.model", "expected one of"));
+  EXPECT_THAT(
+      parse_error(
+          "[material.joint]\nmodel = \"smooth\"\nnormal_stiffness = -1e9\nshear_stiffness = 4e8\n"),
+      names(3, "material.joint.normal_stiffness",
+            "expected a positive number (N/m), got -1000000000"));
+  EXPECT_THAT(
+      parse_error("[material.joint]\nnormal_stiffness = 1e9\nshear_stiffness = 0\n"),
+      names(3, "material.joint.shear_stiffness", "expected a positive number (N/m), got 0"));
   EXPECT_THAT(parse_error("[material.joint]\nnormal_stiffness = 1e9\n"),
               names(2, "material.joint.shear_stiffness", "missing: normal_stiffness is given"));
-  EXPECT_THAT(parse_error("[material.joint]\nmodel = \"smooth\"\ndilation_deg = 90\n"),
-              names(3, "material.joint.dilation_deg", "expected a number in [0, 90) (degrees), got 90"));
+  EXPECT_THAT(
+      parse_error("[material.joint]\nmodel = \"smooth\"\ndilation_deg = 90\n"),
+      names(3, "material.joint.dilation_deg", "expected a number in [0, 90) (degrees), got 90"));
   EXPECT_THAT(parse_error("[material.joint]\nmodel = \"smooth\"\ndilation_deg = -1\n"),
               names(3, "material.joint.dilation_deg", "got -1"));
   EXPECT_THAT(parse_error("[material.joint]\ndilation_deg = 5\n"),
@@ -531,7 +548,8 @@ TEST(JointConfig, BadModelNameNegativeStiffnessAndOtherErrors) {
   EXPECT_THAT(parse_error("[material.joint]\nfriction = -0.1\n"),
               names(2, "material.joint.friction", "expected a number >= 0"));
   EXPECT_THAT(parse_error("[material.joint]\ndilation = 5\n"),
-              names(2, "material.joint.dilation", "unknown key; valid keys in [material.joint]: model, friction"));
+              names(2, "material.joint.dilation",
+                    "unknown key; valid keys in [material.joint]: model, friction"));
   EXPECT_THAT(parse_error("[output]\naperture_interval = -5\n"),
               names(2, "output.aperture_interval", "expected an integer >= 0"));
 }

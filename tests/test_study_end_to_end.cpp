@@ -24,25 +24,30 @@ using testing::read_file;
 using testing::run_demdfn;
 using testing::test_dir;
 
-nlohmann::json read_json(const fs::path& p) { return nlohmann::json::parse(read_file(p)); }
+nlohmann::json read_json(const fs::path& p) {
+  return nlohmann::json::parse(read_file(p));
+}
 
 // Every ![..](file) of a report exists, relative to the report.
 void expect_figures_exist(const fs::path& report) {
   const std::string md = read_file(report);
   const std::regex image(R"(!\[[^\]]*\]\(([^)]+)\))");
   std::size_t n = 0;
-  for (auto it = std::sregex_iterator(md.begin(), md.end(), image); it != std::sregex_iterator(); ++it, ++n)
-    EXPECT_TRUE(fs::exists(report.parent_path() / (*it)[1].str())) << report << ": " << (*it)[1].str();
+  for (auto it = std::sregex_iterator(md.begin(), md.end(), image); it != std::sregex_iterator();
+       ++it, ++n)
+    EXPECT_TRUE(fs::exists(report.parent_path() / (*it)[1].str()))
+        << report << ": " << (*it)[1].str();
   EXPECT_GT(n, 0u) << report << " shows no figure";
 }
 
 // (One test: ctest runs each test in its own process, and the checks share one study run.)
 void expect_every_output(const fs::path& dir) {
-  for (const char* f : {"REPORT.md", "summary.json", "optimal_windows.csv"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
+  for (const char* f : {"REPORT.md", "summary.json", "optimal_windows.csv"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
   for (const char* study : {"single-crack", "double-crack", "case-1", "case-2"}) {
     const fs::path d = dir / study;
-    for (const char* f : {"REPORT.md", "summary.json", "base_config.toml", "error_curves.csv", "optimal_windows.csv",
-                          "models.csv"})
+    for (const char* f : {"REPORT.md", "summary.json", "base_config.toml", "error_curves.csv",
+                          "optimal_windows.csv", "models.csv"})
       EXPECT_TRUE(fs::exists(d / f)) << study << "/" << f;
     expect_figures_exist(d / "REPORT.md");
     const nlohmann::json s = read_json(d / "summary.json");
@@ -53,12 +58,16 @@ void expect_every_output(const fs::path& dir) {
 }
 
 void expect_single_cracks_found(const fs::path& dir) {
-  const std::vector<std::pair<const char*, double>> models{
-      {"single_L15_dip0", 0.0}, {"single_L15_dip30", 30.0}, {"single_L25_dip0", 0.0}, {"single_L25_dip30", 30.0}};
+  const std::vector<std::pair<const char*, double>> models{{"single_L15_dip0", 0.0},
+                                                           {"single_L15_dip30", 30.0},
+                                                           {"single_L25_dip0", 0.0},
+                                                           {"single_L25_dip30", 30.0}};
   for (const auto& [model, dip] : models) {
-    const nlohmann::json sweep = read_json(dir / "single-crack" / "models" / model / "stages" / "initial" / "window_sweep.json");
+    const nlohmann::json sweep = read_json(dir / "single-crack" / "models" / model / "stages" /
+                                           "initial" / "window_sweep.json");
     const auto& smallest = sweep["points"][0];
-    EXPECT_DOUBLE_EQ(smallest["matrix_value"].get<double>(), 6.0) << model;  // intact hexagonal matrix
+    EXPECT_DOUBLE_EQ(smallest["matrix_value"].get<double>(), 6.0)
+        << model;  // intact hexagonal matrix
     // The inserted crack is matched with a small length error, and every crack read from the
     // map lies on it: within 1.5 mm of its line and within its extent (it was put through the
     // middle of the 50 mm sample). A dipping crack may come out in pieces along its line.
@@ -70,8 +79,10 @@ void expect_single_cracks_found(const fs::path& dir) {
     ASSERT_GE(smallest["cracks"].size(), 1u) << model;
     for (const auto& crack : smallest["cracks"]) {
       const double dx = crack["x"].get<double>() - 0.025, dy = crack["y"].get<double>() - 0.025;
-      EXPECT_LT(std::abs(-s * dx + c * dy), 1.5e-3) << model << ": a crack off the line at " << crack.dump();
-      EXPECT_LT(std::abs(c * dx + s * dy), 0.5 * length + 1e-3) << model << ": a crack beyond the tips";
+      EXPECT_LT(std::abs(-s * dx + c * dy), 1.5e-3)
+          << model << ": a crack off the line at " << crack.dump();
+      EXPECT_LT(std::abs(c * dx + s * dy), 0.5 * length + 1e-3)
+          << model << ": a crack beyond the tips";
     }
   }
   // The study's statistics carry the same numbers: errors of the windows below R_w/2R = 1.
@@ -81,7 +92,8 @@ void expect_single_cracks_found(const fs::path& dir) {
 
 void expect_double_cracks_found(const fs::path& dir) {
   for (const char* model : {"distant_L15_dip0", "collinear_L15_dip0", "stacked_L15_dip0"}) {
-    const nlohmann::json sweep = read_json(dir / "double-crack" / "models" / model / "stages" / "initial" / "window_sweep.json");
+    const nlohmann::json sweep = read_json(dir / "double-crack" / "models" / model / "stages" /
+                                           "initial" / "window_sweep.json");
     const auto& smallest = sweep["points"][0];
     EXPECT_EQ(smallest["missed_fracture_ids"].size(), 0u) << model;
     EXPECT_NEAR(smallest["true_total_length_m"].get<double>(), 0.03, 1e-9) << model;
@@ -89,7 +101,8 @@ void expect_double_cracks_found(const fs::path& dir) {
 }
 
 void expect_rerun_reuses(const fs::path& dir) {
-  const std::string before = read_file(dir / "single-crack" / "models" / "single_L15_dip0" / "summary.json");
+  const std::string before =
+      read_file(dir / "single-crack" / "models" / "single_L15_dip0" / "summary.json");
   const auto again = run_demdfn("study paper --quick --out " + dir.string());
   ASSERT_EQ(again.exit_code, 0) << again.output;
   const nlohmann::json s = read_json(dir / "summary.json");
@@ -97,7 +110,8 @@ void expect_rerun_reuses(const fs::path& dir) {
     EXPECT_EQ(study["computed"].get<int>(), 0) << name;
     EXPECT_EQ(study["reused"].get<int>(), study["models"].get<int>()) << name;
   }
-  EXPECT_EQ(read_file(dir / "single-crack" / "models" / "single_L15_dip0" / "summary.json"), before);
+  EXPECT_EQ(read_file(dir / "single-crack" / "models" / "single_L15_dip0" / "summary.json"),
+            before);
 }
 
 TEST(StudyEndToEnd, QuickPaperStudy) {
@@ -114,11 +128,14 @@ TEST(StudyEndToEndErrors, BadArgumentsExitWithAMessage) {
   const auto dir = test_dir("study_errors");
   const auto unknown = run_demdfn("study triple-crack --out " + dir.string());
   EXPECT_EQ(unknown.exit_code, 1);
-  EXPECT_NE(unknown.output.find("unknown study 'triple-crack'"), std::string::npos) << unknown.output;
-  const auto bad_set = run_demdfn("study single-crack --quick --set material.density=-1 --out " + dir.string());
+  EXPECT_NE(unknown.output.find("unknown study 'triple-crack'"), std::string::npos)
+      << unknown.output;
+  const auto bad_set =
+      run_demdfn("study single-crack --quick --set material.density=-1 --out " + dir.string());
   EXPECT_EQ(bad_set.exit_code, 1);
   EXPECT_NE(bad_set.output.find("material.density"), std::string::npos) << bad_set.output;
-  const auto missing = run_demdfn("study case-2 --quick --traces /nonexistent/map.txt --out " + dir.string());
+  const auto missing =
+      run_demdfn("study case-2 --quick --traces /nonexistent/map.txt --out " + dir.string());
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("/nonexistent/map.txt"), std::string::npos) << missing.output;
   const auto rec = run_demdfn("recommend --particle-radius 0.5e-3 --crack-length -1");
@@ -128,7 +145,8 @@ TEST(StudyEndToEndErrors, BadArgumentsExitWithAMessage) {
 
 TEST(StudyEndToEndErrors, RecommendAnswersFromTheShippedTable) {
   const auto dir = test_dir("study_recommend");
-  const auto r = run_demdfn("recommend --particle-radius 0.5e-3 --crack-length 0.03 --json " + (dir / "r.json").string());
+  const auto r = run_demdfn("recommend --particle-radius 0.5e-3 --crack-length 0.03 --json " +
+                            (dir / "r.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("recommended window: R_w/2R = "), std::string::npos) << r.output;
   const nlohmann::json j = read_json(dir / "r.json");
@@ -140,7 +158,9 @@ TEST(StudyEndToEndErrors, RecommendAnswersFromTheShippedTable) {
 // The case studies on FracPaQ's real files (../shared/data/fracpaq).
 TEST(StudyEndToEndRealData, CaseOneOnTheOrkneyPhotograph) {
   const std::string jpg = imaging_test::fracpaq_file("Orkney1a.jpg");
-  if (jpg.empty()) GTEST_SKIP() << "../shared/data/fracpaq/Orkney1a.jpg is not available (a clone without ../shared)";
+  if (jpg.empty())
+    GTEST_SKIP()
+        << "../shared/data/fracpaq/Orkney1a.jpg is not available (a clone without ../shared)";
   const auto dir = test_dir("study_case1_orkney");
   const auto r = run_demdfn("study case-1 --quick --image " + jpg + " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -153,7 +173,8 @@ TEST(StudyEndToEndRealData, CaseOneOnTheOrkneyPhotograph) {
 
 TEST(StudyEndToEndRealData, CaseTwoOnTheSD11AMap) {
   const std::string map = imaging_test::fracpaq_file("SD11A.txt");
-  if (map.empty()) GTEST_SKIP() << "../shared/data/fracpaq/SD11A.txt is not available (a clone without ../shared)";
+  if (map.empty())
+    GTEST_SKIP() << "../shared/data/fracpaq/SD11A.txt is not available (a clone without ../shared)";
   const auto dir = test_dir("study_case2_sd11a");
   const auto r = run_demdfn("study case-2 --quick --traces " + map + " --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -193,7 +214,8 @@ TEST(StudyResume, InterruptedModelResumesBitForBit) {
   const nlohmann::json a = read_json(straight_dir / "models" / "single_L15_dip0" / "summary.json");
   const nlohmann::json b = read_json(model / "summary.json");
   EXPECT_EQ(a["state_hash"], b["state_hash"]);
-  EXPECT_EQ(read_file(straight_dir / "optimal_windows.csv"), read_file(dir / "optimal_windows.csv"));
+  EXPECT_EQ(read_file(straight_dir / "optimal_windows.csv"),
+            read_file(dir / "optimal_windows.csv"));
   EXPECT_TRUE(fs::exists(dir / "REPORT.md"));
 }
 

@@ -17,9 +17,10 @@ namespace {
 using testing::test_dir;
 
 TEST(ConfigOverlay, TablesMergeAndValuesReplace) {
-  const std::string merged = merge_toml_layers({{"[a]\nx = 1\ny = 2\n[[s]]\nn = 1\n[[s]]\nn = 2\n", "base"},
-                                                {"[a]\ny = 5\nz = \"k\"\n[[s]]\nn = 7\n", "over"},
-                                                {"a.x = 3.5", "--set a.x=3.5"}});
+  const std::string merged =
+      merge_toml_layers({{"[a]\nx = 1\ny = 2\n[[s]]\nn = 1\n[[s]]\nn = 2\n", "base"},
+                         {"[a]\ny = 5\nz = \"k\"\n[[s]]\nn = 7\n", "over"},
+                         {"a.x = 3.5", "--set a.x=3.5"}});
   const std::string expected_x = "x = 3.5", expected_y = "y = 5", expected_z = "z = 'k'";
   EXPECT_NE(merged.find(expected_x), std::string::npos) << merged;
   EXPECT_NE(merged.find(expected_y), std::string::npos) << merged;
@@ -104,7 +105,8 @@ TEST(StudyPlan, BadOverridesAreRefusedWithTheKey) {
   EXPECT_THROW(plan_study(StudyKind::single_crack, with_dfn, test_dir("study_plan_dfn")), Error);
   StudySettings negative;
   negative.lengths = {-0.01};
-  EXPECT_THROW(plan_study(StudyKind::single_crack, negative, test_dir("study_plan_negative")), Error);
+  EXPECT_THROW(plan_study(StudyKind::single_crack, negative, test_dir("study_plan_negative")),
+               Error);
   StudySettings too_long;
   too_long.lengths = {0.2};  // longer than the 100 mm sample
   EXPECT_THROW(plan_study(StudyKind::double_crack, too_long, test_dir("study_plan_long")), Error);
@@ -133,7 +135,8 @@ TEST(StudyPlan, CaseInputsAreWrittenWithTheirSample) {
 
 // A table with two dips: interpolation by hand.
 const char* kTable =
-    "model,arrangement,length_m,dip_deg,radius_m,L_over_2R,stage,optimal_ratio,optimal_ratio_knee,error_smallest,error_at_optimal\n"
+    "model,arrangement,length_m,dip_deg,radius_m,L_over_2R,stage,optimal_ratio,optimal_ratio_knee,"
+    "error_smallest,error_at_optimal\n"
     "a,single,0.02,0,0.0005,20,initial,0.8,0.9,0.01,0.04\n"
     "b,single,0.04,0,0.0005,40,initial,1.2,1.3,0.01,0.05\n"
     "c,single,0.02,45,0.0005,20,initial,0.6,0.7,0.02,0.05\n"
@@ -170,7 +173,8 @@ TEST(Recommendation, RefusesWhatTheTableCannotAnswer) {
     parse_optimal_windows("model,arrangement\nx,y\n", "bad.csv");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("bad.csv: line 1: missing column"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.csv: line 1: missing column"), std::string::npos)
+        << e.what();
   }
   std::string broken = kTable;
   broken.replace(broken.find("0.8,0.9"), 3, "x.8");
@@ -178,7 +182,8 @@ TEST(Recommendation, RefusesWhatTheTableCannotAnswer) {
     parse_optimal_windows(broken, "broken.csv");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("broken.csv: line 2, column 8"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("broken.csv: line 2, column 8"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -108,8 +108,8 @@ DfnSpec spec_from_options(const GenerateArgs& a) {
   } else if (a.kind == "baecher") {
     s.kind = DfnSpec::Kind::baecher;
     BaecherParams& b = s.baecher;
-    const int stops = a.count.has_value() + a.intensity.has_value() + a.p20.has_value() +
-                      a.p21.has_value();
+    const int stops =
+        a.count.has_value() + a.intensity.has_value() + a.p20.has_value() + a.p21.has_value();
     if (stops != 1)
       throw Error("--kind baecher needs exactly one of --count, --intensity, --p20, --p21");
     if (a.count) {
@@ -130,7 +130,9 @@ DfnSpec spec_from_options(const GenerateArgs& a) {
       return *v;
     };
     switch (L.kind) {
-      case K::constant: L.value = req(a.length, "--length"); break;
+      case K::constant:
+        L.value = req(a.length, "--length");
+        break;
       case K::uniform:
       case K::power_law:
         L.min = req(a.length_min, "--length-min");
@@ -172,8 +174,9 @@ DfnSpec spec_from_options(const GenerateArgs& a) {
 
 void run_generate(const GenerateArgs& a) {
   if (a.spec.empty() == a.kind.empty())
-    throw Error("give a spec file (demdfn dfn generate SPEC.toml --out FILE) or --kind "
-                "single|double|baecher with its options, not both");
+    throw Error(
+        "give a spec file (demdfn dfn generate SPEC.toml --out FILE) or --kind "
+        "single|double|baecher with its options, not both");
   std::optional<Domain> domain =
       domain_option(a.domain, a.domain_circle, "--domain", "--domain-circle");
   std::vector<DfnSpec> specs;
@@ -190,8 +193,9 @@ void run_generate(const GenerateArgs& a) {
     specs.push_back(spec_from_options(a));
   }
   if (!domain)
-    throw Error("no domain: give --domain x0 y0 x1 y1 or --domain-circle cx cy r (or a [domain] "
-                "table in the spec file)");
+    throw Error(
+        "no domain: give --domain x0 y0 x1 y1 or --domain-circle cx cy r (or a [domain] "
+        "table in the spec file)");
   // kind = "image" entries run the image pipeline, placed in the domain as in a run.
   const ImageFractureBuilder images = [](const DfnSpec& spec, const Domain& d) {
     return extract_image_entry(spec.image, d).result.dfn;
@@ -252,8 +256,7 @@ struct StatsArgs {
 };
 
 void run_stats(const StatsArgs& a) {
-  if (a.circles.size() % 3 != 0)
-    throw Error("--circle takes three numbers each time: cx cy r");
+  if (a.circles.size() % 3 != 0) throw Error("--circle takes three numbers each time: cx cy r");
   const FractureSet set = read_fractures(a.in, format_option(a.format));
   StatisticsOptions opt;
   opt.area = domain_option(a.area, a.circle_area, "--area", "--circle-area");
@@ -295,8 +298,9 @@ void add_dfn_commands(CLI::App& app) {
 
   auto g = std::make_shared<GenerateArgs>();
   CLI::App* gen = dfn->add_subcommand(
-      "generate", "generate fractures from a spec file ([domain] + [[dfn]] entries) or options; "
-                  "the output format follows the extension (.csv, .json, .geojson, .vtp, .txt)");
+      "generate",
+      "generate fractures from a spec file ([domain] + [[dfn]] entries) or options; "
+      "the output format follows the extension (.csv, .json, .geojson, .vtp, .txt)");
   gen->add_option("spec", g->spec, "TOML spec file");
   gen->add_option("--out,-o", g->out, "output file")->required();
   gen->add_option("--seed", g->seed, "random seed (baecher; in a spec file entry k gets seed + k)");
@@ -351,7 +355,9 @@ void add_dfn_commands(CLI::App& app) {
   sta->add_option("--area", st->area, "rectangle x0 y0 x1 y1 (default: domain or bounding box)")
       ->expected(4);
   sta->add_option("--circle-area", st->circle_area, "circular area cx cy r")->expected(3);
-  sta->add_option("--circle", st->circles, "Mauldon circle cx cy r (repeatable)")->expected(3)->take_all();
+  sta->add_option("--circle", st->circles, "Mauldon circle cx cy r (repeatable)")
+      ->expected(3)
+      ->take_all();
   sta->add_option("--bins", st->bins, "length histogram bins");
   sta->add_option("--orientation-bins", st->orientation_bins, "orientation bins over [0, 180)");
   sta->add_option("--tolerance", st->tolerance, "node tolerance for I/Y/X classification");

@@ -116,22 +116,27 @@ void add_dfn_from_image_command(CLI::App& dfn) {
       "extract a fracture network from an image (PNG, TIFF, JPEG): threshold, clean, thin, trace, "
       "simplify, scale; writes the DFN (csv, txt, geojson, json, vtp), report.json and a picture "
       "of each stage");
-  c->add_option("image", args->image, "input image (PNG, TIFF or JPEG; grey or colour)")->required();
+  c->add_option("image", args->image, "input image (PNG, TIFF or JPEG; grey or colour)")
+      ->required();
   c->add_option("--out", args->out, "output folder (created if needed)")->required();
   c->add_option("--pixel-size", args->pixel_size, "pixel size in m");
   c->add_option("--width", args->width, "physical width of the whole image in m");
   c->add_option("--threshold", args->threshold, "otsu, adaptive or a grey level 0..255")
       ->capture_default_str();
-  c->add_option("--fractures", args->fractures, "fractures are dark or bright")->capture_default_str();
+  c->add_option("--fractures", args->fractures, "fractures are dark or bright")
+      ->capture_default_str();
   c->add_option("--grey", args->grey,
                 "grey conversion: luminance, mean, red, green, blue, min-channel, max-channel")
       ->capture_default_str();
   c->add_flag("--stretch", args->stretch, "stretch the grey range to 0..255 before thresholding");
-  c->add_option("--smooth", args->smooth, "Gaussian smoothing sigma in px (0 = off)")->capture_default_str();
-  c->add_option("--background-median", args->background_median,
-                "background correction: median kernel in px (odd, wider than the fractures; 0 = off)")
+  c->add_option("--smooth", args->smooth, "Gaussian smoothing sigma in px (0 = off)")
       ->capture_default_str();
-  c->add_option("--adaptive-block", args->adaptive_block, "adaptive threshold: block size in px (odd)")
+  c->add_option(
+       "--background-median", args->background_median,
+       "background correction: median kernel in px (odd, wider than the fractures; 0 = off)")
+      ->capture_default_str();
+  c->add_option("--adaptive-block", args->adaptive_block,
+                "adaptive threshold: block size in px (odd)")
       ->capture_default_str();
   c->add_option("--adaptive-offset", args->adaptive_offset,
                 "adaptive threshold: grey levels darker (brighter) than the local mean")
@@ -148,13 +153,16 @@ void add_dfn_from_image_command(CLI::App& dfn) {
   c->add_option("--junction-merge", args->junction_merge,
                 "merge junctions closer than this many px (negative: 1.5 x local width)")
       ->capture_default_str();
-  c->add_option("--bridge", args->bridge, "bridge aligned gaps between trace ends up to this many px (0 = off)")
+  c->add_option("--bridge", args->bridge,
+                "bridge aligned gaps between trace ends up to this many px (0 = off)")
       ->capture_default_str();
   c->add_flag("--no-join", args->no_join, "keep every branch between junctions as its own trace");
   c->add_option("--join-angle", args->join_angle,
-                "join branches through a junction when they deviate from straight by at most this many degrees")
+                "join branches through a junction when they deviate from straight by at most this "
+                "many degrees")
       ->capture_default_str();
-  c->add_option("--tolerance", args->tolerance, "Douglas-Peucker tolerance in px")->capture_default_str();
+  c->add_option("--tolerance", args->tolerance, "Douglas-Peucker tolerance in px")
+      ->capture_default_str();
   c->add_option("--min-length", args->min_length, "drop traces shorter than this many px")
       ->capture_default_str();
   c->add_option("--crop", args->crop, "keep the rectangle x0 y0 x1 y1 (px, y down)")->expected(4);

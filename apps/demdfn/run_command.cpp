@@ -13,7 +13,8 @@ namespace {
 
 void report(const RunJobResult& r, const std::string& folder) {
   if (r.status == RunJobStatus::stopped) {
-    fmt::print(stderr, "stopped at step {}; checkpoint written. Continue with: demdfn run --resume {}\n",
+    fmt::print(stderr,
+               "stopped at step {}; checkpoint written. Continue with: demdfn run --resume {}\n",
                r.steps, folder);
     return;
   }
@@ -43,10 +44,12 @@ void add_run_commands(CLI::App& app) {
   run->add_option("config", o->config, "TOML run configuration (not with --resume)");
   run->add_option("--out,-o", o->out, "output folder (created; default ./out)");
   run->add_option("--resume", o->resume, "continue the stopped run in this output folder");
-  run->add_option("--threads,-j", o->threads, "OpenMP threads (default: solver.threads, then all cores)")
+  run->add_option("--threads,-j", o->threads,
+                  "OpenMP threads (default: solver.threads, then all cores)")
       ->check(CLI::NonNegativeNumber);
-  run->add_option("--checkpoint-every", o->checkpoint_every,
-                  "steps between checkpoints (default: every 10 % of the run, at least 1000 steps)");
+  run->add_option(
+      "--checkpoint-every", o->checkpoint_every,
+      "steps between checkpoints (default: every 10 % of the run, at least 1000 steps)");
   run->add_option("--time-limit", o->time_limit,
                   "wall-clock seconds after which the run checkpoints and stops")
       ->check(CLI::NonNegativeNumber);

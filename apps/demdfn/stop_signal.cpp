@@ -7,7 +7,9 @@ namespace demdfn::cli {
 
 namespace {
 std::atomic<bool> stop_signal{false};
-extern "C" void on_stop_signal(int) { stop_signal.store(true); }
+extern "C" void on_stop_signal(int) {
+  stop_signal.store(true);
+}
 }  // namespace
 
 std::function<bool()> install_stop_signal() {

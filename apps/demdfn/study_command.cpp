@@ -50,7 +50,8 @@ StudySettings settings_from(const StudyArgs& a, const std::vector<StudyKind>& ki
   s.keep_states = a.keep_states;
   s.lengths = a.lengths;
   s.dips = a.angles;
-  for (const std::string& name : a.arrangements) s.arrangements.push_back(parse_double_arrangement(name));
+  for (const std::string& name : a.arrangements)
+    s.arrangements.push_back(parse_double_arrangement(name));
   if (!a.config.empty()) s.overrides.push_back({read_text(a.config), a.config});
   // Command-line shortcuts are --set values, applied before the explicit ones.
   std::vector<std::string> sets;
@@ -65,39 +66,57 @@ StudySettings settings_from(const StudyArgs& a, const std::vector<StudyKind>& ki
   if (!a.maps.empty()) sets.push_back("measure.map_ratios = " + toml_list(a.maps));
   for (const std::string& text : sets) s.overrides.push_back(toml_assignment_layer(text));
   for (const std::string& text : a.set) s.overrides.push_back(toml_assignment_layer(text));
-  if (!a.crop.empty() && a.crop.size() != 4) throw Error("--crop: expected four numbers x0,y0,x1,y1");
+  if (!a.crop.empty() && a.crop.size() != 4)
+    throw Error("--crop: expected four numbers x0,y0,x1,y1");
   const bool case_1_only = kinds.size() == 1 && kinds.front() == StudyKind::case_1;
   CaseSource& traces_case = case_1_only ? s.case_1 : s.case_2;
   s.case_1.image = a.image;
   s.case_1.binary_image = a.binary_image;
   traces_case.traces = a.traces;
-  if (a.crop.size() == 4) traces_case.crop = std::array<double, 4>{a.crop[0], a.crop[1], a.crop[2], a.crop[3]};
+  if (a.crop.size() == 4)
+    traces_case.crop = std::array<double, 4>{a.crop[0], a.crop[1], a.crop[2], a.crop[3]};
   return s;
 }
 
 void add_study(CLI::App& app) {
-  auto* c = app.add_subcommand("study", "run one of the paper's studies, or all of them (paper): models, figures, REPORT.md");
+  auto* c = app.add_subcommand(
+      "study",
+      "run one of the paper's studies, or all of them (paper): models, figures, REPORT.md");
   auto a = std::make_shared<StudyArgs>();
-  c->add_option("STUDY", a->name, "single-crack | double-crack | case-1 | case-2 | paper (default: all four)");
-  c->add_option("--out,-o", a->out, "output folder (default: ./study-STUDY); a rerun reuses finished models");
-  c->add_flag("--quick", a->quick, "the small variant: fewer and smaller models, fewer windows (a fast check)");
-  c->add_option("--jobs,-j", a->jobs, "models run at once (default: one per core)")->check(CLI::NonNegativeNumber);
-  c->add_option("--config", a->config, "TOML file merged over the study's preset (any run-config keys except [[dfn]])");
-  c->add_option("--set", a->set, "KEY=VALUE merged over the preset, e.g. material.bond.tensile_strength=30e6 (repeatable)");
-  c->add_option("--particle-radius", a->radius, "disk radius R (m); shorthand for --set packing.radius=R");
+  c->add_option("STUDY", a->name,
+                "single-crack | double-crack | case-1 | case-2 | paper (default: all four)");
+  c->add_option("--out,-o", a->out,
+                "output folder (default: ./study-STUDY); a rerun reuses finished models");
+  c->add_flag("--quick", a->quick,
+              "the small variant: fewer and smaller models, fewer windows (a fast check)");
+  c->add_option("--jobs,-j", a->jobs, "models run at once (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  c->add_option("--config", a->config,
+                "TOML file merged over the study's preset (any run-config keys except [[dfn]])");
+  c->add_option(
+      "--set", a->set,
+      "KEY=VALUE merged over the preset, e.g. material.bond.tensile_strength=30e6 (repeatable)");
+  c->add_option("--particle-radius", a->radius,
+                "disk radius R (m); shorthand for --set packing.radius=R");
   c->add_option("--packing", a->packing, "hexagonal | square | polydisperse");
   c->add_option("--lengths", a->lengths, "crack lengths (m), e.g. 0.02,0.03")->delimiter(',');
   c->add_option("--angles", a->angles, "dip angles (degrees), e.g. 0,15,30,45")->delimiter(',');
-  c->add_option("--arrangements", a->arrangements, "double cracks: distant,collinear,stacked")->delimiter(',');
-  c->add_option("--windows", a->windows, "window sizes R_w/2R swept, e.g. 0.5,0.6,0.7")->delimiter(',');
-  c->add_option("--map-windows", a->maps, "window sizes R_w/2R whose coordination maps are drawn")->delimiter(',');
+  c->add_option("--arrangements", a->arrangements, "double cracks: distant,collinear,stacked")
+      ->delimiter(',');
+  c->add_option("--windows", a->windows, "window sizes R_w/2R swept, e.g. 0.5,0.6,0.7")
+      ->delimiter(',');
+  c->add_option("--map-windows", a->maps, "window sizes R_w/2R whose coordination maps are drawn")
+      ->delimiter(',');
   c->add_option("--strain-rate", a->strain_rate, "axial strain rate of the test (1/s)");
-  c->add_option("--image", a->image, "case 1: a picture of fractures (default: demdfn's example image)");
+  c->add_option("--image", a->image,
+                "case 1: a picture of fractures (default: demdfn's example image)");
   c->add_flag("--binary-image", a->binary_image, "case 1: the picture is a binary fracture map");
-  c->add_option("--traces", a->traces,
-                "case 2 (or case 1 when run alone): a fracture-trace file, e.g. FracPaQ's SD11A.txt");
+  c->add_option(
+      "--traces", a->traces,
+      "case 2 (or case 1 when run alone): a fracture-trace file, e.g. FracPaQ's SD11A.txt");
   c->add_option("--crop", a->crop, "trace map: x0,y0,x1,y1 in the file's units")->delimiter(',');
-  c->add_flag("--keep-states", a->keep_states, "keep every model's state files (CSV/VTK, stage states)");
+  c->add_flag("--keep-states", a->keep_states,
+              "keep every model's state files (CSV/VTK, stage states)");
   c->add_flag("--quiet,-q", a->quiet, "no progress lines");
   c->callback([a]() {
     std::vector<StudyKind> kinds;
@@ -106,7 +125,9 @@ void add_study(CLI::App& app) {
     } else if (const auto k = study_kind_from_name(a->name)) {
       kinds = {*k};
     } else {
-      throw Error(fmt::format("study: unknown study '{}'; expected single-crack, double-crack, case-1, case-2 or paper", a->name));
+      throw Error(fmt::format(
+          "study: unknown study '{}'; expected single-crack, double-crack, case-1, case-2 or paper",
+          a->name));
     }
     const fs::path out = a->out.empty() ? fs::path("study-" + a->name) : fs::path(a->out);
     StudyRunOptions options;
@@ -120,12 +141,15 @@ void add_study(CLI::App& app) {
     }
     fmt::print("study {}: {} models in {:.0f} s; report: {}\n", a->name, r.models, r.wall_seconds,
                (out / "REPORT.md").string());
-    if (r.failed > 0) throw Error(fmt::format("{} model(s) failed; see their log.txt and {}", r.failed, (out / "REPORT.md").string()));
+    if (r.failed > 0)
+      throw Error(fmt::format("{} model(s) failed; see their log.txt and {}", r.failed,
+                              (out / "REPORT.md").string()));
   });
 }
 
 void add_recommend(CLI::App& app) {
-  auto* c = app.add_subcommand("recommend", "which measurement-window radius to use for a particle radius and crack length");
+  auto* c = app.add_subcommand(
+      "recommend", "which measurement-window radius to use for a particle radius and crack length");
   struct Args {
     double radius = 0.0, length = 0.0;
     std::string arrangement = "single", table, stage, out, json;
@@ -135,11 +159,14 @@ void add_recommend(CLI::App& app) {
   auto a = std::make_shared<Args>();
   c->add_option("--particle-radius", a->radius, "disk radius R (m)")->required();
   c->add_option("--crack-length", a->length, "expected crack length L (m)")->required();
-  c->add_option("--arrangement", a->arrangement, "single | distant | collinear | stacked (default single)");
+  c->add_option("--arrangement", a->arrangement,
+                "single | distant | collinear | stacked (default single)");
   c->add_option("--dip", a->dip, "crack dip angle (degrees); default: the safest over all dips");
-  c->add_option("--table", a->table, "optimal_windows.csv of a study (default: the table shipped with demdfn)");
+  c->add_option("--table", a->table,
+                "optimal_windows.csv of a study (default: the table shipped with demdfn)");
   c->add_option("--stage", a->stage, "measurement stage in the table (default: its first)");
-  c->add_flag("--run", a->run, "run a small study for this R and L now (four dips, or --dip) and answer from it");
+  c->add_flag("--run", a->run,
+              "run a small study for this R and L now (four dips, or --dip) and answer from it");
   c->add_option("--out", a->out, "with --run: the study folder (default ./recommend-study)");
   c->add_option("--json", a->json, "also write the answer and its evidence as JSON to this file");
   c->callback([a]() {
@@ -156,14 +183,17 @@ void add_recommend(CLI::App& app) {
       if (!single) s.arrangements = {parse_double_arrangement(a->arrangement)};
       // The paper's proportions: R as given, the crack 30 % of the sample side.
       const double side = std::max(a->length / 0.3, 40.0 * a->radius);
-      for (const std::string& text : {fmt::format("packing.radius = {}", a->radius), fmt::format("sample.width = {}", side),
-                                      fmt::format("sample.height = {}", side)})
+      for (const std::string& text :
+           {fmt::format("packing.radius = {}", a->radius), fmt::format("sample.width = {}", side),
+            fmt::format("sample.height = {}", side)})
         s.overrides.push_back(toml_assignment_layer(text));
       const fs::path out = a->out.empty() ? fs::path("recommend-study") : fs::path(a->out);
       StudyRunOptions options;
       options.stop_requested = install_stop_signal();
-      const StudyRunResult r = run_studies({single ? StudyKind::single_crack : StudyKind::double_crack}, s, out, options);
-      if (r.stopped) throw Error("recommend: the study was stopped; run the same command again to continue");
+      const StudyRunResult r = run_studies(
+          {single ? StudyKind::single_crack : StudyKind::double_crack}, s, out, options);
+      if (r.stopped)
+        throw Error("recommend: the study was stopped; run the same command again to continue");
       source = (out / "optimal_windows.csv").string();
       table = read_optimal_windows(source);
     } else if (!a->table.empty()) {

@@ -27,7 +27,8 @@ namespace {
 // Strength of one bond around `mean` with the configured scatter (mean preserved).
 double scattered(const BondConfig& c, double mean, Rng& rng) {
   switch (c.strength_scatter) {
-    case BondConfig::Scatter::none: return mean;
+    case BondConfig::Scatter::none:
+      return mean;
     case BondConfig::Scatter::weibull:
       return rng.weibull(c.weibull_modulus, mean / std::tgamma(1.0 + 1.0 / c.weibull_modulus));
     case BondConfig::Scatter::normal:
@@ -57,7 +58,8 @@ void create_bonds(Model& model, const BondConfig& config, double gap_tolerance) 
     Rng rng(config.scatter_seed);
     const double t = model.thickness;
     grid.for_each_pair(
-        P.x, P.y, [&](std::size_t a, std::size_t b) { return P.radius[a] + P.radius[b] + gap_tolerance; },
+        P.x, P.y,
+        [&](std::size_t a, std::size_t b) { return P.radius[a] + P.radius[b] + gap_tolerance; },
         [&](std::size_t a, std::size_t b) {
           const double ra = P.radius[a], rb = P.radius[b];
           const double d = std::hypot(P.x[b] - P.x[a], P.y[b] - P.y[a]);

@@ -4,10 +4,14 @@ namespace demdfn {
 
 const char* to_string(BondState state) {
   switch (state) {
-    case BondState::intact: return "intact";
-    case BondState::broken_tension: return "broken_tension";
-    case BondState::broken_shear: return "broken_shear";
-    case BondState::removed: return "removed";
+    case BondState::intact:
+      return "intact";
+    case BondState::broken_tension:
+      return "broken_tension";
+    case BondState::broken_shear:
+      return "broken_shear";
+    case BondState::removed:
+      return "removed";
   }
   return "unknown";
 }

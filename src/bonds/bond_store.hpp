@@ -29,14 +29,14 @@ const char* to_string(BondState state);
 struct BondStore {
   Column<std::int32_t> i, j;
   // geometry and stiffness, fixed at creation
-  Column<double> rest_length;  // centre distance when bonded, m
-  Column<double> kn, ks;       // per-link normal and shear stiffness, N/m
-  Column<double> kb;           // rotational stiffness kn_bar * I, N m / rad
-  Column<double> area;         // A = 2 rbar t, m^2
-  Column<double> bond_radius;  // rbar, m
-  Column<double> second_moment;  // I = 2 rbar^3 t / 3, m^4
+  Column<double> rest_length;                 // centre distance when bonded, m
+  Column<double> kn, ks;                      // per-link normal and shear stiffness, N/m
+  Column<double> kb;                          // rotational stiffness kn_bar * I, N m / rad
+  Column<double> area;                        // A = 2 rbar t, m^2
+  Column<double> bond_radius;                 // rbar, m
+  Column<double> second_moment;               // I = 2 rbar^3 t / 3, m^4
   Column<double> tensile_strength, cohesion;  // per bond (scatter), Pa
-  double tan_friction = 0.0;        // tan(phi) of the shear envelope
+  double tan_friction = 0.0;                  // tan(phi) of the shear envelope
   // Failure limits in force units, derived from the above at creation (hot loop, no division):
   // tension when fn + |M| * moment_factor >= tension_limit; shear when
   // |fs| >= shear_limit - fn * tan_friction.

@@ -7,8 +7,7 @@
 
 namespace demdfn {
 
-void CellGrid::build(std::span<const double> x, std::span<const double> y,
-                     double cell_size) {
+void CellGrid::build(std::span<const double> x, std::span<const double> y, double cell_size) {
   const std::size_t n = x.size();
   if (!(cell_size > 0.0) || !std::isfinite(cell_size))
     throw Error("cell grid: cell size must be positive and finite");

@@ -22,8 +22,8 @@ class CellGrid {
                      Visit visit) const;
 
   // Indices of points within `radius` of (px, py), in increasing index order.
-  void query_disc(std::span<const double> x, std::span<const double> y, double px,
-                  double py, double radius, std::vector<std::uint32_t>& out) const;
+  void query_disc(std::span<const double> x, std::span<const double> y, double px, double py,
+                  double radius, std::vector<std::uint32_t>& out) const;
 
   double cell_size() const { return cell_; }
 
@@ -38,8 +38,8 @@ class CellGrid {
 };
 
 template <class Cutoff, class Visit>
-void CellGrid::for_each_pair(std::span<const double> x, std::span<const double> y,
-                             Cutoff cutoff, Visit visit) const {
+void CellGrid::for_each_pair(std::span<const double> x, std::span<const double> y, Cutoff cutoff,
+                             Visit visit) const {
   const std::size_t n = x.size();
   std::vector<std::uint32_t> partners;
   for (std::size_t a = 0; a < n; ++a) {

@@ -34,14 +34,14 @@ struct ContactList {
   // Centre distance below which the pair touches: r_i + r_j, or the bonded distance of a
   // pair that was bonded while overlapping.
   Column<double> touch_distance;
-  Column<double> fs;                // shear force on i along t (history)
-  Column<double> fn;                // normal force (compression positive), 0 when apart
-  Column<double> slip_work;         // friction work dissipated by this pair, J
+  Column<double> fs;         // shear force on i along t (history)
+  Column<double> fn;         // normal force (compression positive), 0 when apart
+  Column<double> slip_work;  // friction work dissipated by this pair, J
   // Smooth-joint contacts only (zero otherwise): the joint plane, fixed for the life of the pair
   // and carried over by the history merge, and the dilation from slip (history).
   Column<double> joint_nx, joint_ny, joint_touch;
   Column<double> dilation;
-  Column<PairForce> force;          // per-step results
+  Column<PairForce> force;  // per-step results
   Incidence incidence;
 
   std::size_t size() const { return i.size(); }

@@ -19,10 +19,10 @@
 namespace demdfn {
 
 struct SmoothJointResult {
-  double fn;        // compression positive, along n
-  double fs;        // shear force on the first body along t
-  double dilation;  // accumulated normal opening from slip, m (history)
-  double slip_work; // friction work of this step, J
+  double fn;         // compression positive, along n
+  double fs;         // shear force on the first body along t
+  double dilation;   // accumulated normal opening from slip, m (history)
+  double slip_work;  // friction work of this step, J
 };
 
 inline SmoothJointResult smooth_joint(double closure, double kn, double ks, double mu,

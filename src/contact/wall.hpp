@@ -14,10 +14,10 @@ namespace demdfn {
 
 struct Wall {
   std::string name;
-  Vec2 p1, p2;          // current end points
-  Vec2 velocity;        // prescribed, m/s
+  Vec2 p1, p2;    // current end points
+  Vec2 velocity;  // prescribed, m/s
   double friction = 0.0;
-  Vec2 force;           // force exerted by the disks on the wall this step, N
+  Vec2 force;  // force exerted by the disks on the wall this step, N
   Vec2 moved_since_rebuild;
   double work_done = 0.0;  // work done by the wall on the disks, J
 };
@@ -30,7 +30,7 @@ struct WallContactList {
   std::vector<double> kn, ks, friction;
   std::vector<double> fs, fn, slip_work;
   std::vector<double> force_x, force_y, torque;  // on the particle
-  Incidence incidence;  // particle -> wall contacts (one-sided)
+  Incidence incidence;                           // particle -> wall contacts (one-sided)
 
   std::size_t size() const { return particle.size(); }
   void clear();

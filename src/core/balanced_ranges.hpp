@@ -16,13 +16,13 @@
 // Reductions are left to the caller: each chunk returns its own result, which the caller
 // combines with an order-independent operation (max, integer sum).
 #pragma once
+#include <omp.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
-
-#include <omp.h>
 
 #include "core/parallel.hpp"
 
@@ -69,12 +69,14 @@ struct ChunkPlan {
   std::size_t threads, size, count;
 
   explicit ChunkPlan(std::size_t n) : threads(static_cast<std::size_t>(omp_get_max_threads())) {
-    if (n <= parallel_min() || threads == 1 || omp_get_active_level() >= omp_get_max_active_levels()) {
+    if (n <= parallel_min() || threads == 1 ||
+        omp_get_active_level() >= omp_get_max_active_levels()) {
       size = n;
       count = 1;
       return;
     }
-    const std::size_t per_thread = std::clamp<std::size_t>(n / (threads * kMinChunk), 1, kMostChunksPerThread);
+    const std::size_t per_thread =
+        std::clamp<std::size_t>(n / (threads * kMinChunk), 1, kMostChunksPerThread);
     const std::size_t even = (n + threads * per_thread - 1) / (threads * per_thread);
     size = (even + kChunkAlign - 1) / kChunkAlign * kChunkAlign;
     count = (n + size - 1) / size;
@@ -93,7 +95,9 @@ void run_chunks(const ChunkPlan& plan, std::size_t n, Body body) {
   for (std::size_t t = 0; t < threads; ++t)
     shares[t].reset(static_cast<std::uint32_t>(chunks * t / threads),
                     static_cast<std::uint32_t>(chunks * (t + 1) / threads));
-  auto run = [&](std::uint32_t c) { body(c * size, std::min(n, (c + std::size_t{1}) * size), std::size_t{c}); };
+  auto run = [&](std::uint32_t c) {
+    body(c * size, std::min(n, (c + std::size_t{1}) * size), std::size_t{c});
+  };
 #pragma omp parallel
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num()) % threads;
@@ -120,7 +124,9 @@ template <class Result, class Body>
 std::vector<Result> for_balanced_ranges(std::size_t n, Body body) {
   const detail::ChunkPlan plan(n);
   std::vector<Result> results(plan.count);
-  detail::run_chunks(plan, n, [&](std::size_t begin, std::size_t end, std::size_t c) { results[c] = body(begin, end); });
+  detail::run_chunks(plan, n, [&](std::size_t begin, std::size_t end, std::size_t c) {
+    results[c] = body(begin, end);
+  });
   return results;
 }
 

@@ -8,13 +8,19 @@ namespace {
 unsigned long parallel_min_items = 2048;
 }
 
-unsigned long parallel_min() { return parallel_min_items; }
-void set_parallel_min(unsigned long items) { parallel_min_items = items; }
+unsigned long parallel_min() {
+  return parallel_min_items;
+}
+void set_parallel_min(unsigned long items) {
+  parallel_min_items = items;
+}
 
 void set_thread_count(int threads) {
   if (threads > 0) omp_set_num_threads(threads);
 }
 
-int thread_count() { return omp_get_max_threads(); }
+int thread_count() {
+  return omp_get_max_threads();
+}
 
 }  // namespace demdfn

@@ -25,8 +25,12 @@ inline std::size_t uniform_mask(std::span<const double> values) {
 
 // A constant of item k in a hot loop: an array read, or one value held in a register when
 // every item shares it.
-inline double constant_of(const double* values, std::size_t k) { return values[k]; }
-inline double constant_of(double value, std::size_t) { return value; }
+inline double constant_of(const double* values, std::size_t k) {
+  return values[k];
+}
+inline double constant_of(double value, std::size_t) {
+  return value;
+}
 
 struct UniformArray {
   const double* data;

@@ -13,13 +13,14 @@
 
 namespace demdfn {
 
-bool record_apertures(std::vector<ApertureRow>& rows, const Model& model, const CouplingReport& coupling) {
+bool record_apertures(std::vector<ApertureRow>& rows, const Model& model,
+                      const CouplingReport& coupling) {
   if (coupling.fractures.empty()) return false;
   if (!rows.empty() && rows.back().step == model.step_count) return false;
   const ApertureReport rep = measure_apertures(model, coupling);
   for (const FractureAperture& f : rep.fractures)
-    rows.push_back({model.step_count, model.time, f.id, static_cast<std::uint64_t>(f.pairs), f.mean_opening,
-                    f.max_opening, f.mean_slip, f.max_abs_slip});
+    rows.push_back({model.step_count, model.time, f.id, static_cast<std::uint64_t>(f.pairs),
+                    f.mean_opening, f.max_opening, f.mean_slip, f.max_abs_slip});
   return true;
 }
 
@@ -27,10 +28,11 @@ void write_aperture_csv(const std::filesystem::path& path, const std::vector<Ape
   std::filesystem::path partial = path;
   partial += ".partial";
   {
-    CsvWriter csv(partial, {"step", "time_s", "fracture_id", "pairs", "mean_opening", "max_opening", "mean_slip",
-                            "max_abs_slip"});
+    CsvWriter csv(partial, {"step", "time_s", "fracture_id", "pairs", "mean_opening", "max_opening",
+                            "mean_slip", "max_abs_slip"});
     for (const ApertureRow& r : rows)
-      csv.row(r.step, r.time, r.fracture_id, r.pairs, r.mean_opening, r.max_opening, r.mean_slip, r.max_abs_slip);
+      csv.row(r.step, r.time, r.fracture_id, r.pairs, r.mean_opening, r.max_opening, r.mean_slip,
+              r.max_abs_slip);
     csv.close();
   }
   std::filesystem::rename(partial, path);
@@ -59,11 +61,14 @@ void write_aperture_png(const std::filesystem::path& path, const std::vector<Ape
   if (steps < 2) return;
   plot::LinePlot p;
   const std::size_t shown = std::min<std::size_t>(ids.size(), plot::palette_size);
-  p.title = ids.size() > shown ? fmt::format("crack aperture: mean opening (first {} of {} fractures)", shown, ids.size())
-                               : std::string("crack aperture: mean opening of the joint pairs");
+  p.title = ids.size() > shown
+                ? fmt::format("crack aperture: mean opening (first {} of {} fractures)", shown,
+                              ids.size())
+                : std::string("crack aperture: mean opening of the joint pairs");
   p.x_axis = {"time (ms)", 1e3};
   p.y_axis = {"mean opening (um)", 1e6};
-  for (std::size_t k = 0; k < shown; ++k) p.add(fmt::format("fracture {}", ids[k]), t[k], opening[k]);
+  for (std::size_t k = 0; k < shown; ++k)
+    p.add(fmt::format("fracture {}", ids[k]), t[k], opening[k]);
   p.add_horizontal_line(0.0, "");
   p.save_png(path.string(), 1200, 800);
 }

@@ -18,14 +18,15 @@ struct ApertureRow {
   std::uint64_t step = 0;
   double time = 0.0;  // s
   std::int64_t fracture_id = 0;
-  std::uint64_t pairs = 0;  // joint pairs of the fracture
+  std::uint64_t pairs = 0;                       // joint pairs of the fracture
   double mean_opening = 0.0, max_opening = 0.0;  // m
   double mean_slip = 0.0, max_abs_slip = 0.0;    // m
 };
 
 // Appends one row per fracture of `coupling` for the model's current state, unless the last
 // row is already of this step. Returns whether rows were added.
-bool record_apertures(std::vector<ApertureRow>& rows, const Model& model, const CouplingReport& coupling);
+bool record_apertures(std::vector<ApertureRow>& rows, const Model& model,
+                      const CouplingReport& coupling);
 
 // step,time_s,fracture_id,pairs,mean_opening,max_opening,mean_slip,max_abs_slip. Written to a
 // temporary file and renamed over `path`, so a reader never sees half a table.

@@ -19,9 +19,10 @@ ApertureReport measure_apertures(const Model& model, const CouplingReport& coupl
   rep.slip.assign(jp.size(), 0.0);
   for (const JointPair& p : jp)
     if (p.i < 0 || p.j < 0 || static_cast<std::size_t>(std::max(p.i, p.j)) >= ps.size())
-      throw Error(fmt::format("crack aperture: joint pair ({}, {}) refers to a disk the model does "
-                              "not have ({} disks); was the report made for another model?",
-                              p.i, p.j, ps.size()));
+      throw Error(
+          fmt::format("crack aperture: joint pair ({}, {}) refers to a disk the model does "
+                      "not have ({} disks); was the report made for another model?",
+                      p.i, p.j, ps.size()));
   const auto n = static_cast<std::int64_t>(jp.size());
 #pragma omp parallel for schedule(static) if (n > 8192)
   for (std::int64_t k = 0; k < n; ++k) {

@@ -20,8 +20,8 @@ namespace {
 // segment's index in the segment index.
 struct Hit {
   std::uint32_t fracture;
-  std::uint32_t segment;   // index in the polyline
-  std::uint32_t global;    // index in the segment index
+  std::uint32_t segment;  // index in the polyline
+  std::uint32_t global;   // index in the segment index
 };
 
 // Fractures crossed by the link pq, sorted by fracture, one hit per fracture.
@@ -36,7 +36,8 @@ inline void link_hits(const SegmentIndex& index, Vec2 p, Vec2 q, double tol,
     if (std::max(a.x, b.x) < xlo || std::min(a.x, b.x) > xhi || std::max(a.y, b.y) < ylo ||
         std::min(a.y, b.y) > yhi)
       return;
-    if (segments_intersect(p, q, a, b, tol)) hits.push_back({index.fracture(k), index.segment(k), k});
+    if (segments_intersect(p, q, a, b, tol))
+      hits.push_back({index.fracture(k), index.segment(k), k});
   });
   if (hits.size() > 1) {
     std::sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) {
@@ -64,8 +65,8 @@ struct Crossing {
 // and a detail pass over the crossed ones, both writing only to per-link slots; results are
 // appended to `out` in link order.
 template <class LinkAt>
-void cross_links(std::size_t n_links, LinkAt link, const SegmentIndex& index, const ParticleStore& ps,
-                 double tol, std::vector<Crossing>& out) {
+void cross_links(std::size_t n_links, LinkAt link, const SegmentIndex& index,
+                 const ParticleStore& ps, double tol, std::vector<Crossing>& out) {
   const auto n = static_cast<std::int64_t>(n_links);
   std::vector<std::uint16_t> count(n_links, 0);
   // Small inputs run on the calling thread: starting a team costs more than the work.
@@ -82,7 +83,8 @@ void cross_links(std::size_t n_links, LinkAt link, const SegmentIndex& index, co
   }
   std::size_t crossed_links = 0, total = 0;
   for (std::size_t k = 0; k < n_links; ++k) {
-    if (count[k] == 0xffff) throw Error("fracture coupling: a link crosses 65535 fractures or more");
+    if (count[k] == 0xffff)
+      throw Error("fracture coupling: a link crosses 65535 fractures or more");
     crossed_links += count[k] != 0;
     total += count[k];
   }
@@ -108,8 +110,8 @@ void cross_links(std::size_t n_links, LinkAt link, const SegmentIndex& index, co
       link(crossed[c], l);
       link_hits(index, {ps.x[l.i], ps.y[l.i]}, {ps.x[l.j], ps.y[l.j]}, tol, hits);
       for (std::size_t h = 0; h < hits.size(); ++h)
-        out[offset[c] + h] = {l.bond, std::min(l.i, l.j), std::max(l.i, l.j), hits[h].fracture,
-                              hits[h].segment, hits[h].global};
+        out[offset[c] + h] = {l.bond,           std::min(l.i, l.j), std::max(l.i, l.j),
+                              hits[h].fracture, hits[h].segment,    hits[h].global};
     }
   }
 }
@@ -189,9 +191,10 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
     ++rep.links_tested;
     const std::int32_t a = bonds.i[k], b = bonds.j[k];
     if (a < 0 || b < 0 || static_cast<std::size_t>(std::max(a, b)) >= np)
-      throw Error(fmt::format("fracture coupling: bond {} joins disks {} and {} but the model has "
-                              "{} disks",
-                              k, a, b, np));
+      throw Error(
+          fmt::format("fracture coupling: bond {} joins disks {} and {} but the model has "
+                      "{} disks",
+                      k, a, b, np));
     const double dx = ps.x[b] - ps.x[a], dy = ps.y[b] - ps.y[a];
     longest = std::max(longest, dx * dx + dy * dy);
   }
@@ -200,8 +203,10 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
   double cell = options.cell_size;
   if (!(cell > 0.0)) cell = 2.0 * std::max(longest, contact_reach);
   SegmentIndex index;
-  if (cell > 0.0) index.build(fractures, cell);
-  else index.build(fractures);
+  if (cell > 0.0)
+    index.build(fractures, cell);
+  else
+    index.build(fractures);
   rep.seconds_index = omp_get_wtime() - t0;
 
   // Intact bonds (states as before this call).
@@ -266,8 +271,8 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
   keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   auto& jp_keys = model.joint_pairs;
   if (!std::is_sorted(jp_keys.begin(), jp_keys.end())) std::sort(jp_keys.begin(), jp_keys.end());
-  const std::size_t before = static_cast<std::size_t>(
-      std::unique(jp_keys.begin(), jp_keys.end()) - jp_keys.begin());
+  const std::size_t before =
+      static_cast<std::size_t>(std::unique(jp_keys.begin(), jp_keys.end()) - jp_keys.begin());
   jp_keys.resize(before);
   std::vector<std::uint64_t> merged;
   merged.reserve(jp_keys.size() + keys.size());
@@ -294,7 +299,8 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
   // Report, grouped by fracture (a stable counting sort: within a fracture, bonds in bond
   // order, then touching pairs in pair order).
   rep.fractures.resize(fractures.size());
-  for (std::size_t f = 0; f < fractures.size(); ++f) rep.fractures[f].id = fractures.fractures[f].id;
+  for (std::size_t f = 0; f < fractures.size(); ++f)
+    rep.fractures[f].id = fractures.fractures[f].id;
   for (const Crossing& c : pairs) ++rep.fractures[c.fracture].pair_count;
   std::size_t next = 0;
   for (auto& fc : rep.fractures) {
@@ -317,7 +323,8 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
   // crosses it, a pair made joint by an earlier call keeps its plane.
   for (const JointPair& jp : rep.joint_pairs) {
     const auto k = static_cast<std::size_t>(
-        std::lower_bound(jp_keys.begin(), jp_keys.end(), Model::pair_key(jp.i, jp.j)) - jp_keys.begin());
+        std::lower_bound(jp_keys.begin(), jp_keys.end(), Model::pair_key(jp.i, jp.j)) -
+        jp_keys.begin());
     JointPlane& plane = model.joint_planes[k];
     if (!plane.recorded())
       plane = joint_plane(jp, model.touch_distance(jp.i, jp.j, model.bond_between(jp.i, jp.j)));
@@ -329,8 +336,10 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
     const auto tag = static_cast<std::uint32_t>(f);
     for (std::size_t k = fc.first_pair; k < fc.first_pair + fc.pair_count; ++k) {
       const JointPair& jp = rep.joint_pairs[k];
-      if (jp.bond >= 0) ++fc.removed_links;
-      else ++fc.joint_contacts;
+      if (jp.bond >= 0)
+        ++fc.removed_links;
+      else
+        ++fc.joint_contacts;
       for (std::int32_t d : {jp.i, jp.j})
         if (stamp[d] != tag) {
           stamp[d] = tag;

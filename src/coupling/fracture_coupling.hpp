@@ -40,8 +40,8 @@ struct JointPair {
   std::uint32_t segment = 0;   // segment of the fracture crossed (lowest index if several)
   std::int64_t bond = -1;      // the removed bond, or -1 for a touching unbonded pair
   std::int64_t fracture_id = 0;
-  Vec2 normal;                 // unit normal of that segment: its direction turned +90 degrees
-  Vec2 point;                  // crossing point on the link
+  Vec2 normal;  // unit normal of that segment: its direction turned +90 degrees
+  Vec2 point;   // crossing point on the link
   // Branch vector x_j - x_i at insertion, split along the normal and along the fracture
   // direction t = (n.y, -n.x), and its length.
   double normal_distance0 = 0.0;
@@ -58,16 +58,16 @@ struct FractureCoupling {
 };
 
 struct CouplingReport {
-  std::vector<FractureCoupling> fractures;   // one per fracture, in set order
+  std::vector<FractureCoupling> fractures;  // one per fracture, in set order
   // Grouped by fracture index; within a fracture, bonds in bond order, then touching pairs
   // in (i, j) order.
   std::vector<JointPair> joint_pairs;
-  std::vector<std::int32_t> joint_particles; // all disks marked joint by this call, sorted
-  std::size_t removed_links = 0;             // bonds whose state became removed
-  std::size_t joint_contact_pairs = 0;       // distinct unbonded pairs made joint
-  std::size_t joint_pair_keys_added = 0;     // keys new to Model::joint_pairs
-  std::size_t links_tested = 0;              // intact bonds
-  std::size_t contacts_tested = 0;           // touching unbonded pairs
+  std::vector<std::int32_t> joint_particles;  // all disks marked joint by this call, sorted
+  std::size_t removed_links = 0;              // bonds whose state became removed
+  std::size_t joint_contact_pairs = 0;        // distinct unbonded pairs made joint
+  std::size_t joint_pair_keys_added = 0;      // keys new to Model::joint_pairs
+  std::size_t links_tested = 0;               // intact bonds
+  std::size_t contacts_tested = 0;            // touching unbonded pairs
   double seconds_index = 0.0, seconds_bonds = 0.0, seconds_contacts = 0.0, seconds_apply = 0.0;
 
   // The joint pairs of fracture k (index in the set).

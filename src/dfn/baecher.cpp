@@ -13,10 +13,14 @@ namespace demdfn {
 
 const char* to_string(BaecherParams::Stop stop) {
   switch (stop) {
-    case BaecherParams::Stop::count: return "count";
-    case BaecherParams::Stop::poisson: return "poisson";
-    case BaecherParams::Stop::p20: return "p20";
-    case BaecherParams::Stop::p21: return "p21";
+    case BaecherParams::Stop::count:
+      return "count";
+    case BaecherParams::Stop::poisson:
+      return "poisson";
+    case BaecherParams::Stop::p20:
+      return "p20";
+    case BaecherParams::Stop::p21:
+      return "p21";
   }
   return "unknown";
 }
@@ -71,7 +75,8 @@ FractureSet generate_baecher(const BaecherParams& params, const Domain& domain,
   Rng rng(params.seed);
   const double area = domain.area();
   std::uint64_t to_draw = ~std::uint64_t{0};
-  if (params.stop == BaecherParams::Stop::poisson) to_draw = rng.poisson(params.intensity * region.area());
+  if (params.stop == BaecherParams::Stop::poisson)
+    to_draw = rng.poisson(params.intensity * region.area());
   std::uint64_t p20_goal = 0;
   if (params.stop == BaecherParams::Stop::p20)
     p20_goal = static_cast<std::uint64_t>(std::ceil(params.target * area - 1e-9));
@@ -83,22 +88,28 @@ FractureSet generate_baecher(const BaecherParams& params, const Domain& domain,
   std::int64_t next_extra_id = 0;  // unused: a segment clipped by a convex domain keeps one piece
   auto done = [&]() {
     switch (params.stop) {
-      case BaecherParams::Stop::count: return rep.kept >= params.count;
-      case BaecherParams::Stop::poisson: return rep.drawn >= to_draw;
-      case BaecherParams::Stop::p20: return rep.kept >= p20_goal;
-      case BaecherParams::Stop::p21: return length_inside_total / area >= params.target;
+      case BaecherParams::Stop::count:
+        return rep.kept >= params.count;
+      case BaecherParams::Stop::poisson:
+        return rep.drawn >= to_draw;
+      case BaecherParams::Stop::p20:
+        return rep.kept >= p20_goal;
+      case BaecherParams::Stop::p21:
+        return length_inside_total / area >= params.target;
     }
     return true;
   };
   while (!done()) {
     if (rep.drawn >= params.max_fractures)
-      throw Error(fmt::format("fracture generator: baecher: {} fractures drawn without reaching "
-                              "the {} target; check the target and the domain ({})",
-                              rep.drawn, to_string(params.stop), domain.describe()));
+      throw Error(
+          fmt::format("fracture generator: baecher: {} fractures drawn without reaching "
+                      "the {} target; check the target and the domain ({})",
+                      rep.drawn, to_string(params.stop), domain.describe()));
     if (rep.drawn >= 100000 && rep.kept * 10000 < rep.drawn)
-      throw Error(fmt::format("fracture generator: baecher: only {} of {} fractures drawn reach "
-                              "into the domain ({}); check the margin and the domain size",
-                              rep.kept, rep.drawn, domain.describe()));
+      throw Error(
+          fmt::format("fracture generator: baecher: only {} of {} fractures drawn reach "
+                      "into the domain ({}); check the margin and the domain size",
+                      rep.kept, rep.drawn, domain.describe()));
     ++rep.drawn;
     Vec2 c;
     if (region.shape == Domain::Shape::rectangle) {

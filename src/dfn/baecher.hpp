@@ -48,11 +48,11 @@ struct BaecherParams {
 const char* to_string(BaecherParams::Stop stop);
 
 struct BaecherReport {
-  std::uint64_t drawn = 0;            // centres drawn
-  std::uint64_t kept = 0;             // fractures in the result
-  std::uint64_t missed_domain = 0;    // drawn but entirely outside the domain
-  double p20 = 0.0;                   // kept / domain area
-  double p21 = 0.0;                   // length inside the domain / domain area
+  std::uint64_t drawn = 0;          // centres drawn
+  std::uint64_t kept = 0;           // fractures in the result
+  std::uint64_t missed_domain = 0;  // drawn but entirely outside the domain
+  double p20 = 0.0;                 // kept / domain area
+  double p21 = 0.0;                 // length inside the domain / domain area
 };
 
 // Generates the set in `domain` (the result's domain). Ids are 0, 1, ... in generation order.

@@ -12,8 +12,7 @@ bool clip_segment(Vec2 a, Vec2 b, const Domain& domain, double& t0, double& t1);
 
 // Pieces of `f` inside the domain (zero-length pieces dropped). Every piece keeps the set,
 // aperture and name of `f`; the first keeps its id, further pieces get `next_id++`.
-std::vector<Fracture> clip_fracture(const Fracture& f, const Domain& domain,
-                                    std::int64_t& next_id);
+std::vector<Fracture> clip_fracture(const Fracture& f, const Domain& domain, std::int64_t& next_id);
 
 // Length of the part of `f` inside the domain.
 double length_inside(const Fracture& f, const Domain& domain);

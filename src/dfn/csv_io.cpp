@@ -18,7 +18,8 @@ namespace demdfn {
 namespace {
 
 enum Column { c_x1, c_y1, c_x2, c_y2, c_set, c_id, c_aperture, c_count };
-constexpr std::array<const char*, c_count> kNames = {"x1", "y1", "x2", "y2", "set", "id", "aperture"};
+constexpr std::array<const char*, c_count> kNames = {"x1",  "y1", "x2",      "y2",
+                                                     "set", "id", "aperture"};
 
 std::string lower(std::string_view s) {
   std::string r(s);
@@ -73,9 +74,9 @@ FractureSet parse_csv(std::string_view text, const std::string& source,
         continue;
       }
       if (fields.size() < 4 || fields.size() > 6)
-        throw Error(located(source, line.number, 1,
-                            fmt::format("expected 4 to 6 fields x1,y1,x2,y2[,set][,id], found {}",
-                                        fields.size())));
+        throw Error(located(
+            source, line.number, 1,
+            fmt::format("expected 4 to 6 fields x1,y1,x2,y2[,set][,id], found {}", fields.size())));
       for (std::size_t k = 0; k < fields.size(); ++k) col[k] = static_cast<int>(k);
       expected_fields = fields.size();
     }
@@ -97,7 +98,8 @@ FractureSet parse_csv(std::string_view text, const std::string& source,
       for (int c = c_x1; c <= c_y2; ++c) {
         const CsvField& f = fields[col[c]];
         if (!parse_number(f.text, xy[c]))
-          fail(f.column, fmt::format("expected a number for {}, found {}", kNames[c], quoted(f.text)));
+          fail(f.column,
+               fmt::format("expected a number for {}, found {}", kNames[c], quoted(f.text)));
       }
       if (col[c_set] >= 0) {
         const CsvField& f = fields[col[c_set]];
@@ -113,8 +115,9 @@ FractureSet parse_csv(std::string_view text, const std::string& source,
         const CsvField& f = fields[col[c_aperture]];
         double a;
         if (!parse_number(f.text, a) || a < 0.0)
-          fail(f.column, fmt::format("expected a non-negative aperture (or an empty field), found {}",
-                                     quoted(f.text)));
+          fail(f.column,
+               fmt::format("expected a non-negative aperture (or an empty field), found {}",
+                           quoted(f.text)));
         else
           aperture = a;
       }
@@ -177,10 +180,11 @@ std::string format_csv(const FractureSet& set) {
   for (std::size_t k = 0; k < set.fractures.size(); ++k) {
     const auto [it, fresh] = seen.emplace(set.fractures[k].id, k);
     if (!fresh)
-      throw Error(fmt::format("csv export: fractures {} and {} share id {}; CSV rows of one "
-                              "fracture are joined by id, so ids must be unique (renumber them "
-                              "or use the json format)",
-                              it->second, k, set.fractures[k].id));
+      throw Error(
+          fmt::format("csv export: fractures {} and {} share id {}; CSV rows of one "
+                      "fracture are joined by id, so ids must be unique (renumber them "
+                      "or use the json format)",
+                      it->second, k, set.fractures[k].id));
   }
   bool any_aperture = false;
   for (const auto& f : set.fractures) any_aperture |= f.aperture.has_value();

@@ -22,7 +22,7 @@ struct ImageSettings {
   std::optional<std::string> grey;  // luminance, mean, red, green, blue, min-channel, max-channel
   std::optional<bool> stretch;
   // 2 smoothing and background correction
-  std::optional<double> smooth;                  // Gaussian sigma, px
+  std::optional<double> smooth;                   // Gaussian sigma, px
   std::optional<std::int64_t> background_median;  // odd kernel, px; 0 = off
   // 3 binarisation
   std::optional<std::string> threshold;  // "otsu", "adaptive" or a grey level 0..255 (as text)

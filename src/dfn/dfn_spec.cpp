@@ -20,8 +20,8 @@ namespace {
 LengthDistribution parse_length(const toml::node& n, const TomlTableReader& parent,
                                 std::string_view key) {
   if (n.is_number()) {
-    const double v = n.is_integer() ? static_cast<double>(n.as_integer()->get())
-                                    : n.as_floating_point()->get();
+    const double v =
+        n.is_integer() ? static_cast<double>(n.as_integer()->get()) : n.as_floating_point()->get();
     if (!(v > 0.0) || !std::isfinite(v)) parent.fail_node(n, key, "a constant length must be > 0");
     return LengthDistribution::constant(v);
   }
@@ -30,7 +30,9 @@ LengthDistribution parse_length(const toml::node& n, const TomlTableReader& pare
     parent.fail_node(n, key, "expected a number (constant length) or a table {distribution = ...}");
   TomlTableReader r(*t, parent.source(), fmt::format("{} {}", parent.prefix(), key));
   const auto dist = r.string("distribution");
-  if (!dist) r.fail_table("missing key 'distribution' (constant, uniform, exponential, lognormal, power_law)");
+  if (!dist)
+    r.fail_table(
+        "missing key 'distribution' (constant, uniform, exponential, lognormal, power_law)");
   LengthDistribution d;
   try {
     d.kind = parse_length_kind(*dist);
@@ -144,8 +146,10 @@ void parse_baecher(const TomlTableReader& r, DfnSpec& spec) {
     if (*s < 0) r.fail("seed", "must be >= 0");
     b.seed = static_cast<std::uint64_t>(*s);
   }
-  if (const toml::node* n = r.node("length")) b.length = parse_length(*n, r, "length");
-  else r.fail_table("missing key 'length' (a number, or a table {distribution = ...})");
+  if (const toml::node* n = r.node("length"))
+    b.length = parse_length(*n, r, "length");
+  else
+    r.fail_table("missing key 'length' (a number, or a table {distribution = ...})");
   if (r.has("orientation") && r.has("sets"))
     r.fail("sets", "give either an orientation table or [[dfn.sets]], not both");
   if (const toml::table* o = r.table("orientation")) {
@@ -167,8 +171,10 @@ void parse_baecher(const TomlTableReader& r, DfnSpec& spec) {
         if (*id < INT32_MIN || *id > INT32_MAX) sr.fail("id", "out of the 32-bit range");
         s.id = static_cast<std::int32_t>(*id);
       }
-      if (const toml::table* o = sr.table("orientation")) s.orientation = parse_orientation(*o, sr, "orientation");
-      else sr.fail_table("missing key 'orientation' (a table {distribution = ...})");
+      if (const toml::table* o = sr.table("orientation"))
+        s.orientation = parse_orientation(*o, sr, "orientation");
+      else
+        sr.fail_table("missing key 'orientation' (a table {distribution = ...})");
       if (const toml::node* ln = sr.node("length")) s.length = parse_length(*ln, sr, "length");
       b.sets.push_back(s);
     }
@@ -189,10 +195,12 @@ void parse_baecher(const TomlTableReader& r, DfnSpec& spec) {
 // The keys of kind = "image" that are pipeline settings, in the order of the pipeline.
 const std::vector<std::string_view>& image_setting_keys() {
   static const std::vector<std::string_view> keys = {
-      "grey", "stretch", "smooth", "background_median", "threshold", "fractures",
-      "adaptive_block", "adaptive_offset", "close", "fill_holes", "min_component", "thinning",
-      "spur", "junction_merge", "bridge", "join", "join_angle", "tolerance", "min_length",
-      "crop", "disc", "pixel_size", "width", "offset"};
+      "grey",       "stretch",        "smooth",         "background_median",
+      "threshold",  "fractures",      "adaptive_block", "adaptive_offset",
+      "close",      "fill_holes",     "min_component",  "thinning",
+      "spur",       "junction_merge", "bridge",         "join",
+      "join_angle", "tolerance",      "min_length",     "crop",
+      "disc",       "pixel_size",     "width",          "offset"};
   return keys;
 }
 
@@ -209,9 +217,12 @@ void parse_image(const TomlTableReader& r, DfnSpec& spec, const std::string& sou
   s.smooth = r.number("smooth");
   s.background_median = r.integer("background_median");
   if (const toml::node* n = r.node("threshold")) {
-    if (const auto* t = n->as_string()) s.threshold = t->get();
-    else if (n->is_number()) s.threshold = fmt::format("{}", *r.number("threshold"));
-    else r.fail_node(*n, "threshold", "expected \"otsu\", \"adaptive\" or a grey level 0..255");
+    if (const auto* t = n->as_string())
+      s.threshold = t->get();
+    else if (n->is_number())
+      s.threshold = fmt::format("{}", *r.number("threshold"));
+    else
+      r.fail_node(*n, "threshold", "expected \"otsu\", \"adaptive\" or a grey level 0..255");
   }
   s.fractures = r.string("fractures");
   s.adaptive_block = r.integer("adaptive_block");
@@ -232,15 +243,18 @@ void parse_image(const TomlTableReader& r, DfnSpec& spec, const std::string& sou
     s.crop = std::array<double, 4>{(*c)[0], (*c)[1], (*c)[2], (*c)[3]};
   if (const auto d = r.numbers("disc", 3, "[cx, cy, r] (px, y down)"))
     s.disc = std::array<double, 3>{(*d)[0], (*d)[1], (*d)[2]};
-  if (r.has("pixel_size") && r.has("width")) r.fail("width", "give either pixel_size or width, not both");
+  if (r.has("pixel_size") && r.has("width"))
+    r.fail("width", "give either pixel_size or width, not both");
   s.pixel_size = r.positive("pixel_size");
   s.width = r.positive("width");
   s.offset = r.point("offset");
   const bool scaled = s.pixel_size || s.width;
   const auto fit = r.boolean("fit");
   if (fit && *fit && scaled)
-    r.fail("fit", fmt::format("fit = true scales the image to the sample; {} gives the scale instead: "
-                              "give one of them", s.pixel_size ? "pixel_size" : "width"));
+    r.fail("fit",
+           fmt::format("fit = true scales the image to the sample; {} gives the scale instead: "
+                       "give one of them",
+                       s.pixel_size ? "pixel_size" : "width"));
   if (fit && !*fit && !scaled)
     r.fail("fit", "fit = false needs the scale: give pixel_size (m per pixel) or width (m)");
   im.fit = !scaled;
@@ -263,12 +277,18 @@ std::string image_key_hint(std::string_view key) {
 
 const char* to_string(DfnSpec::Kind kind) {
   switch (kind) {
-    case DfnSpec::Kind::single: return "single";
-    case DfnSpec::Kind::double_cracks: return "double";
-    case DfnSpec::Kind::baecher: return "baecher";
-    case DfnSpec::Kind::file: return "file";
-    case DfnSpec::Kind::list: return "list";
-    case DfnSpec::Kind::image: return "image";
+    case DfnSpec::Kind::single:
+      return "single";
+    case DfnSpec::Kind::double_cracks:
+      return "double";
+    case DfnSpec::Kind::baecher:
+      return "baecher";
+    case DfnSpec::Kind::file:
+      return "file";
+    case DfnSpec::Kind::list:
+      return "list";
+    case DfnSpec::Kind::image:
+      return "image";
   }
   return "unknown";
 }
@@ -280,13 +300,22 @@ DfnSpec parse_dfn_spec(const toml::table& entry, const std::string& source) {
   spec.line = r.line();
   const auto kind = r.string("kind");
   if (!kind) r.fail_table("missing key 'kind' (single, double, baecher, file, list or image)");
-  if (*kind == "single") spec.kind = DfnSpec::Kind::single;
-  else if (*kind == "double") spec.kind = DfnSpec::Kind::double_cracks;
-  else if (*kind == "baecher") spec.kind = DfnSpec::Kind::baecher;
-  else if (*kind == "file") spec.kind = DfnSpec::Kind::file;
-  else if (*kind == "list") spec.kind = DfnSpec::Kind::list;
-  else if (*kind == "image") spec.kind = DfnSpec::Kind::image;
-  else r.fail("kind", fmt::format("unknown kind '{}': expected single, double, baecher, file, list or image", *kind));
+  if (*kind == "single")
+    spec.kind = DfnSpec::Kind::single;
+  else if (*kind == "double")
+    spec.kind = DfnSpec::Kind::double_cracks;
+  else if (*kind == "baecher")
+    spec.kind = DfnSpec::Kind::baecher;
+  else if (*kind == "file")
+    spec.kind = DfnSpec::Kind::file;
+  else if (*kind == "list")
+    spec.kind = DfnSpec::Kind::list;
+  else if (*kind == "image")
+    spec.kind = DfnSpec::Kind::image;
+  else
+    r.fail("kind",
+           fmt::format("unknown kind '{}': expected single, double, baecher, file, list or image",
+                       *kind));
 
   std::vector<std::string_view> allowed = {"kind", "set", "aperture", "name"};
   auto add = [&](std::initializer_list<std::string_view> keys) {
@@ -320,9 +349,15 @@ DfnSpec parse_dfn_spec(const toml::table& entry, const std::string& source) {
       }
       add({"arrangement", "length", "dip", "centre", "clip"});
       switch (d.arrangement) {
-        case DoubleArrangement::collinear: add({"gap"}); break;
-        case DoubleArrangement::stacked: add({"spacing", "offset"}); break;
-        case DoubleArrangement::distant: add({"normal_separation", "along_separation"}); break;
+        case DoubleArrangement::collinear:
+          add({"gap"});
+          break;
+        case DoubleArrangement::stacked:
+          add({"spacing", "offset"});
+          break;
+        case DoubleArrangement::distant:
+          add({"normal_separation", "along_separation"});
+          break;
       }
       r.only(allowed, [&](std::string_view key) -> std::string {
         if (key == "gap") return "applies to arrangement = \"collinear\" only";
@@ -339,8 +374,9 @@ DfnSpec parse_dfn_spec(const toml::table& entry, const std::string& source) {
       d.spacing = r.positive("spacing");
       d.offset = r.number("offset");
       if (d.offset && !(std::abs(*d.offset) < d.length))
-        r.fail("offset", "must be smaller than the crack length in magnitude (the cracks must "
-                         "overlap in projection)");
+        r.fail("offset",
+               "must be smaller than the crack length in magnitude (the cracks must "
+               "overlap in projection)");
       d.normal_separation = r.non_negative("normal_separation");
       d.along_separation = r.non_negative("along_separation");
       break;
@@ -474,7 +510,9 @@ FractureSet build_fractures(const DfnSpec& spec, const Domain& domain, std::int6
   FractureSet set;
   try {
     switch (spec.kind) {
-      case DfnSpec::Kind::single: set = single_crack(spec.single, domain, first_id, spec.set); break;
+      case DfnSpec::Kind::single:
+        set = single_crack(spec.single, domain, first_id, spec.set);
+        break;
       case DfnSpec::Kind::double_cracks:
         set = double_cracks(spec.double_cracks, domain, first_id, spec.set);
         break;
@@ -499,8 +537,9 @@ FractureSet build_fractures(const DfnSpec& spec, const Domain& domain, std::int6
       }
       case DfnSpec::Kind::image: {
         if (!images)
-          throw Error("image entries are built by the image pipeline: use them in a run "
-                      "configuration, or extract the traces with `demdfn dfn from-image`");
+          throw Error(
+              "image entries are built by the image pipeline: use them in a run "
+              "configuration, or extract the traces with `demdfn dfn from-image`");
         set = images(spec, domain);
         std::int64_t k = first_id;
         for (auto& f : set.fractures) {

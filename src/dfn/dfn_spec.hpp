@@ -51,9 +51,9 @@ struct DfnFileSource {
 struct DfnSpec {
   enum class Kind { single, double_cracks, baecher, file, list, image };
   Kind kind = Kind::single;
-  std::string source;     // file the entry was read from
-  std::size_t line = 0;   // line of the entry
-  std::int32_t set = 0;   // set id of deterministic / file fractures without one
+  std::string source;              // file the entry was read from
+  std::size_t line = 0;            // line of the entry
+  std::int32_t set = 0;            // set id of deterministic / file fractures without one
   std::optional<double> aperture;  // given to every fracture of the entry
   std::string name;                // given to every fracture of the entry
   bool clip = false;               // truncate at the domain (baecher: see baecher.truncate)

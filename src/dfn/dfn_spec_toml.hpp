@@ -1,8 +1,9 @@
 // Internal: the TOML entry point of the [[dfn]] parser, for the run-configuration parser.
 // Kept out of dfn_spec.hpp so that toml++ stays a private dependency of the library.
 #pragma once
-#include <string>
 #include <toml++/toml.h>
+
+#include <string>
 
 #include "dfn/dfn_spec.hpp"
 

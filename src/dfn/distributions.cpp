@@ -18,9 +18,13 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using LK = LengthDistribution::Kind;
 using OK = OrientationDistribution::Kind;
 
-bool finite_positive(double v) { return v > 0.0 && std::isfinite(v); }
+bool finite_positive(double v) {
+  return v > 0.0 && std::isfinite(v);
+}
 
-double normal_cdf(double z) { return 0.5 * std::erfc(-z / std::numbers::sqrt2); }
+double normal_cdf(double z) {
+  return 0.5 * std::erfc(-z / std::numbers::sqrt2);
+}
 
 void lognormal_params(double mean, double sd, double& mu, double& sigma) {
   const double s2 = std::log1p((sd * sd) / (mean * mean));
@@ -47,9 +51,13 @@ double raw_pdf(const LengthDistribution& d, double x) {
   return std::exp(-0.5 * z * z) / (x * sigma * std::sqrt(2.0 * std::numbers::pi));
 }
 
-bool truncated(const LengthDistribution& d) { return d.min > 0.0 || d.max > 0.0; }
+bool truncated(const LengthDistribution& d) {
+  return d.min > 0.0 || d.max > 0.0;
+}
 
-double upper_limit(const LengthDistribution& d) { return d.max > 0.0 ? d.max : kInf; }
+double upper_limit(const LengthDistribution& d) {
+  return d.max > 0.0 ? d.max : kInf;
+}
 
 // Probability mass kept by the truncation of an exponential / log-normal.
 double kept_mass(const LengthDistribution& d) {
@@ -102,11 +110,16 @@ double power_moment(const LengthDistribution& d, int k) {
 
 const char* to_string(LengthDistribution::Kind kind) {
   switch (kind) {
-    case LK::constant: return "constant";
-    case LK::uniform: return "uniform";
-    case LK::exponential: return "exponential";
-    case LK::lognormal: return "lognormal";
-    case LK::power_law: return "power_law";
+    case LK::constant:
+      return "constant";
+    case LK::uniform:
+      return "uniform";
+    case LK::exponential:
+      return "exponential";
+    case LK::lognormal:
+      return "lognormal";
+    case LK::power_law:
+      return "power_law";
   }
   return "unknown";
 }
@@ -117,9 +130,10 @@ LengthDistribution::Kind parse_length_kind(const std::string& name) {
   if (name == "exponential") return LK::exponential;
   if (name == "lognormal" || name == "log-normal" || name == "log_normal") return LK::lognormal;
   if (name == "power_law" || name == "power-law" || name == "powerlaw") return LK::power_law;
-  throw Error(fmt::format("unknown length distribution '{}': expected one of constant, uniform, "
-                          "exponential, lognormal, power_law",
-                          name));
+  throw Error(
+      fmt::format("unknown length distribution '{}': expected one of constant, uniform, "
+                  "exponential, lognormal, power_law",
+                  name));
 }
 
 LengthDistribution LengthDistribution::constant(double v) {
@@ -197,8 +211,10 @@ void LengthDistribution::validate(const std::string& context) const {
 
 double LengthDistribution::sample(Rng& rng) const {
   switch (kind) {
-    case LK::constant: return value;
-    case LK::uniform: return rng.uniform(min, max);
+    case LK::constant:
+      return value;
+    case LK::uniform:
+      return rng.uniform(min, max);
     case LK::exponential: {
       // Inverse CDF of the exponential truncated to [min, max]: no rejection needed.
       const double span = upper_limit(*this) - min;
@@ -229,21 +245,26 @@ double LengthDistribution::sample(Rng& rng) const {
 
 double LengthDistribution::expected() const {
   switch (kind) {
-    case LK::constant: return value;
-    case LK::uniform: return 0.5 * (min + max);
+    case LK::constant:
+      return value;
+    case LK::uniform:
+      return 0.5 * (min + max);
     case LK::exponential:
     case LK::lognormal:
       if (kind == LK::lognormal && sd == 0.0) return mean;
       return truncated(*this) ? truncated_moment(*this, 1) : mean;
-    case LK::power_law: return power_moment(*this, 1);
+    case LK::power_law:
+      return power_moment(*this, 1);
   }
   return 0.0;
 }
 
 double LengthDistribution::variance() const {
   switch (kind) {
-    case LK::constant: return 0.0;
-    case LK::uniform: return (max - min) * (max - min) / 12.0;
+    case LK::constant:
+      return 0.0;
+    case LK::uniform:
+      return (max - min) * (max - min) / 12.0;
     case LK::exponential:
     case LK::lognormal: {
       if (kind == LK::lognormal && sd == 0.0) return 0.0;
@@ -261,18 +282,23 @@ double LengthDistribution::variance() const {
 
 double LengthDistribution::upper_bound() const {
   switch (kind) {
-    case LK::constant: return value;
+    case LK::constant:
+      return value;
     case LK::uniform:
-    case LK::power_law: return max;
-    case LK::exponential: return upper_limit(*this);
-    case LK::lognormal: return sd == 0.0 ? mean : upper_limit(*this);
+    case LK::power_law:
+      return max;
+    case LK::exponential:
+      return upper_limit(*this);
+    case LK::lognormal:
+      return sd == 0.0 ? mean : upper_limit(*this);
   }
   return kInf;
 }
 
 double LengthDistribution::cdf(double x) const {
   switch (kind) {
-    case LK::constant: return x >= value ? 1.0 : 0.0;
+    case LK::constant:
+      return x >= value ? 1.0 : 0.0;
     case LK::uniform:
       if (max == min) return x >= min ? 1.0 : 0.0;
       return std::clamp((x - min) / (max - min), 0.0, 1.0);
@@ -296,21 +322,28 @@ double LengthDistribution::cdf(double x) const {
 
 std::string LengthDistribution::describe() const {
   switch (kind) {
-    case LK::constant: return fmt::format("constant {}", value);
-    case LK::uniform: return fmt::format("uniform [{}, {}]", min, max);
-    case LK::exponential: return fmt::format("exponential mean {} on [{}, {}]", mean, min, upper_limit(*this));
+    case LK::constant:
+      return fmt::format("constant {}", value);
+    case LK::uniform:
+      return fmt::format("uniform [{}, {}]", min, max);
+    case LK::exponential:
+      return fmt::format("exponential mean {} on [{}, {}]", mean, min, upper_limit(*this));
     case LK::lognormal:
       return fmt::format("lognormal mean {} sd {} on [{}, {}]", mean, sd, min, upper_limit(*this));
-    case LK::power_law: return fmt::format("power law exponent {} on [{}, {}]", exponent, min, max);
+    case LK::power_law:
+      return fmt::format("power law exponent {} on [{}, {}]", exponent, min, max);
   }
   return "?";
 }
 
 const char* to_string(OrientationDistribution::Kind kind) {
   switch (kind) {
-    case OK::constant: return "constant";
-    case OK::uniform: return "uniform";
-    case OK::von_mises: return "von_mises";
+    case OK::constant:
+      return "constant";
+    case OK::uniform:
+      return "uniform";
+    case OK::von_mises:
+      return "von_mises";
   }
   return "unknown";
 }
@@ -319,9 +352,10 @@ OrientationDistribution::Kind parse_orientation_kind(const std::string& name) {
   if (name == "constant") return OK::constant;
   if (name == "uniform") return OK::uniform;
   if (name == "von_mises" || name == "von-mises" || name == "vonmises") return OK::von_mises;
-  throw Error(fmt::format("unknown orientation distribution '{}': expected one of constant, "
-                          "uniform, von_mises",
-                          name));
+  throw Error(
+      fmt::format("unknown orientation distribution '{}': expected one of constant, "
+                  "uniform, von_mises",
+                  name));
 }
 
 OrientationDistribution OrientationDistribution::constant(double dip) {
@@ -393,8 +427,10 @@ double sample_von_mises(Rng& rng, double kappa) {
 
 double OrientationDistribution::sample_deg(Rng& rng) const {
   switch (kind) {
-    case OK::constant: return axial_deg(mean_deg);
-    case OK::uniform: return axial_deg(rng.uniform(min_deg, max_deg));
+    case OK::constant:
+      return axial_deg(mean_deg);
+    case OK::uniform:
+      return axial_deg(rng.uniform(min_deg, max_deg));
     case OK::von_mises:
       return axial_deg(mean_deg + sample_von_mises(rng, kappa) * 180.0 / std::numbers::pi);
   }
@@ -403,9 +439,12 @@ double OrientationDistribution::sample_deg(Rng& rng) const {
 
 std::string OrientationDistribution::describe() const {
   switch (kind) {
-    case OK::constant: return fmt::format("constant {} deg", mean_deg);
-    case OK::uniform: return fmt::format("uniform [{}, {}] deg", min_deg, max_deg);
-    case OK::von_mises: return fmt::format("von Mises mean {} deg kappa {}", mean_deg, kappa);
+    case OK::constant:
+      return fmt::format("constant {} deg", mean_deg);
+    case OK::uniform:
+      return fmt::format("uniform [{}, {}] deg", min_deg, max_deg);
+    case OK::von_mises:
+      return fmt::format("von Mises mean {} deg kappa {}", mean_deg, kappa);
   }
   return "?";
 }

@@ -10,7 +10,9 @@
 namespace demdfn {
 namespace {
 
-bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\f' || c == '\v'; }
+bool is_separator(char c) {
+  return c == ' ' || c == '\t' || c == ',' || c == '\f' || c == '\v';
+}
 
 }  // namespace
 

@@ -28,9 +28,10 @@ Domain Domain::rectangle(double x0, double y0, double x1, double y1) {
   if (!(std::isfinite(x0) && std::isfinite(y0) && std::isfinite(x1) && std::isfinite(y1)))
     throw Error("domain: rectangle corners must be finite numbers");
   if (!(x1 > x0) || !(y1 > y0))
-    throw Error(fmt::format("domain: rectangle [{}, {}] x [{}, {}] is empty: give x0 < x1 and "
-                            "y0 < y1",
-                            x0, x1, y0, y1));
+    throw Error(
+        fmt::format("domain: rectangle [{}, {}] x [{}, {}] is empty: give x0 < x1 and "
+                    "y0 < y1",
+                    x0, x1, y0, y1));
   Domain d;
   d.shape = Shape::rectangle;
   d.x0 = x0;
@@ -82,7 +83,8 @@ bool Domain::contains_disc(Vec2 c, double r) const {
 }
 
 Domain Domain::grown(double margin) const {
-  if (shape == Shape::rectangle) return rectangle(x0 - margin, y0 - margin, x1 + margin, y1 + margin);
+  if (shape == Shape::rectangle)
+    return rectangle(x0 - margin, y0 - margin, x1 + margin, y1 + margin);
   return circle(centre, radius + margin);
 }
 
@@ -162,13 +164,14 @@ void FractureSet::validate(const std::string& context) const {
   for (std::size_t k = 0; k < fractures.size(); ++k) {
     const Fracture& f = fractures[k];
     if (f.points.size() < 2)
-      throw Error(fmt::format("{}: fracture {} (id {}) has {} point(s); a fracture needs at least "
-                              "two points",
-                              context, k, f.id, f.points.size()));
+      throw Error(
+          fmt::format("{}: fracture {} (id {}) has {} point(s); a fracture needs at least "
+                      "two points",
+                      context, k, f.id, f.points.size()));
     for (Vec2 p : f.points)
       if (!std::isfinite(p.x) || !std::isfinite(p.y))
-        throw Error(fmt::format("{}: fracture {} (id {}) has a non-finite coordinate", context, k,
-                                f.id));
+        throw Error(
+            fmt::format("{}: fracture {} (id {}) has a non-finite coordinate", context, k, f.id));
   }
 }
 

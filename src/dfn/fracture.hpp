@@ -27,8 +27,8 @@ struct Domain {
   enum class Shape : std::uint8_t { rectangle, circle };
   Shape shape = Shape::rectangle;
   double x0 = 0.0, y0 = 0.0, x1 = 1.0, y1 = 1.0;  // rectangle
-  Vec2 centre;                                     // circle
-  double radius = 0.0;                             // circle
+  Vec2 centre;                                    // circle
+  double radius = 0.0;                            // circle
 
   static Domain rectangle(double x0, double y0, double x1, double y1);
   static Domain circle(Vec2 centre, double radius);

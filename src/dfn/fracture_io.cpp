@@ -20,11 +20,16 @@ void ImportReport::note_skip(const std::string& why) {
 
 const char* to_string(FractureFormat format) {
   switch (format) {
-    case FractureFormat::csv: return "csv";
-    case FractureFormat::fracpaq: return "fracpaq";
-    case FractureFormat::geojson: return "geojson";
-    case FractureFormat::json: return "json";
-    case FractureFormat::vtp: return "vtp";
+    case FractureFormat::csv:
+      return "csv";
+    case FractureFormat::fracpaq:
+      return "fracpaq";
+    case FractureFormat::geojson:
+      return "geojson";
+    case FractureFormat::json:
+      return "json";
+    case FractureFormat::vtp:
+      return "vtp";
   }
   return "unknown";
 }
@@ -33,9 +38,10 @@ FractureFormat parse_fracture_format(const std::string& name) {
   for (FractureFormat f : {FractureFormat::csv, FractureFormat::fracpaq, FractureFormat::geojson,
                            FractureFormat::json, FractureFormat::vtp})
     if (name == to_string(f)) return f;
-  throw Error(fmt::format("unknown fracture format '{}': expected one of csv, fracpaq, geojson, "
-                          "json, vtp",
-                          name));
+  throw Error(
+      fmt::format("unknown fracture format '{}': expected one of csv, fracpaq, geojson, "
+                  "json, vtp",
+                  name));
 }
 
 FractureFormat format_from_path(const std::string& path) {
@@ -51,9 +57,10 @@ FractureFormat format_from_path(const std::string& path) {
   if (ext == "geojson") return FractureFormat::geojson;
   if (ext == "json") return FractureFormat::json;
   if (ext == "vtp") return FractureFormat::vtp;
-  throw Error(fmt::format("{}: cannot tell the fracture format from the extension '{}': use .csv, "
-                          ".txt (FracPaQ), .geojson, .json or .vtp, or name the format",
-                          path, ext.empty() ? "(none)" : "." + ext));
+  throw Error(
+      fmt::format("{}: cannot tell the fracture format from the extension '{}': use .csv, "
+                  ".txt (FracPaQ), .geojson, .json or .vtp, or name the format",
+                  path, ext.empty() ? "(none)" : "." + ext));
 }
 
 FractureSet parse_fractures(std::string_view text, FractureFormat format, const std::string& source,
@@ -65,14 +72,23 @@ FractureSet parse_fractures(std::string_view text, FractureFormat format, const 
   rep.format = format;
   FractureSet set;
   switch (format) {
-    case FractureFormat::csv: set = parse_csv(text, source, options, rep); break;
-    case FractureFormat::fracpaq: set = parse_fracpaq(text, source, options, rep); break;
-    case FractureFormat::geojson: set = parse_geojson(text, source, options, rep); break;
-    case FractureFormat::json: set = parse_json(text, source, options, rep); break;
+    case FractureFormat::csv:
+      set = parse_csv(text, source, options, rep);
+      break;
+    case FractureFormat::fracpaq:
+      set = parse_fracpaq(text, source, options, rep);
+      break;
+    case FractureFormat::geojson:
+      set = parse_geojson(text, source, options, rep);
+      break;
+    case FractureFormat::json:
+      set = parse_json(text, source, options, rep);
+      break;
     case FractureFormat::vtp:
-      throw Error(fmt::format("{}: the vtp format is write-only (for ParaView); import csv, "
-                              "fracpaq, geojson or json",
-                              source));
+      throw Error(
+          fmt::format("{}: the vtp format is write-only (for ParaView); import csv, "
+                      "fracpaq, geojson or json",
+                      source));
   }
   rep.fractures = set.size();
   rep.segments = set.segment_count();
@@ -89,11 +105,16 @@ FractureSet read_fractures(const std::string& path, std::optional<FractureFormat
 
 std::string format_fractures(const FractureSet& set, FractureFormat format) {
   switch (format) {
-    case FractureFormat::csv: return format_csv(set);
-    case FractureFormat::fracpaq: return format_fracpaq(set);
-    case FractureFormat::geojson: return format_geojson(set);
-    case FractureFormat::json: return format_json(set);
-    case FractureFormat::vtp: return format_vtp(set);
+    case FractureFormat::csv:
+      return format_csv(set);
+    case FractureFormat::fracpaq:
+      return format_fracpaq(set);
+    case FractureFormat::geojson:
+      return format_geojson(set);
+    case FractureFormat::json:
+      return format_json(set);
+    case FractureFormat::vtp:
+      return format_vtp(set);
   }
   return {};
 }

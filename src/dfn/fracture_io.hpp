@@ -34,12 +34,12 @@ struct ImportOptions {
 struct ImportReport {
   std::string source;
   FractureFormat format = FractureFormat::csv;
-  std::size_t records = 0;     // lines / rows / features read (data only)
-  std::size_t fractures = 0;   // fractures in the result
+  std::size_t records = 0;    // lines / rows / features read (data only)
+  std::size_t fractures = 0;  // fractures in the result
   std::size_t segments = 0;
-  std::size_t skipped = 0;     // records skipped (skip_invalid)
+  std::size_t skipped = 0;                   // records skipped (skip_invalid)
   std::size_t duplicate_points_removed = 0;  // repeated consecutive vertices dropped
-  bool header = false;         // csv: a header row was found
+  bool header = false;                       // csv: a header row was found
   std::vector<std::string> skipped_reasons;  // the first 20 messages
 
   void note_skip(const std::string& why);

@@ -40,7 +40,8 @@ json parse_or_throw(std::string_view text, const std::string& source) {
     std::string what = e.what();
     const auto pos = what.find("syntax error");
     if (pos != std::string::npos) what = what.substr(pos);
-    throw Error(fmt::format("{}: line {}, column {}: invalid JSON: {}", source, line, column, what));
+    throw Error(
+        fmt::format("{}: line {}, column {}: invalid JSON: {}", source, line, column, what));
   }
 }
 
@@ -71,8 +72,7 @@ Vec2 position_at(const json& v, const std::string& source, const std::string& pa
 // Points of a line string; consecutive duplicates dropped (and counted).
 std::vector<Vec2> line_at(const json& v, const std::string& source, const std::string& path,
                           ImportReport& report, bool dedupe = true) {
-  if (!v.is_array())
-    fail_at(source, path, "expected an array of positions [[x, y], ...]");
+  if (!v.is_array()) fail_at(source, path, "expected an array of positions [[x, y], ...]");
   std::vector<Vec2> pts;
   for (std::size_t k = 0; k < v.size(); ++k) {
     const Vec2 p = position_at(v[k], source, fmt::format("{}[{}]", path, k));
@@ -82,7 +82,8 @@ std::vector<Vec2> line_at(const json& v, const std::string& source, const std::s
     }
     pts.push_back(p);
   }
-  if (pts.size() < 2 || (!dedupe && pts.size() == 2 && pts[0].x == pts[1].x && pts[0].y == pts[1].y))
+  if (pts.size() < 2 ||
+      (!dedupe && pts.size() == 2 && pts[0].x == pts[1].x && pts[0].y == pts[1].y))
     fail_at(source, path,
             fmt::format("expected at least two distinct positions, found {}", pts.size()));
   return pts;
@@ -223,8 +224,10 @@ FractureSet parse_geojson_value(const json& root, const std::string& source,
       Fracture proto;
       bool id_given = false;
       const json* idv = nullptr;
-      if (props && props->contains("id")) idv = &(*props)["id"];
-      else if (feat.contains("id") && feat["id"].is_number_integer()) idv = &feat["id"];
+      if (props && props->contains("id"))
+        idv = &(*props)["id"];
+      else if (feat.contains("id") && feat["id"].is_number_integer())
+        idv = &feat["id"];
       if (idv) {
         proto.id = integer_at(*idv, source, path + ".properties.id");
         id_given = true;
@@ -232,7 +235,8 @@ FractureSet parse_geojson_value(const json& root, const std::string& source,
       if (props) {
         if (props->contains("set")) {
           const std::int64_t s = integer_at((*props)["set"], source, path + ".properties.set");
-          if (s < INT32_MIN || s > INT32_MAX) fail_at(source, path + ".properties.set", "out of range");
+          if (s < INT32_MIN || s > INT32_MAX)
+            fail_at(source, path + ".properties.set", "out of range");
           proto.set = static_cast<std::int32_t>(s);
         }
         if (props->contains("aperture") && !(*props)["aperture"].is_null())
@@ -331,10 +335,9 @@ FractureSet parse_json_value(const json& root, const std::string& source,
       check_keys(d, {"shape", "x0", "y0", "x1", "y1"}, source, "domain");
       for (const char* k : {"x0", "y0", "x1", "y1"})
         if (!d.contains(k)) fail_at(source, fmt::format("domain.{}", k), "missing");
-      out.domain = Domain::rectangle(number_at(d["x0"], source, "domain.x0"),
-                                     number_at(d["y0"], source, "domain.y0"),
-                                     number_at(d["x1"], source, "domain.x1"),
-                                     number_at(d["y1"], source, "domain.y1"));
+      out.domain = Domain::rectangle(
+          number_at(d["x0"], source, "domain.x0"), number_at(d["y0"], source, "domain.y0"),
+          number_at(d["x1"], source, "domain.x1"), number_at(d["y1"], source, "domain.y1"));
     } else if (shape == "circle") {
       check_keys(d, {"shape", "centre", "radius"}, source, "domain");
       if (!d.contains("centre") || !d.contains("radius"))
@@ -365,7 +368,8 @@ FractureSet parse_json_value(const json& root, const std::string& source,
       }
       if (!f.contains("points")) fail_at(source, path + ".points", "missing");
       fr.points = line_at(f["points"], source, path + ".points", report, false);
-      if (f.contains("aperture")) fr.aperture = number_at(f["aperture"], source, path + ".aperture");
+      if (f.contains("aperture"))
+        fr.aperture = number_at(f["aperture"], source, path + ".aperture");
       if (f.contains("name")) {
         if (!f["name"].is_string()) fail_at(source, path + ".name", "expected a string");
         fr.name = f["name"];

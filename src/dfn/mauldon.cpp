@@ -23,10 +23,11 @@ std::vector<MauldonEstimate> mauldon_estimates(const FractureSet& set,
       throw Error(fmt::format("Mauldon circle {}: radius {} must be positive and the centre finite",
                               k, c.radius));
     if (!area.contains_disc(c.centre, c.radius))
-      throw Error(fmt::format("Mauldon circle {} (centre ({}, {}), radius {}) is not inside the "
-                              "mapped area, {}: traces beyond the map would be missing; move or "
-                              "shrink the circle, or give the right area",
-                              k, c.centre.x, c.centre.y, c.radius, area.describe()));
+      throw Error(
+          fmt::format("Mauldon circle {} (centre ({}, {}), radius {}) is not inside the "
+                      "mapped area, {}: traces beyond the map would be missing; move or "
+                      "shrink the circle, or give the right area",
+                      k, c.centre.x, c.centre.y, c.radius, area.describe()));
   }
   SegmentIndex index;
   index.build(set);

@@ -25,7 +25,7 @@ struct MauldonEstimate {
   std::size_t intersections = 0;  // m
   double p21 = 0.0;
   double p20 = 0.0;
-  double mean_length = 0.0;       // NaN when n = 0
+  double mean_length = 0.0;  // NaN when n = 0
   bool mean_length_defined = false;
 };
 

@@ -24,9 +24,12 @@ void check_finite(double v, const char* what, const char* name) {
 
 const char* to_string(DoubleArrangement a) {
   switch (a) {
-    case DoubleArrangement::distant: return "distant";
-    case DoubleArrangement::collinear: return "collinear";
-    case DoubleArrangement::stacked: return "stacked";
+    case DoubleArrangement::distant:
+      return "distant";
+    case DoubleArrangement::collinear:
+      return "collinear";
+    case DoubleArrangement::stacked:
+      return "stacked";
   }
   return "unknown";
 }
@@ -35,9 +38,10 @@ DoubleArrangement parse_double_arrangement(const std::string& name) {
   if (name == "distant") return DoubleArrangement::distant;
   if (name == "collinear") return DoubleArrangement::collinear;
   if (name == "stacked") return DoubleArrangement::stacked;
-  throw Error(fmt::format("unknown double-crack arrangement '{}': expected one of distant, "
-                          "collinear, stacked",
-                          name));
+  throw Error(
+      fmt::format("unknown double-crack arrangement '{}': expected one of distant, "
+                  "collinear, stacked",
+                  name));
 }
 
 FractureSet single_crack(const SingleCrackParams& p, const Domain& domain, std::int64_t first_id,
@@ -66,7 +70,8 @@ FractureSet double_cracks(const DoubleCrackParams& p, const Domain& domain, std:
     case DoubleArrangement::collinear: {
       const double g = p.gap.value_or(kDefaultCollinearGap * L);
       if (!(g >= 0.0) || !std::isfinite(g))
-        throw Error(fmt::format("double cracks (collinear): gap {} must be >= 0 (0: tips touch)", g));
+        throw Error(
+            fmt::format("double cracks (collinear): gap {} must be >= 0 (0: tips touch)", g));
       c1 = c - (0.5 * (L + g)) * t;
       c2 = c + (0.5 * (L + g)) * t;
       break;
@@ -77,10 +82,11 @@ FractureSet double_cracks(const DoubleCrackParams& p, const Domain& domain, std:
       if (!(s > 0.0) || !std::isfinite(s))
         throw Error(fmt::format("double cracks (stacked): spacing {} must be positive", s));
       if (!(std::abs(o) < L))
-        throw Error(fmt::format("double cracks (stacked): offset {} must be smaller than the "
-                                "crack length {} in magnitude so that the cracks overlap in "
-                                "projection",
-                                o, L));
+        throw Error(
+            fmt::format("double cracks (stacked): offset {} must be smaller than the "
+                        "crack length {} in magnitude so that the cracks overlap in "
+                        "projection",
+                        o, L));
       c1 = c - (0.5 * s) * n - (0.5 * o) * t;
       c2 = c + (0.5 * s) * n + (0.5 * o) * t;
       break;
@@ -91,8 +97,9 @@ FractureSet double_cracks(const DoubleCrackParams& p, const Domain& domain, std:
       if (!(bn >= 0.0) || !(at >= 0.0) || !std::isfinite(bn + at))
         throw Error("double cracks (distant): separations must be >= 0 and finite");
       if (bn == 0.0 && at < L)
-        throw Error("double cracks (distant): the cracks overlap; give a normal separation > 0 "
-                    "or an along-crack separation >= the length");
+        throw Error(
+            "double cracks (distant): the cracks overlap; give a normal separation > 0 "
+            "or an along-crack separation >= the length");
       c1 = c - (0.5 * at) * t - (0.5 * bn) * n;
       c2 = c + (0.5 * at) * t + (0.5 * bn) * n;
       break;
@@ -114,9 +121,10 @@ FractureSet explicit_segments(const std::vector<std::array<double, 4>>& segments
       if (!std::isfinite(v))
         throw Error(fmt::format("explicit segment {}: coordinates must be finite", k));
     if (s[0] == s[2] && s[1] == s[3])
-      throw Error(fmt::format("explicit segment {}: both end points are ({}, {}); a fracture "
-                              "needs positive length",
-                              k, s[0], s[1]));
+      throw Error(
+          fmt::format("explicit segment {}: both end points are ({}, {}); a fracture "
+                      "needs positive length",
+                      k, s[0], s[1]));
     Fracture f;
     f.id = first_id + static_cast<std::int64_t>(k);
     f.set = set;

@@ -20,10 +20,10 @@
 
 namespace demdfn {
 
-inline constexpr double kDefaultCollinearGap = 0.2;     // g / L
-inline constexpr double kDefaultStackedSpacing = 0.2;   // s / L
-inline constexpr double kDefaultDistantNormal = 0.5;    // b / D
-inline constexpr double kDefaultDistantAlong = 0.25;    // a / D
+inline constexpr double kDefaultCollinearGap = 0.2;    // g / L
+inline constexpr double kDefaultStackedSpacing = 0.2;  // s / L
+inline constexpr double kDefaultDistantNormal = 0.5;   // b / D
+inline constexpr double kDefaultDistantAlong = 0.25;   // a / D
 
 struct SingleCrackParams {
   double length = 0.0;
@@ -40,10 +40,10 @@ struct DoubleCrackParams {
   DoubleArrangement arrangement = DoubleArrangement::collinear;
   double length = 0.0;  // each crack
   double dip_deg = 0.0;
-  std::optional<Vec2> centre;             // middle of the pair; default: middle of the domain
-  std::optional<double> gap;              // collinear tip gap
-  std::optional<double> spacing;          // stacked normal spacing
-  std::optional<double> offset;           // stacked shift along the crack of the second crack
+  std::optional<Vec2> centre;               // middle of the pair; default: middle of the domain
+  std::optional<double> gap;                // collinear tip gap
+  std::optional<double> spacing;            // stacked normal spacing
+  std::optional<double> offset;             // stacked shift along the crack of the second crack
   std::optional<double> normal_separation;  // distant
   std::optional<double> along_separation;   // distant
 };

@@ -56,7 +56,9 @@ inline void grow_expansion(double* e, int n, double b) {
   e[n] = q;
 }
 
-int sign_of(double v) { return (v > 0.0) - (v < 0.0); }
+int sign_of(double v) {
+  return (v > 0.0) - (v < 0.0);
+}
 
 int orient2d_exact(Vec2 a, Vec2 b, Vec2 c) {
   // det = (ax - cx)(by - cy) - (ay - cy)(bx - cx), every difference split exactly in two.
@@ -96,7 +98,9 @@ double param_on(Vec2 p, Vec2 a, Vec2 b) {
   return std::clamp(dot(p - a, d) / l2, 0.0, 1.0);
 }
 
-bool same_point(Vec2 a, Vec2 b) { return a.x == b.x && a.y == b.y; }
+bool same_point(Vec2 a, Vec2 b) {
+  return a.x == b.x && a.y == b.y;
+}
 
 // Exact test of a point against a closed segment (which may itself be a point).
 bool point_on_segment(Vec2 p, Vec2 a, Vec2 b) {
@@ -155,10 +159,14 @@ int orient2d(Vec2 a, Vec2 b, Vec2 c) {
 
 const char* to_string(IntersectionKind kind) {
   switch (kind) {
-    case IntersectionKind::none: return "none";
-    case IntersectionKind::crossing: return "crossing";
-    case IntersectionKind::touching: return "touching";
-    case IntersectionKind::overlap: return "overlap";
+    case IntersectionKind::none:
+      return "none";
+    case IntersectionKind::crossing:
+      return "crossing";
+    case IntersectionKind::touching:
+      return "touching";
+    case IntersectionKind::overlap:
+      return "overlap";
   }
   return "unknown";
 }

@@ -59,8 +59,9 @@ DfnStatistics compute_statistics(const FractureSet& set, const StatisticsOptions
   } else {
     const Box b = set.bounds();
     if (b.empty() || !(b.width() > 0.0) || !(b.height() > 0.0))
-      throw Error("fracture statistics: the set has no domain and its bounding box has no area; "
-                  "give an area");
+      throw Error(
+          "fracture statistics: the set has no domain and its bounding box has no area; "
+          "give an area");
     st.area = Domain::rectangle(b.x0, b.y0, b.x1, b.y1);
     st.area_source = "bounding box";
   }

@@ -35,7 +35,7 @@ Histogram histogram(const std::vector<double>& values, const std::vector<double>
                     double lo, double hi, std::size_t bins);
 
 struct StatisticsOptions {
-  std::optional<Domain> area;        // default: the set's domain, else its bounding box
+  std::optional<Domain> area;  // default: the set's domain, else its bounding box
   std::size_t length_bins = 20;
   std::size_t orientation_bins = 18;  // over [0, 180)
   double node_tolerance = 0.0;        // topology tolerance (see topology.hpp)
@@ -52,12 +52,12 @@ struct DfnStatistics {
   double length_in_area = 0.0;
   double p20 = 0.0, p21 = 0.0;
   SummaryStats length;
-  SummaryStats orientation;             // degrees in [0, 180)
+  SummaryStats orientation;                // degrees in [0, 180)
   double orientation_circular_mean = 0.0;  // degrees in [0, 180)
   double orientation_circular_sd = 0.0;    // degrees
   double orientation_resultant = 0.0;      // mean resultant length of the doubled angles, [0, 1]
   Histogram length_histogram;
-  Histogram orientation_histogram;         // counts and length-weighted
+  Histogram orientation_histogram;  // counts and length-weighted
   Topology topology;
 };
 

@@ -11,11 +11,13 @@ namespace {
 
 using json = nlohmann::json;
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+json number_or_null(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
 
 json summary(const SummaryStats& s) {
-  return {{"count", s.count}, {"mean", s.mean},     {"sd", s.sd},
-          {"min", s.min},     {"max", s.max},       {"median", s.median}};
+  return {{"count", s.count}, {"mean", s.mean}, {"sd", s.sd},
+          {"min", s.min},     {"max", s.max},   {"median", s.median}};
 }
 
 json hist(const Histogram& h) {
@@ -24,9 +26,11 @@ json hist(const Histogram& h) {
 
 json domain_json(const Domain& d) {
   if (d.shape == Domain::Shape::rectangle)
-    return {{"shape", "rectangle"}, {"x0", d.x0}, {"y0", d.y0}, {"x1", d.x1}, {"y1", d.y1},
-            {"area", d.area()}};
-  return {{"shape", "circle"}, {"centre", {d.centre.x, d.centre.y}}, {"radius", d.radius},
+    return {{"shape", "rectangle"}, {"x0", d.x0}, {"y0", d.y0},
+            {"x1", d.x1},           {"y1", d.y1}, {"area", d.area()}};
+  return {{"shape", "circle"},
+          {"centre", {d.centre.x, d.centre.y}},
+          {"radius", d.radius},
           {"area", d.area()}};
 }
 
@@ -75,29 +79,31 @@ std::string statistics_text(const DfnStatistics& st, const std::vector<MauldonEs
   std::string o;
   o += fmt::format("area: {} ({}), {:.6g} square units\n", st.area.describe(), st.area_source,
                    st.area.area());
-  o += fmt::format("fractures: {} in the set ({} segments), {} reaching into the area, {} "
-                   "midpoints inside\n",
-                   st.fractures_total, st.segments_total, st.fractures_in_area,
-                   st.midpoints_in_area);
+  o += fmt::format(
+      "fractures: {} in the set ({} segments), {} reaching into the area, {} "
+      "midpoints inside\n",
+      st.fractures_total, st.segments_total, st.fractures_in_area, st.midpoints_in_area);
   o += fmt::format("P20 = {:.6g}  P21 = {:.6g}  (length inside {:.6g})\n", st.p20, st.p21,
                    st.length_in_area);
   o += fmt::format("length: mean {:.6g} sd {:.6g} min {:.6g} median {:.6g} max {:.6g}\n",
                    st.length.mean, st.length.sd, st.length.min, st.length.median, st.length.max);
-  o += fmt::format("orientation (deg, [0, 180)): mean {:.4g} sd {:.4g} min {:.4g} max {:.4g}; "
-                   "axial circular mean {:.4g} sd {:.4g}\n",
-                   st.orientation.mean, st.orientation.sd, st.orientation.min, st.orientation.max,
-                   st.orientation_circular_mean, st.orientation_circular_sd);
+  o += fmt::format(
+      "orientation (deg, [0, 180)): mean {:.4g} sd {:.4g} min {:.4g} max {:.4g}; "
+      "axial circular mean {:.4g} sd {:.4g}\n",
+      st.orientation.mean, st.orientation.sd, st.orientation.min, st.orientation.max,
+      st.orientation_circular_mean, st.orientation_circular_sd);
   const Topology& t = st.topology;
   o += fmt::format("nodes: I {}  Y {}  X {}  (connections per line {:.4g}, per branch {:.4g})\n",
                    t.i_nodes, t.y_nodes, t.x_nodes, t.connections_per_line,
                    t.connections_per_branch);
   for (const auto& e : circles)
-    o += fmt::format("Mauldon circle ({}, {}) r {}: n = {} ends, m = {} intersections -> P21 = "
-                     "{:.6g}, P20 = {:.6g}, mean length = {}\n",
-                     e.circle.centre.x, e.circle.centre.y, e.circle.radius, e.ends_inside,
-                     e.intersections, e.p21, e.p20,
-                     e.mean_length_defined ? fmt::format("{:.6g}", e.mean_length)
-                                           : std::string("undefined (n = 0)"));
+    o += fmt::format(
+        "Mauldon circle ({}, {}) r {}: n = {} ends, m = {} intersections -> P21 = "
+        "{:.6g}, P20 = {:.6g}, mean length = {}\n",
+        e.circle.centre.x, e.circle.centre.y, e.circle.radius, e.ends_inside, e.intersections,
+        e.p21, e.p20,
+        e.mean_length_defined ? fmt::format("{:.6g}", e.mean_length)
+                              : std::string("undefined (n = 0)"));
   return o;
 }
 

@@ -12,7 +12,7 @@
 namespace demdfn {
 
 struct TextLine {
-  std::string_view text;  // without the line ending
+  std::string_view text;   // without the line ending
   std::size_t number = 0;  // 1-based
 };
 

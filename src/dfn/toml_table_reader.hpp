@@ -3,6 +3,7 @@
 // table and key, and the rule broken: "cfg.toml: line 3, column 10: [[dfn]] length: must be > 0".
 #pragma once
 #include <fmt/core.h>
+#include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <toml++/toml.h>
 #include <vector>
 
 #include "core/error.hpp"
@@ -36,7 +36,8 @@ class TomlTableReader {
   }
   [[noreturn]] void fail_table(const std::string& rule) const {
     const auto& b = t_.source().begin;
-    throw Error(fmt::format("{}: line {}, column {}: {}: {}", source_, b.line, b.column, prefix_, rule));
+    throw Error(
+        fmt::format("{}: line {}, column {}: {}: {}", source_, b.line, b.column, prefix_, rule));
   }
 
   bool has(std::string_view key) const { return t_.contains(key); }
@@ -45,9 +46,12 @@ class TomlTableReader {
     const toml::node* n = t_.get(key);
     if (!n) return std::nullopt;
     double v;
-    if (auto f = n->as_floating_point()) v = f->get();
-    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-    else fail_node(*n, key, fmt::format("expected a number, found a {}", type_name(*n)));
+    if (auto f = n->as_floating_point())
+      v = f->get();
+    else if (auto i = n->as_integer())
+      v = static_cast<double>(i->get());
+    else
+      fail_node(*n, key, fmt::format("expected a number, found a {}", type_name(*n)));
     if (!std::isfinite(v)) fail_node(*n, key, "expected a finite number");
     return v;
   }
@@ -97,9 +101,12 @@ class TomlTableReader {
                                     const char* shape) const {
     std::vector<double> out;
     for (const toml::node& e : a) {
-      if (auto f = e.as_floating_point()) out.push_back(f->get());
-      else if (auto i = e.as_integer()) out.push_back(static_cast<double>(i->get()));
-      else fail_node(e, key, fmt::format("expected numbers {}, found a {}", shape, type_name(e)));
+      if (auto f = e.as_floating_point())
+        out.push_back(f->get());
+      else if (auto i = e.as_integer())
+        out.push_back(static_cast<double>(i->get()));
+      else
+        fail_node(e, key, fmt::format("expected numbers {}, found a {}", shape, type_name(e)));
       if (!std::isfinite(out.back())) fail_node(e, key, "expected finite numbers");
     }
     return out;
@@ -126,8 +133,7 @@ class TomlTableReader {
       std::string extra = hint(key);
       std::string list;
       for (auto a : allowed) list += fmt::format("{}{}", list.empty() ? "" : ", ", a);
-      fail_node(v, key,
-                extra.empty() ? fmt::format("unknown key; allowed here: {}", list) : extra);
+      fail_node(v, key, extra.empty() ? fmt::format("unknown key; allowed here: {}", list) : extra);
     }
   }
   void only(const std::vector<std::string_view>& allowed) const {
@@ -141,13 +147,20 @@ class TomlTableReader {
  private:
   static const char* type_name(const toml::node& n) {
     switch (n.type()) {
-      case toml::node_type::string: return "string";
-      case toml::node_type::integer: return "integer";
-      case toml::node_type::floating_point: return "float";
-      case toml::node_type::boolean: return "boolean";
-      case toml::node_type::array: return "array";
-      case toml::node_type::table: return "table";
-      default: return "date/time";
+      case toml::node_type::string:
+        return "string";
+      case toml::node_type::integer:
+        return "integer";
+      case toml::node_type::floating_point:
+        return "float";
+      case toml::node_type::boolean:
+        return "boolean";
+      case toml::node_type::array:
+        return "array";
+      case toml::node_type::table:
+        return "table";
+      default:
+        return "date/time";
     }
   }
   const toml::table& t_;

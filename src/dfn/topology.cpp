@@ -32,9 +32,12 @@ struct UnionFind {
 
 const char* to_string(NodeType type) {
   switch (type) {
-    case NodeType::I: return "I";
-    case NodeType::Y: return "Y";
-    case NodeType::X: return "X";
+    case NodeType::I:
+      return "I";
+    case NodeType::Y:
+      return "Y";
+    case NodeType::X:
+      return "X";
   }
   return "?";
 }
@@ -46,8 +49,8 @@ Topology classify_nodes(const FractureSet& set, double tol, const Domain* area) 
   std::vector<std::uint32_t> cand;
   const auto& fr = set.fractures;
   auto is_end = [&](std::uint32_t f, Vec2 p) {
-    return !fr[f].points.empty() && (close_to(p, fr[f].points.front(), tol) ||
-                                     close_to(p, fr[f].points.back(), tol));
+    return !fr[f].points.empty() &&
+           (close_to(p, fr[f].points.front(), tol) || close_to(p, fr[f].points.back(), tol));
   };
 
   // Ends: I when free, else candidates for Y nodes.
@@ -80,11 +83,13 @@ Topology classify_nodes(const FractureSet& set, double tol, const Domain* area) 
   std::vector<std::size_t> order(joined.size());
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return joined[a].p.x < joined[b].p.x || (joined[a].p.x == joined[b].p.x && joined[a].p.y < joined[b].p.y);
+    return joined[a].p.x < joined[b].p.x ||
+           (joined[a].p.x == joined[b].p.x && joined[a].p.y < joined[b].p.y);
   });
   UnionFind uf(joined.size());
   for (std::size_t a = 0; a < order.size(); ++a)
-    for (std::size_t b = a + 1; b < order.size() && joined[order[b]].p.x - joined[order[a]].p.x <= tol; ++b)
+    for (std::size_t b = a + 1;
+         b < order.size() && joined[order[b]].p.x - joined[order[a]].p.x <= tol; ++b)
       if (close_to(joined[order[a]].p, joined[order[b]].p, tol)) uf.unite(order[a], order[b]);
   for (std::size_t k = 0; k < joined.size(); ++k)
     if (uf.find(k) == k && (!area || area->contains(joined[k].p)))
@@ -102,7 +107,8 @@ Topology classify_nodes(const FractureSet& set, double tol, const Domain* area) 
     for (std::uint32_t m : cand) {
       const std::uint32_t fb = index.fracture(m);
       if (fb <= fa) continue;
-      const SegmentIntersection s = intersect_segments(index.a(k), index.b(k), index.a(m), index.b(m), tol);
+      const SegmentIntersection s =
+          intersect_segments(index.a(k), index.b(k), index.a(m), index.b(m), tol);
       if (!s.intersects()) continue;
       if (s.kind == IntersectionKind::overlap) {
         if (!is_end(fa, s.point) && !is_end(fb, s.point) && !is_end(fa, s.point2) &&
@@ -141,9 +147,12 @@ Topology classify_nodes(const FractureSet& set, double tol, const Domain* area) 
       topo.nodes.push_back({NodeType::X, c.p, c.a, static_cast<std::int64_t>(c.b)});
   }
   for (const auto& n : topo.nodes) {
-    if (n.type == NodeType::I) ++topo.i_nodes;
-    else if (n.type == NodeType::Y) ++topo.y_nodes;
-    else ++topo.x_nodes;
+    if (n.type == NodeType::I)
+      ++topo.i_nodes;
+    else if (n.type == NodeType::Y)
+      ++topo.y_nodes;
+    else
+      ++topo.x_nodes;
   }
   const double ni = static_cast<double>(topo.i_nodes), ny = static_cast<double>(topo.y_nodes),
                nx = static_cast<double>(topo.x_nodes);

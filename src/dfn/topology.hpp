@@ -23,8 +23,8 @@ const char* to_string(NodeType type);
 struct TopologyNode {
   NodeType type = NodeType::I;
   Vec2 position;
-  std::uint32_t fracture = 0;        // index in the set (for X: the first of the two)
-  std::int64_t other = -1;           // X: index of the other fracture; Y: one fracture touched
+  std::uint32_t fracture = 0;  // index in the set (for X: the first of the two)
+  std::int64_t other = -1;     // X: index of the other fracture; Y: one fracture touched
 };
 
 struct Topology {

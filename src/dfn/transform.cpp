@@ -15,7 +15,8 @@ FractureSet transform_fractures(const FractureSet& set, const CoordinateTransfor
   if (t.scale && t.fit)
     throw Error("coordinate transform: give either a scale factor or a fit size, not both");
   if (t.scale && (!(*t.scale > 0.0) || !std::isfinite(*t.scale)))
-    throw Error(fmt::format("coordinate transform: scale {} must be positive and finite", *t.scale));
+    throw Error(
+        fmt::format("coordinate transform: scale {} must be positive and finite", *t.scale));
   if (t.fit && (!((*t.fit)[0] > 0.0) || !((*t.fit)[1] > 0.0) || !std::isfinite((*t.fit)[0]) ||
                 !std::isfinite((*t.fit)[1])))
     throw Error(fmt::format("coordinate transform: fit size {} x {} must be positive and finite",
@@ -28,8 +29,9 @@ FractureSet transform_fractures(const FractureSet& set, const CoordinateTransfor
   Vec2 shift = t.offset;
   if (t.fit) {
     if (b.empty() || (b.width() <= 0.0 && b.height() <= 0.0))
-      throw Error("coordinate transform: cannot fit a set with no extent (no fractures, or all on "
-                  "one point)");
+      throw Error(
+          "coordinate transform: cannot fit a set with no extent (no fractures, or all on "
+          "one point)");
     const double W = (*t.fit)[0], H = (*t.fit)[1];
     const double sx = b.width() > 0.0 ? W / b.width() : 1e300;
     const double sy = b.height() > 0.0 ? H / b.height() : 1e300;

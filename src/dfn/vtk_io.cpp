@@ -18,9 +18,10 @@ std::string format_vtp(const FractureSet& set) {
   o += "<?xml version=\"1.0\"?>\n";
   o += "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" "
        "header_type=\"UInt64\">\n<PolyData>\n";
-  o += fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" "
-                   "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
-                   points, set.fractures.size());
+  o += fmt::format(
+      "<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"{}\" "
+      "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+      points, set.fractures.size());
   o += "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for (const auto& f : set.fractures)
     for (Vec2 p : f.points) o += fmt::format("{} {} 0\n", p.x, p.y);

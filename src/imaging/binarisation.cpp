@@ -16,9 +16,12 @@ using imaging_detail::as_mat;
 
 const char* to_string(ThresholdMethod method) {
   switch (method) {
-    case ThresholdMethod::fixed: return "fixed";
-    case ThresholdMethod::otsu: return "otsu";
-    case ThresholdMethod::adaptive: return "adaptive";
+    case ThresholdMethod::fixed:
+      return "fixed";
+    case ThresholdMethod::otsu:
+      return "otsu";
+    case ThresholdMethod::adaptive:
+      return "adaptive";
   }
   return "?";
 }
@@ -57,7 +60,8 @@ Image8 correct_background(const Image8& grey, int kernel, FracturePolarity fract
   Image8 out(grey.width, grey.height);
   for (std::size_t i = 0; i < grey.pixels.size(); ++i) {
     const int g = grey.pixels[i], b = background.pixels[i];
-    const int v = fractures == FracturePolarity::dark ? 255 - std::max(0, b - g) : std::max(0, g - b);
+    const int v =
+        fractures == FracturePolarity::dark ? 255 - std::max(0, b - g) : std::max(0, g - b);
     out.pixels[i] = static_cast<std::uint8_t>(v);
   }
   return out;
@@ -115,7 +119,9 @@ BinariseResult binarise(const Image8& grey, const BinariseOptions& o, const Imag
     }
   };
   switch (o.method) {
-    case ThresholdMethod::fixed: apply(o.value); break;
+    case ThresholdMethod::fixed:
+      apply(o.value);
+      break;
     case ThresholdMethod::otsu: {
       const int t = otsu_threshold(r.corrected, region);
       if (t >= 0) apply(t);  // else: a single grey level, no fracture

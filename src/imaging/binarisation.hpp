@@ -36,8 +36,8 @@ struct BinariseOptions {
   double smooth = 0.0;        // px, Gaussian sigma; 0 = off
   int background_median = 0;  // px, odd >= 3; 0 = no background correction
   ThresholdMethod method = ThresholdMethod::otsu;
-  double value = 128.0;        // fixed: grey level 0..255
-  int adaptive_block = 51;     // px, odd >= 3
+  double value = 128.0;           // fixed: grey level 0..255
+  int adaptive_block = 51;        // px, odd >= 3
   double adaptive_offset = 10.0;  // grey levels
 };
 
@@ -51,8 +51,8 @@ Image8 correct_background(const Image8& grey, int kernel, FracturePolarity fract
 int otsu_threshold(const Image8& grey, const Image8& region = {});
 
 struct BinariseResult {
-  Image8 corrected;  // the image the threshold acted on (smoothed and corrected grey)
-  Image8 mask;       // 0/1
+  Image8 corrected;         // the image the threshold acted on (smoothed and corrected grey)
+  Image8 mask;              // 0/1
   double threshold = -1.0;  // grey level used by fixed/otsu (-1 for adaptive or no threshold)
 };
 

@@ -21,8 +21,8 @@ void validate(const GraphCleanupOptions& o) {
   if (!std::isfinite(o.junction_merge))
     throw Error("junction merge distance: expected a finite number of pixels");
   if (!(o.junction_merge_factor >= 0.0) || !std::isfinite(o.junction_merge_factor))
-    throw Error(fmt::format("junction merge factor {}: expected a number >= 0",
-                            o.junction_merge_factor));
+    throw Error(
+        fmt::format("junction merge factor {}: expected a number >= 0", o.junction_merge_factor));
   if (!(o.bridge_gap >= 0.0) || !std::isfinite(o.bridge_gap))
     throw Error(fmt::format("gap bridging {} px: expected a number >= 0", o.bridge_gap));
   if (!(o.bridge_angle_deg >= 0.0 && o.bridge_angle_deg <= 90.0))
@@ -201,7 +201,8 @@ std::vector<int> components(const SkeletonGraph& g) {
 
 }  // namespace
 
-std::size_t bridge_gaps(SkeletonGraph& g, const GraphCleanupOptions& o, GraphCleanupReport& report) {
+std::size_t bridge_gaps(SkeletonGraph& g, const GraphCleanupOptions& o,
+                        GraphCleanupReport& report) {
   if (o.bridge_gap <= 0.0) return 0;
   const double cos_limit = std::cos(o.bridge_angle_deg * std::numbers::pi / 180.0);
   std::vector<int> ends;
@@ -218,7 +219,8 @@ std::size_t bridge_gaps(SkeletonGraph& g, const GraphCleanupOptions& o, GraphCle
     return std::pair<long long, long long>{static_cast<long long>(std::floor(p.x / cell)),
                                            static_cast<long long>(std::floor(p.y / cell))};
   };
-  for (std::size_t i = 0; i < ends.size(); ++i) bins[key(g.nodes[ends[i]].position)].push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < ends.size(); ++i)
+    bins[key(g.nodes[ends[i]].position)].push_back(static_cast<int>(i));
   std::vector<std::tuple<double, int, int>> candidates;
   for (std::size_t i = 0; i < ends.size(); ++i) {
     const auto [kx, ky] = key(g.nodes[ends[i]].position);

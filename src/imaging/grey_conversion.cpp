@@ -14,13 +14,20 @@ namespace demdfn {
 
 const char* to_string(GreyMode mode) {
   switch (mode) {
-    case GreyMode::luminance: return "luminance";
-    case GreyMode::mean: return "mean";
-    case GreyMode::red: return "red";
-    case GreyMode::green: return "green";
-    case GreyMode::blue: return "blue";
-    case GreyMode::min_channel: return "min-channel";
-    case GreyMode::max_channel: return "max-channel";
+    case GreyMode::luminance:
+      return "luminance";
+    case GreyMode::mean:
+      return "mean";
+    case GreyMode::red:
+      return "red";
+    case GreyMode::green:
+      return "green";
+    case GreyMode::blue:
+      return "blue";
+    case GreyMode::min_channel:
+      return "min-channel";
+    case GreyMode::max_channel:
+      return "max-channel";
   }
   return "?";
 }
@@ -29,9 +36,10 @@ GreyMode parse_grey_mode(const std::string& name) {
   for (GreyMode m : {GreyMode::luminance, GreyMode::mean, GreyMode::red, GreyMode::green,
                      GreyMode::blue, GreyMode::min_channel, GreyMode::max_channel})
     if (name == to_string(m)) return m;
-  throw Error(fmt::format("grey mode '{}': expected luminance, mean, red, green, blue, "
-                          "min-channel or max-channel",
-                          name));
+  throw Error(
+      fmt::format("grey mode '{}': expected luminance, mean, red, green, blue, "
+                  "min-channel or max-channel",
+                  name));
 }
 
 Image8 to_grey(const Raster& image, const GreyOptions& options, std::uint8_t alpha_background) {
@@ -48,13 +56,27 @@ Image8 to_grey(const Raster& image, const GreyOptions& options, std::uint8_t alp
     } else {
       const double r = s[0], gr = s[1], b = s[2];
       switch (options.mode) {
-        case GreyMode::luminance: g = 0.299 * r + 0.587 * gr + 0.114 * b; break;
-        case GreyMode::mean: g = (r + gr + b) / 3.0; break;
-        case GreyMode::red: g = r; break;
-        case GreyMode::green: g = gr; break;
-        case GreyMode::blue: g = b; break;
-        case GreyMode::min_channel: g = std::min({r, gr, b}); break;
-        case GreyMode::max_channel: g = std::max({r, gr, b}); break;
+        case GreyMode::luminance:
+          g = 0.299 * r + 0.587 * gr + 0.114 * b;
+          break;
+        case GreyMode::mean:
+          g = (r + gr + b) / 3.0;
+          break;
+        case GreyMode::red:
+          g = r;
+          break;
+        case GreyMode::green:
+          g = gr;
+          break;
+        case GreyMode::blue:
+          g = b;
+          break;
+        case GreyMode::min_channel:
+          g = std::min({r, gr, b});
+          break;
+        case GreyMode::max_channel:
+          g = std::max({r, gr, b});
+          break;
       }
     }
     if (image.has_alpha()) {

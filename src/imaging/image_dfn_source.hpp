@@ -25,7 +25,8 @@ struct ImageDfnEntry {
 // Sets the region (disc samples) and the scale and offset that fit the region to `sample`'s
 // bounding box, for an image of width x height pixels. `options.scale` must not have a pixel
 // size or an image width yet.
-void fit_region_to_sample(ImagePipelineOptions& options, int width, int height, const Domain& sample);
+void fit_region_to_sample(ImagePipelineOptions& options, int width, int height,
+                          const Domain& sample);
 
 // Reads the image and runs the pipeline with the entry's settings and placement for a sample
 // occupying `sample`. Throws ImageSettingError (imaging/image_settings.hpp) for a bad setting

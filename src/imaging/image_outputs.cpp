@@ -64,7 +64,8 @@ nlohmann::json to_json(const ImagePipelineOptions& o) {
   };
 }
 
-std::vector<std::string> write_image_dfn_outputs(const Raster& original, const ImageDfnResult& result,
+std::vector<std::string> write_image_dfn_outputs(const Raster& original,
+                                                 const ImageDfnResult& result,
                                                  const ImagePipelineOptions& options,
                                                  const std::string& dir) {
   namespace fs = std::filesystem;
@@ -85,7 +86,8 @@ std::vector<std::string> write_image_dfn_outputs(const Raster& original, const I
   out << report.dump(2) << '\n';
   if (!out) throw Error(fmt::format("{}: cannot write the report", report_path));
   written.emplace_back("report.json");
-  for (std::string& name : write_stage_pictures(original, result, dir)) written.push_back(std::move(name));
+  for (std::string& name : write_stage_pictures(original, result, dir))
+    written.push_back(std::move(name));
   return written;
 }
 

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <utility>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 #include "core/error.hpp"
 #include "dfn/clip.hpp"
@@ -39,7 +39,8 @@ struct WidthField {
     float best = 0.0f;
     for (int r = r0 - 1; r <= r0 + 1; ++r)
       for (int c = c0 - 1; c <= c0 + 1; ++c)
-        if (r >= 0 && c >= 0 && r < dist.rows && c < dist.cols) best = std::max(best, dist.at<float>(r, c));
+        if (r >= 0 && c >= 0 && r < dist.rows && c < dist.cols)
+          best = std::max(best, dist.at<float>(r, c));
     return std::max(1.0, 2.0 * best - 1.0);
   }
 };
@@ -73,7 +74,8 @@ ImageDfnResult extract_fractures(const Raster& image, const ImagePipelineOptions
   rep.threshold = bin.threshold;
   auto count_in_region = [&](const Image8& m) {
     std::size_t n = 0;
-    for (std::size_t i = 0; i < m.pixels.size(); ++i) n += m.pixels[i] != 0 && region.pixels[i] != 0;
+    for (std::size_t i = 0; i < m.pixels.size(); ++i)
+      n += m.pixels[i] != 0 && region.pixels[i] != 0;
     return n;
   };
   const double region_px = std::max<double>(1.0, static_cast<double>(rep.region_pixels));
@@ -82,7 +84,8 @@ ImageDfnResult extract_fractures(const Raster& image, const ImagePipelineOptions
 
   Image8 cleaned = clean_mask(bin.mask, o.clean, &rep.clean);
   if (!whole) {
-    const double margin = o.region_margin >= 0.0 ? o.region_margin : std::max(16.0, 2.0 * o.graph.spur);
+    const double margin =
+        o.region_margin >= 0.0 ? o.region_margin : std::max(16.0, 2.0 * o.graph.spur);
     const Image8 keep = region_mask(o.region, w, h, margin);
     for (std::size_t i = 0; i < cleaned.pixels.size(); ++i)
       if (!keep.pixels[i]) cleaned.pixels[i] = 0;
@@ -91,7 +94,8 @@ ImageDfnResult extract_fractures(const Raster& image, const ImagePipelineOptions
   rep.cleaned_fraction = static_cast<double>(rep.cleaned_pixels) / region_px;
 
   WidthField width;
-  cv::distanceTransform(imaging_detail::as_mat(cleaned), width.dist, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  cv::distanceTransform(imaging_detail::as_mat(cleaned), width.dist, cv::DIST_L2,
+                        cv::DIST_MASK_PRECISE);
 
   Image8 skeleton = thin(cleaned, o.thinning);
   rep.skeleton_pixels = skeleton.count_nonzero();
@@ -109,7 +113,8 @@ ImageDfnResult extract_fractures(const Raster& image, const ImagePipelineOptions
   rep.branches_before_pruning = graph.live_edges();
   rep.graph = cleanup_graph(graph, o.graph, [&](Vec2 p) { return width.at(p); });
   rep.branches_after_pruning = graph.live_edges();
-  rep.refinement = refine_nodes(graph, cleaned, [&](Vec2 p) { return width.at(p); }, o.nodes);
+  rep.refinement = refine_nodes(
+      graph, cleaned, [&](Vec2 p) { return width.at(p); }, o.nodes);
   rep.branch_length_px = graph.total_length();
 
   const std::vector<Trace> traces = assemble_traces(graph, o.traces);
@@ -170,7 +175,8 @@ ImageDfnResult extract_fractures(const Raster& image, const ImagePipelineOptions
   res.graph = std::move(graph);
   if (o.keep_stages) {
     res.stages.grey = std::move(grey);
-    if (o.binarise.background_median > 0 || o.binarise.smooth > 0.0) res.stages.corrected = std::move(bin.corrected);
+    if (o.binarise.background_median > 0 || o.binarise.smooth > 0.0)
+      res.stages.corrected = std::move(bin.corrected);
     res.stages.binary = std::move(bin.mask);
     res.stages.cleaned = std::move(cleaned);
     res.stages.skeleton = std::move(skeleton);

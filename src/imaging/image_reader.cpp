@@ -26,10 +26,14 @@ std::size_t Image8::count_nonzero() const {
 
 const char* to_string(ImageFileFormat format) {
   switch (format) {
-    case ImageFileFormat::png: return "PNG";
-    case ImageFileFormat::tiff: return "TIFF";
-    case ImageFileFormat::jpeg: return "JPEG";
-    case ImageFileFormat::unknown: break;
+    case ImageFileFormat::png:
+      return "PNG";
+    case ImageFileFormat::tiff:
+      return "TIFF";
+    case ImageFileFormat::jpeg:
+      return "JPEG";
+    case ImageFileFormat::unknown:
+      break;
   }
   return "unknown";
 }
@@ -68,8 +72,8 @@ void header_jpeg(const Bytes& b, const std::string& source, ImageHeader& h) {
       continue;
     }
     const std::size_t length = be16(b, i + 2);
-    const bool sof = marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 &&
-                     marker != 0xCC;
+    const bool sof =
+        marker >= 0xC0 && marker <= 0xCF && marker != 0xC4 && marker != 0xC8 && marker != 0xCC;
     if (sof) {
       if (i + 9 > b.size()) break;
       h.height = be16(b, i + 5);
@@ -79,8 +83,8 @@ void header_jpeg(const Bytes& b, const std::string& source, ImageHeader& h) {
     if (length < 2) break;
     i += 2 + length;
   }
-  throw Error(fmt::format("{}: truncated or corrupt JPEG (no frame header with the image size)",
-                          source));
+  throw Error(
+      fmt::format("{}: truncated or corrupt JPEG (no frame header with the image size)", source));
 }
 
 void header_tiff(const Bytes& b, const std::string& source, ImageHeader& h) {
@@ -94,9 +98,10 @@ void header_tiff(const Bytes& b, const std::string& source, ImageHeader& h) {
   if (u16(2) == 43) return;  // BigTIFF: leave the size to the decoder
   const std::size_t ifd = u32(4);
   if (ifd + 2 > b.size())
-    throw Error(fmt::format("{}: truncated or corrupt TIFF (first directory at byte {} lies "
-                            "beyond the end of the {}-byte file)",
-                            source, ifd, b.size()));
+    throw Error(
+        fmt::format("{}: truncated or corrupt TIFF (first directory at byte {} lies "
+                    "beyond the end of the {}-byte file)",
+                    source, ifd, b.size()));
   const std::size_t entries = u16(ifd);
   if (ifd + 2 + 12 * entries > b.size())
     throw Error(fmt::format("{}: truncated or corrupt TIFF (directory of {} entries cut short)",
@@ -197,7 +202,8 @@ bool decoder_inverts_white_is_zero(int bits) {
       const cv::Mat m = decode_quietly(white_is_zero_probe(depths[k]), cv::IMREAD_UNCHANGED);
       if (m.empty() || m.channels() != 1) continue;
       // The file's first sample is 0 = white under WhiteIsZero.
-      const double first = m.depth() == CV_16U ? m.at<std::uint16_t>(0, 0) : m.at<std::uint8_t>(0, 0);
+      const double first =
+          m.depth() == CV_16U ? m.at<std::uint16_t>(0, 0) : m.at<std::uint8_t>(0, 0);
       const double full = m.depth() == CV_16U ? 65535.0 : 255.0;
       inverts[k] = first == full;
     }
@@ -214,13 +220,14 @@ ImageHeader read_image_header(const Bytes& b, const std::string& source) {
   } else if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) {
     h.format = ImageFileFormat::jpeg;
     header_jpeg(b, source, h);
-  } else if (b.size() >= 8 && ((b[0] == 'I' && b[1] == 'I' && (b[2] == 42 || b[2] == 43) && b[3] == 0) ||
-                               (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && (b[3] == 42 || b[3] == 43)))) {
+  } else if (b.size() >= 8 &&
+             ((b[0] == 'I' && b[1] == 'I' && (b[2] == 42 || b[2] == 43) && b[3] == 0) ||
+              (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && (b[3] == 42 || b[3] == 43)))) {
     h.format = ImageFileFormat::tiff;
     header_tiff(b, source, h);
   } else {
-    throw Error(fmt::format("{}: not a PNG, TIFF or JPEG image (unrecognised file signature)",
-                            source));
+    throw Error(
+        fmt::format("{}: not a PNG, TIFF or JPEG image (unrecognised file signature)", source));
   }
   return h;
 }
@@ -228,13 +235,13 @@ ImageHeader read_image_header(const Bytes& b, const std::string& source) {
 namespace {
 
 void check_size(long long w, long long h, const std::string& source, const ImageLimits& limits) {
-  if (w == 0 || h == 0)
-    throw Error(fmt::format("{}: empty image ({} x {} pixels)", source, w, h));
+  if (w == 0 || h == 0) throw Error(fmt::format("{}: empty image ({} x {} pixels)", source, w, h));
   if (w > limits.max_side || h > limits.max_side ||
       static_cast<double>(w) * static_cast<double>(h) > static_cast<double>(limits.max_pixels))
-    throw Error(fmt::format("{}: image of {} x {} pixels is too large (at most {} pixels per side "
-                            "and {} pixels in all)",
-                            source, w, h, limits.max_side, limits.max_pixels));
+    throw Error(
+        fmt::format("{}: image of {} x {} pixels is too large (at most {} pixels per side "
+                    "and {} pixels in all)",
+                    source, w, h, limits.max_side, limits.max_pixels));
 }
 
 }  // namespace
@@ -242,20 +249,24 @@ void check_size(long long w, long long h, const std::string& source, const Image
 Raster decode_image(const Bytes& bytes, const std::string& source, const ImageLimits& limits) {
   if (bytes.empty()) throw Error(fmt::format("{}: empty file (0 bytes), not an image", source));
   const ImageHeader header = read_image_header(bytes, source);
-  if (header.width >= 0 && header.height >= 0) check_size(header.width, header.height, source, limits);
+  if (header.width >= 0 && header.height >= 0)
+    check_size(header.width, header.height, source, limits);
 
   cv::Mat m = decode_quietly(bytes, decode_flags(header.format));
   if (m.empty())
-    throw Error(fmt::format("{}: cannot decode the {} data (file truncated or corrupt, or a "
-                            "variant the decoder does not support)",
-                            source, to_string(header.format)));
+    throw Error(
+        fmt::format("{}: cannot decode the {} data (file truncated or corrupt, or a "
+                    "variant the decoder does not support)",
+                    source, to_string(header.format)));
   check_size(m.cols, m.rows, source, limits);
   if (m.depth() != CV_8U && m.depth() != CV_16U)
-    throw Error(fmt::format("{}: unsupported sample type ({}); demdfn reads 8- and 16-bit "
-                            "integer images",
-                            source, m.depth() == CV_32F   ? "32-bit float"
-                                    : m.depth() == CV_64F ? "64-bit float"
-                                                          : "signed or other integer"));
+    throw Error(
+        fmt::format("{}: unsupported sample type ({}); demdfn reads 8- and 16-bit "
+                    "integer images",
+                    source,
+                    m.depth() == CV_32F   ? "32-bit float"
+                    : m.depth() == CV_64F ? "64-bit float"
+                                          : "signed or other integer"));
   Raster r;
   r.width = m.cols;
   r.height = m.rows;

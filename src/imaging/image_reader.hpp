@@ -24,8 +24,8 @@
 namespace demdfn {
 
 struct ImageLimits {
-  int max_side = 20000;                 // pixels per side
-  std::size_t max_pixels = 200000000;   // width x height
+  int max_side = 20000;                // pixels per side
+  std::size_t max_pixels = 200000000;  // width x height
 };
 
 enum class ImageFileFormat : std::uint8_t { unknown, png, tiff, jpeg };

@@ -51,27 +51,36 @@ void ImageRegion::validate(int width, int height) const {
 
 Domain ImageRegion::pixel_domain(int width, int height) const {
   switch (kind) {
-    case Kind::rectangle: return Domain::rectangle(x0, y0, x1, y1);
-    case Kind::disc: return Domain::circle({cx, cy}, r);
-    case Kind::whole: break;
+    case Kind::rectangle:
+      return Domain::rectangle(x0, y0, x1, y1);
+    case Kind::disc:
+      return Domain::circle({cx, cy}, r);
+    case Kind::whole:
+      break;
   }
   return Domain::rectangle(0.0, 0.0, width, height);
 }
 
 Vec2 ImageRegion::lower_left(int /*width*/, int height) const {
   switch (kind) {
-    case Kind::rectangle: return {x0, y1};
-    case Kind::disc: return {cx - r, cy + r};
-    case Kind::whole: break;
+    case Kind::rectangle:
+      return {x0, y1};
+    case Kind::disc:
+      return {cx - r, cy + r};
+    case Kind::whole:
+      break;
   }
   return {0.0, static_cast<double>(height)};
 }
 
 std::string ImageRegion::describe() const {
   switch (kind) {
-    case Kind::rectangle: return fmt::format("rectangle ({}, {}) - ({}, {}) px", x0, y0, x1, y1);
-    case Kind::disc: return fmt::format("disc centre ({}, {}) radius {} px", cx, cy, r);
-    case Kind::whole: break;
+    case Kind::rectangle:
+      return fmt::format("rectangle ({}, {}) - ({}, {}) px", x0, y0, x1, y1);
+    case Kind::disc:
+      return fmt::format("disc centre ({}, {}) radius {} px", cx, cy, r);
+    case Kind::whole:
+      break;
   }
   return "whole image";
 }

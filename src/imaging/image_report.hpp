@@ -4,10 +4,9 @@
 #pragma once
 #include <cstddef>
 #include <map>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "core/vec2.hpp"
 #include "imaging/graph_cleanup.hpp"

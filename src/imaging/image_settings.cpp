@@ -28,7 +28,8 @@ void parse_threshold(const std::string& text, BinariseOptions& b) {
     used = 0;
   }
   if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw Error(fmt::format("threshold '{}': expected otsu, adaptive or a grey level 0..255", text));
+    throw Error(
+        fmt::format("threshold '{}': expected otsu, adaptive or a grey level 0..255", text));
   b.method = ThresholdMethod::fixed;
   b.value = v;
 }
@@ -60,44 +61,59 @@ const std::vector<Setting>& settings_in_order() {
   using S = ImageSettings;
   using O = ImagePipelineOptions;
   static const std::vector<Setting> list = {
-      setting("grey", &S::grey, [](const std::string& v, O& o) { o.grey.mode = parse_grey_mode(v); }),
+      setting("grey", &S::grey,
+              [](const std::string& v, O& o) { o.grey.mode = parse_grey_mode(v); }),
       setting("stretch", &S::stretch, [](bool v, O& o) { o.grey.stretch = v; }),
-      setting("fractures", &S::fractures,
-              [](const std::string& v, O& o) { o.binarise.fractures = parse_fracture_polarity(v); }),
+      setting(
+          "fractures", &S::fractures,
+          [](const std::string& v, O& o) { o.binarise.fractures = parse_fracture_polarity(v); }),
       setting("smooth", &S::smooth, [](double v, O& o) { o.binarise.smooth = v; }),
-      setting("background_median", &S::background_median, [](std::int64_t v, O& o) {
-        o.binarise.background_median = to_int(v, "background median kernel");
-      }),
-      setting("threshold", &S::threshold, [](const std::string& v, O& o) { parse_threshold(v, o.binarise); }),
-      setting("adaptive_block", &S::adaptive_block, [](std::int64_t v, O& o) {
-        o.binarise.adaptive_block = to_int(v, "adaptive threshold block");
-      }),
-      setting("adaptive_offset", &S::adaptive_offset, [](double v, O& o) { o.binarise.adaptive_offset = v; }),
-      setting("close", &S::close, [](std::int64_t v, O& o) { o.clean.close = to_int(v, "closing kernel"); }),
+      setting("background_median", &S::background_median,
+              [](std::int64_t v, O& o) {
+                o.binarise.background_median = to_int(v, "background median kernel");
+              }),
+      setting("threshold", &S::threshold,
+              [](const std::string& v, O& o) { parse_threshold(v, o.binarise); }),
+      setting("adaptive_block", &S::adaptive_block,
+              [](std::int64_t v, O& o) {
+                o.binarise.adaptive_block = to_int(v, "adaptive threshold block");
+              }),
+      setting("adaptive_offset", &S::adaptive_offset,
+              [](double v, O& o) { o.binarise.adaptive_offset = v; }),
+      setting("close", &S::close,
+              [](std::int64_t v, O& o) { o.clean.close = to_int(v, "closing kernel"); }),
       setting("fill_holes", &S::fill_holes,
               [](std::int64_t v, O& o) { o.clean.fill_holes = to_int(v, "hole filling"); }),
       setting("min_component", &S::min_component,
               [](std::int64_t v, O& o) { o.clean.min_component = to_int(v, "minimum component"); }),
-      setting("thinning", &S::thinning, [](const std::string& v, O& o) { o.thinning = parse_thinning_method(v); }),
+      setting("thinning", &S::thinning,
+              [](const std::string& v, O& o) { o.thinning = parse_thinning_method(v); }),
       setting("spur", &S::spur, [](double v, O& o) { o.graph.spur = v; }),
-      setting("junction_merge", &S::junction_merge, [](double v, O& o) { o.graph.junction_merge = v; }),
+      setting("junction_merge", &S::junction_merge,
+              [](double v, O& o) { o.graph.junction_merge = v; }),
       setting("bridge", &S::bridge, [](double v, O& o) { o.graph.bridge_gap = v; }),
       setting("join", &S::join, [](bool v, O& o) { o.traces.join = v; }),
       setting("join_angle", &S::join_angle, [](double v, O& o) { o.traces.join_angle_deg = v; }),
       setting("tolerance", &S::tolerance, [](double v, O& o) { o.traces.tolerance = v; }),
       setting("min_length", &S::min_length, [](double v, O& o) { o.min_length = v; }),
-      setting("crop", &S::crop, [](const std::array<double, 4>& c, O& o) {
-        if (o.region.kind == ImageRegion::Kind::disc) throw Error("give either crop or disc, not both");
-        o.region = ImageRegion::rectangle(c[0], c[1], c[2], c[3]);
-        if (!(c[2] > c[0]) || !(c[3] > c[1]))  // inside the image: checked with the image
-          throw Error(fmt::format("crop rectangle ({}, {}) - ({}, {}): expected x0 < x1 and y0 < y1",
-                                  c[0], c[1], c[2], c[3]));
-      }),
-      setting("disc", &S::disc, [](const std::array<double, 3>& d, O& o) {
-        if (o.region.kind == ImageRegion::Kind::rectangle) throw Error("give either crop or disc, not both");
-        if (!(d[2] > 0.0)) throw Error(fmt::format("disc radius {} px: expected > 0", d[2]));
-        o.region = ImageRegion::disc(d[0], d[1], d[2]);
-      }),
+      setting("crop", &S::crop,
+              [](const std::array<double, 4>& c, O& o) {
+                if (o.region.kind == ImageRegion::Kind::disc)
+                  throw Error("give either crop or disc, not both");
+                o.region = ImageRegion::rectangle(c[0], c[1], c[2], c[3]);
+                if (!(c[2] > c[0]) || !(c[3] > c[1]))  // inside the image: checked with the image
+                  throw Error(fmt::format(
+                      "crop rectangle ({}, {}) - ({}, {}): expected x0 < x1 and y0 < y1", c[0],
+                      c[1], c[2], c[3]));
+              }),
+      setting("disc", &S::disc,
+              [](const std::array<double, 3>& d, O& o) {
+                if (o.region.kind == ImageRegion::Kind::rectangle)
+                  throw Error("give either crop or disc, not both");
+                if (!(d[2] > 0.0))
+                  throw Error(fmt::format("disc radius {} px: expected > 0", d[2]));
+                o.region = ImageRegion::disc(d[0], d[1], d[2]);
+              }),
       setting("pixel_size", &S::pixel_size, [](double v, O& o) { o.scale.pixel_size = v; }),
       setting("width", &S::width, [](double v, O& o) { o.scale.image_width = v; }),
       setting("offset", &S::offset, [](Vec2 v, O& o) { o.scale.offset = v; }),
@@ -121,6 +137,8 @@ ImagePipelineOptions image_pipeline_options(const ImageSettings& settings) {
   return o;
 }
 
-void check_image_settings(const ImageSettings& settings) { (void)image_pipeline_options(settings); }
+void check_image_settings(const ImageSettings& settings) {
+  (void)image_pipeline_options(settings);
+}
 
 }  // namespace demdfn

@@ -20,7 +20,9 @@ struct ImagePipelineOptions;
 class ImageSettingError : public Error {
  public:
   ImageSettingError(std::string key, std::string rule)
-      : Error(key.empty() ? rule : key + ": " + rule), key_(std::move(key)), rule_(std::move(rule)) {}
+      : Error(key.empty() ? rule : key + ": " + rule),
+        key_(std::move(key)),
+        rule_(std::move(rule)) {}
   const std::string& key() const { return key_; }
   const std::string& rule() const { return rule_; }
 

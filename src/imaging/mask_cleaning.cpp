@@ -36,8 +36,8 @@ Image8 clean_mask(const Image8& mask, const CleanOptions& o, CleanReport* report
     Image8 background(out.width, out.height);
     for (std::size_t i = 0; i < out.pixels.size(); ++i) background.pixels[i] = out.pixels[i] == 0;
     cv::Mat labels, stats, centroids;
-    const int n = cv::connectedComponentsWithStats(as_mat(background), labels, stats, centroids, 4,
-                                                   CV_32S);
+    const int n =
+        cv::connectedComponentsWithStats(as_mat(background), labels, stats, centroids, 4, CV_32S);
     std::vector<char> fill(n, 0);
     for (int k = 1; k < n; ++k) {
       const int x = stats.at<int>(k, cv::CC_STAT_LEFT), y = stats.at<int>(k, cv::CC_STAT_TOP);

@@ -109,8 +109,8 @@ void centre_edge(SkeletonGraph& g, int e, const Image8& mask, const WidthAt& wid
   }
 }
 
-void refine_junction(SkeletonGraph& g, int n, const WidthAt& width_at, const NodeRefinementOptions& o,
-                     NodeRefinementReport& rep) {
+void refine_junction(SkeletonGraph& g, int n, const WidthAt& width_at,
+                     const NodeRefinementOptions& o, NodeRefinementReport& rep) {
   SkeletonNode& node = g.nodes[n];
   const double width = width_at ? width_at(node.position) : 2.0;
   const double skip = std::max(2.0, 1.5 * width);
@@ -179,8 +179,10 @@ void extend_end(SkeletonGraph& g, int n, const Image8& mask, const WidthAt& widt
   if (extend <= 0.25) return;
   const Vec2 p = node.position + extend * d;
   SkeletonEdge& edge = g.edges[e];
-  if (edge.a == n) edge.points.insert(edge.points.begin(), p);
-  else edge.points.push_back(p);
+  if (edge.a == n)
+    edge.points.insert(edge.points.begin(), p);
+  else
+    edge.points.push_back(p);
   node.position = p;
   ++rep.ends_extended;
   rep.end_extension += extend;

@@ -31,7 +31,7 @@ struct NodeRefinementOptions {
   bool centre = true;
   bool junctions = true;
   bool ends = true;
-  double fit_length = 15.0;       // px
+  double fit_length = 15.0;        // px
   double direction_length = 10.0;  // px, for the direction at a free end
 };
 

@@ -14,8 +14,8 @@ namespace demdfn {
 struct Raster {
   int width = 0;
   int height = 0;
-  int channels = 1;   // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
-  int bit_depth = 8;  // 8 or 16 (samples of 8-bit images lie in 0..255)
+  int channels = 1;                    // 1 grey, 2 grey + alpha, 3 RGB, 4 RGBA
+  int bit_depth = 8;                   // 8 or 16 (samples of 8-bit images lie in 0..255)
   std::vector<std::uint16_t> samples;  // row-major, channels interleaved (R, G, B, A order)
   std::string source;                  // file name or description, for messages
   // True when the file stores "white is zero" (TIFF photometric interpretation 0) and the

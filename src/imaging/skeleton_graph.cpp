@@ -14,7 +14,9 @@ double polyline_length(const std::vector<Vec2>& points) {
   return l;
 }
 
-double SkeletonEdge::length() const { return polyline_length(points); }
+double SkeletonEdge::length() const {
+  return polyline_length(points);
+}
 
 int SkeletonGraph::add_node(Vec2 position, int pixels) {
   SkeletonNode n;
@@ -117,7 +119,8 @@ SkeletonGraph trace_skeleton(const Image8& skel) {
       }
       Vec2 sum;
       for (const auto& [cc, rr] : cluster) sum = sum + centre(cc, rr);
-      g.add_node((1.0 / static_cast<double>(cluster.size())) * sum, static_cast<int>(cluster.size()));
+      g.add_node((1.0 / static_cast<double>(cluster.size())) * sum,
+                 static_cast<int>(cluster.size()));
       node_pixels.push_back(std::move(cluster));
     }
   for (int r = 0; r < h; ++r)

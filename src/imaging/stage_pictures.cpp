@@ -49,10 +49,14 @@ ImageRgb draw_cleaning_picture(const Image8& binary, const Image8& cleaned) {
   ImageRgb out(cleaned.width, cleaned.height);
   for (std::size_t i = 0; i < cleaned.pixels.size(); ++i) {
     const bool before = binary.pixels[i] != 0, after = cleaned.pixels[i] != 0;
-    if (before && after) put(out, i, 0, 0, 0);
-    else if (before) put(out, i, 255, 160, 160);
-    else if (after) put(out, i, 40, 90, 255);
-    else put(out, i, 255, 255, 255);
+    if (before && after)
+      put(out, i, 0, 0, 0);
+    else if (before)
+      put(out, i, 255, 160, 160);
+    else if (after)
+      put(out, i, 40, 90, 255);
+    else
+      put(out, i, 255, 255, 255);
   }
   return out;
 }
@@ -60,9 +64,12 @@ ImageRgb draw_cleaning_picture(const Image8& binary, const Image8& cleaned) {
 ImageRgb draw_skeleton_picture(const Image8& cleaned, const Image8& skeleton) {
   ImageRgb out(skeleton.width, skeleton.height);
   for (std::size_t i = 0; i < skeleton.pixels.size(); ++i) {
-    if (skeleton.pixels[i]) put(out, i, 0, 0, 0);
-    else if (cleaned.pixels[i]) put(out, i, 200, 200, 200);
-    else put(out, i, 255, 255, 255);
+    if (skeleton.pixels[i])
+      put(out, i, 0, 0, 0);
+    else if (cleaned.pixels[i])
+      put(out, i, 200, 200, 200);
+    else
+      put(out, i, 255, 255, 255);
   }
   return out;
 }
@@ -87,13 +94,14 @@ ImageRgb draw_traces_picture(const Raster& original, const ImageDfnResult& resul
   const int shift = 4;  // sub-pixel precision of the drawing calls
   const double unit = zoom * (1 << shift);
   auto pt = [&](Vec2 p) {
-    return cv::Point(static_cast<int>(std::lround(p.x * unit)), static_cast<int>(std::lround(p.y * unit)));
+    return cv::Point(static_cast<int>(std::lround(p.x * unit)),
+                     static_cast<int>(std::lround(p.y * unit)));
   };
   const int thick = std::max(1, zoom);
   const ImageRegion& region = result.region;
   if (region.kind == ImageRegion::Kind::rectangle)
-    cv::rectangle(big, pt({region.x0, region.y0}), pt({region.x1, region.y1}), cv::Scalar(200, 80, 0),
-                  thick, cv::LINE_AA, shift);
+    cv::rectangle(big, pt({region.x0, region.y0}), pt({region.x1, region.y1}),
+                  cv::Scalar(200, 80, 0), thick, cv::LINE_AA, shift);
   if (region.kind == ImageRegion::Kind::disc)
     cv::circle(big, pt({region.cx, region.cy}), static_cast<int>(std::lround(region.r * unit)),
                cv::Scalar(200, 80, 0), thick, cv::LINE_AA, shift);
@@ -113,7 +121,8 @@ ImageRgb draw_traces_picture(const Raster& original, const ImageDfnResult& resul
     if (n.degree >= 4) fill = cv::Scalar(255, 0, 255);
     if (n.degree == 2) continue;
     cv::circle(big, pt(n.pixel), radius, fill, -1, cv::LINE_AA, shift);
-    if (n.degree >= 3) cv::circle(big, pt(n.pixel), radius, cv::Scalar(0, 0, 0), 1, cv::LINE_AA, shift);
+    if (n.degree >= 3)
+      cv::circle(big, pt(n.pixel), radius, cv::Scalar(0, 0, 0), 1, cv::LINE_AA, shift);
   }
   ImageRgb out(big.cols, big.rows);
   cv::Mat view = as_mat(out);

@@ -19,8 +19,8 @@ namespace demdfn {
 
 Raster render_fracture_image(const FractureSet& traces, const SyntheticImageOptions& o) {
   if (o.width <= 0 || o.height <= 0 || o.width > 20000 || o.height > 20000)
-    throw Error(fmt::format("synthetic image {} x {} px: expected 1 to 20000 per side", o.width,
-                            o.height));
+    throw Error(
+        fmt::format("synthetic image {} x {} px: expected 1 to 20000 per side", o.width, o.height));
   if (!(o.line_width_min > 0.0) || !(o.line_width_max >= o.line_width_min))
     throw Error(fmt::format("synthetic image line widths [{}, {}] px: expected 0 < min <= max",
                             o.line_width_min, o.line_width_max));
@@ -96,7 +96,9 @@ Fracture polyline(std::int64_t id, std::initializer_list<Vec2> pts, std::int32_t
 }
 
 // Point at parameter t along the segment ab.
-Vec2 along(Vec2 a, Vec2 b, double t) { return a + t * (b - a); }
+Vec2 along(Vec2 a, Vec2 b, double t) {
+  return a + t * (b - a);
+}
 
 }  // namespace
 
@@ -186,7 +188,8 @@ std::vector<std::string> write_example_images(const std::string& dir) {
     write_png(render_fracture_image(ex.truth_px, ex.render), stem + ".png");
     write_fractures(ex.truth_px, stem + "_truth_px.csv");
     write_fractures(example_truth_model(ex), stem + "_truth.json");
-    for (const char* suffix : {".png", "_truth_px.csv", "_truth.json"}) written.push_back(ex.name + suffix);
+    for (const char* suffix : {".png", "_truth_px.csv", "_truth.json"})
+      written.push_back(ex.name + suffix);
   }
   return written;
 }

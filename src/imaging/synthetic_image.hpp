@@ -40,9 +40,9 @@ Raster render_fracture_image(const FractureSet& traces, const SyntheticImageOpti
 
 // The example images shipped with demdfn, each with its ground truth.
 struct ExampleImage {
-  std::string name;          // file stem, e.g. "case1_crossed"
+  std::string name;  // file stem, e.g. "case1_crossed"
   std::string description;
-  FractureSet truth_px;      // as drawn, pixel coordinates (the whole drawing)
+  FractureSet truth_px;  // as drawn, pixel coordinates (the whole drawing)
   SyntheticImageOptions render;
   ImageRegion region;        // the part a model uses
   double pixel_size = 2e-4;  // m per pixel

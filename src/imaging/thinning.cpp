@@ -27,7 +27,8 @@ struct Padded {
   int w = 0, h = 0;  // padded size
   std::vector<std::uint8_t> px;
 
-  explicit Padded(const Image8& m) : w(m.width + 2), h(m.height + 2), px(static_cast<std::size_t>(w) * h, 0) {
+  explicit Padded(const Image8& m)
+      : w(m.width + 2), h(m.height + 2), px(static_cast<std::size_t>(w) * h, 0) {
     for (int r = 0; r < m.height; ++r)
       for (int c = 0; c < m.width; ++c) px[index(c + 1, r + 1)] = m.at(c, r) != 0;
   }
@@ -59,7 +60,8 @@ bool zhang_suen_deletes(const std::array<int, 8>& p, int pass) {
 
 bool guo_hall_deletes(const std::array<int, 8>& p, int pass) {
   const int p2 = p[0], p3 = p[1], p4 = p[2], p5 = p[3], p6 = p[4], p7 = p[5], p8 = p[6], p9 = p[7];
-  const int c = (!p2 && (p3 || p4)) + (!p4 && (p5 || p6)) + (!p6 && (p7 || p8)) + (!p8 && (p9 || p2));
+  const int c =
+      (!p2 && (p3 || p4)) + (!p4 && (p5 || p6)) + (!p6 && (p7 || p8)) + (!p8 && (p9 || p2));
   const int n1 = (p9 || p2) + (p3 || p4) + (p5 || p6) + (p7 || p8);
   const int n2 = (p2 || p3) + (p4 || p5) + (p6 || p7) + (p8 || p9);
   const int n = n1 < n2 ? n1 : n2;

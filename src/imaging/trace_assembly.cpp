@@ -82,7 +82,7 @@ std::vector<Trace> assemble_traces(const SkeletonGraph& g, const TraceOptions& o
       for (std::size_t i = 0; i < ends.size(); ++i)
         for (std::size_t j = i + 1; j < ends.size(); ++j) {
           if (ends[i].edge == ends[j].edge) continue;  // a loop does not continue into itself
-          const double c = -dot(dirs[i], dirs[j]);    // 1 for a straight continuation
+          const double c = -dot(dirs[i], dirs[j]);     // 1 for a straight continuation
           if (c >= cos_limit) pairs.emplace_back(-c, static_cast<int>(i), static_cast<int>(j));
         }
       std::sort(pairs.begin(), pairs.end());

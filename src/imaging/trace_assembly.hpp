@@ -22,17 +22,17 @@
 namespace demdfn {
 
 struct TraceOptions {
-  double tolerance = 1.0;         // px, Douglas-Peucker
+  double tolerance = 1.0;  // px, Douglas-Peucker
   bool join = true;
-  double join_angle_deg = 30.0;   // degrees
+  double join_angle_deg = 30.0;    // degrees
   double direction_length = 10.0;  // px
 };
 
 void validate(const TraceOptions& options);  // throws demdfn::Error naming the option
 
 struct Trace {
-  std::vector<Vec2> points;  // pixel coordinates
-  std::vector<int> edges;    // graph edges, in order
+  std::vector<Vec2> points;             // pixel coordinates
+  std::vector<int> edges;               // graph edges, in order
   int first_node = -1, last_node = -1;  // graph nodes at the ends (equal for a closed trace)
   bool closed = false;
   double length() const { return polyline_length(points); }

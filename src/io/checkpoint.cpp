@@ -45,20 +45,24 @@ void write_checkpoint(const std::string& path, const CheckpointHeader& header,
     if (!out) throw Error(fmt::format("cannot write checkpoint '{}'", tmp));
     out.write(reinterpret_cast<const char*>(head.bytes().data()),
               static_cast<std::streamsize>(head.bytes().size()));
-    out.write(reinterpret_cast<const char*>(payload.data()), static_cast<std::streamsize>(payload.size()));
+    out.write(reinterpret_cast<const char*>(payload.data()),
+              static_cast<std::streamsize>(payload.size()));
     out.flush();
     if (!out) throw Error(fmt::format("writing checkpoint '{}' failed (disk full?)", tmp));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(fmt::format("cannot move checkpoint into place '{}': {}", path, ec.message()));
+  if (ec)
+    throw Error(fmt::format("cannot move checkpoint into place '{}': {}", path, ec.message()));
 }
 
-std::vector<unsigned char> read_checkpoint(const std::string& path, std::uint64_t expected_fingerprint,
+std::vector<unsigned char> read_checkpoint(const std::string& path,
+                                           std::uint64_t expected_fingerprint,
                                            CheckpointHeader* header_out) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(fmt::format("cannot open checkpoint '{}'", path));
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
+                                   std::istreambuf_iterator<char>());
   constexpr std::size_t head_size = 8 + 4 + 8 + 8 + 8 + 8;
   if (bytes.size() < head_size)
     throw Error(fmt::format("checkpoint '{}' is truncated ({} bytes, header needs {})", path,
@@ -76,15 +80,17 @@ std::vector<unsigned char> read_checkpoint(const std::string& path, std::uint64_
     throw Error(fmt::format("checkpoint '{}' has format version {}, this demdfn reads version {}",
                             path, h.version, kCheckpointVersion));
   if (bytes.size() - head_size != size)
-    throw Error(fmt::format("checkpoint '{}' is truncated or padded: payload {} bytes, header says {}",
-                            path, bytes.size() - head_size, size));
+    throw Error(
+        fmt::format("checkpoint '{}' is truncated or padded: payload {} bytes, header says {}",
+                    path, bytes.size() - head_size, size));
   std::vector<unsigned char> payload(bytes.begin() + head_size, bytes.end());
   if (checksum(payload) != sum)
     throw Error(fmt::format("checkpoint '{}' is corrupt (checksum mismatch)", path));
   if (expected_fingerprint != 0 && h.config_fingerprint != expected_fingerprint)
-    throw Error(fmt::format("checkpoint '{}' was written for a different configuration; "
-                            "resume with the config it was made from",
-                            path));
+    throw Error(
+        fmt::format("checkpoint '{}' was written for a different configuration; "
+                    "resume with the config it was made from",
+                    path));
   if (header_out) *header_out = h;
   return payload;
 }

@@ -22,7 +22,8 @@ void write_checkpoint(const std::string& path, const CheckpointHeader& header,
                       const std::vector<unsigned char>& payload);
 
 // Returns the payload; `expected_fingerprint` 0 skips the config check.
-std::vector<unsigned char> read_checkpoint(const std::string& path, std::uint64_t expected_fingerprint,
+std::vector<unsigned char> read_checkpoint(const std::string& path,
+                                           std::uint64_t expected_fingerprint,
                                            CheckpointHeader* header = nullptr);
 
 std::uint64_t fingerprint(const std::string& text);

@@ -49,13 +49,13 @@ struct StiffnessInput {
 struct BondConfig {
   bool enabled = true;
   StiffnessInput stiffness{20e9, 2.5, {}, {}};  // default: E_c = 20 GPa, kn/ks = 2.5
-  double tensile_strength = 20e6;    // sigma_c, Pa
-  double cohesion = 40e6;            // c, Pa
-  double friction_angle_deg = 0.0;   // phi of the shear strength envelope, degrees
-  double radius_multiplier = 1.0;    // lambda: bond radius = lambda * min(r_i, r_j)
+  double tensile_strength = 20e6;               // sigma_c, Pa
+  double cohesion = 40e6;                       // c, Pa
+  double friction_angle_deg = 0.0;              // phi of the shear strength envelope, degrees
+  double radius_multiplier = 1.0;               // lambda: bond radius = lambda * min(r_i, r_j)
   enum class Scatter { none, weibull, normal };
   Scatter strength_scatter = Scatter::none;
-  double weibull_modulus = 10.0;     // shape of the Weibull scatter (mean kept)
+  double weibull_modulus = 10.0;          // shape of the Weibull scatter (mean kept)
   double coefficient_of_variation = 0.1;  // normal scatter: sd / mean (truncated at 0)
   std::uint64_t scatter_seed = 1;
 
@@ -64,7 +64,7 @@ struct BondConfig {
 
 struct ContactConfig {
   StiffnessInput stiffness{20e9, 2.5, {}, {}};  // default: E* = 20 GPa, kn/ks = 2.5
-  double friction = 0.5;     // Coulomb coefficient mu
+  double friction = 0.5;                        // Coulomb coefficient mu
 
   bool operator==(const ContactConfig&) const = default;
 };
@@ -97,8 +97,8 @@ struct MaterialConfig {
 
 struct WallConfig {
   std::string name;
-  Vec2 p1, p2;        // end points; the wall pushes disks on both sides
-  Vec2 velocity;      // prescribed, m/s
+  Vec2 p1, p2;    // end points; the wall pushes disks on both sides
+  Vec2 velocity;  // prescribed, m/s
   double friction = 0.0;
 
   bool operator==(const WallConfig&) const = default;
@@ -118,12 +118,12 @@ struct GripConfig {
 
 struct SolverConfig {
   std::uint64_t steps = 1000;
-  double damping = 0.7;          // local non-viscous damping alpha
-  double safety = 0.8;           // fraction of the critical time step
-  std::optional<double> time_step;  // s; absent: automatic
-  double skin = 0.1;             // neighbour-list skin as a fraction of the mean radius
-  int threads = 0;               // 0: OpenMP default
-  bool density_scaling = false;  // scale masses so that the time step is `time_step`
+  double damping = 0.7;                // local non-viscous damping alpha
+  double safety = 0.8;                 // fraction of the critical time step
+  std::optional<double> time_step;     // s; absent: automatic
+  double skin = 0.1;                   // neighbour-list skin as a fraction of the mean radius
+  int threads = 0;                     // 0: OpenMP default
+  bool density_scaling = false;        // scale masses so that the time step is `time_step`
   std::uint64_t guard_interval = 100;  // steps between divergence checks
 
   bool operator==(const SolverConfig&) const = default;
@@ -151,13 +151,13 @@ struct TestConfig {
   // or, when platen_velocity is given, that speed for each platen (m/s).
   double strain_rate = 0.5;
   std::optional<double> platen_velocity;
-  double platen_friction = 0.0;  // compression and Brazilian platens
-  double grip_thickness = 2.0;   // tension: grip band thickness, in mean particle diameters
+  double platen_friction = 0.0;   // compression and Brazilian platens
+  double grip_thickness = 2.0;    // tension: grip band thickness, in mean particle diameters
   bool grip_lateral_free = true;  // tension: grips prescribe only the axial velocity
   std::uint64_t equilibration_steps = 0;  // steps with the platens at rest before loading
   std::uint64_t ramp_steps = 2000;        // loading speed ramped up linearly over these steps
   double max_strain = 0.0;                // stop at this axial strain; 0: no limit
-  double post_peak_fraction = 0.0;  // stop when the stress falls below this fraction of the peak
+  double post_peak_fraction = 0.0;     // stop when the stress falls below this fraction of the peak
   std::uint64_t record_interval = 20;  // steps between rows of the stress-strain curve
   double fit_from = 0.1, fit_to = 0.5;  // modulus fit range, fractions of the peak stress
 
@@ -187,12 +187,12 @@ struct MeasureConfig {
   // Windows closer than this to the sample boundary (in mean particle diameters) are flagged
   // as cut and kept out of crack detection: boundary disks have fewer contacts.
   double margin = 1.0;
-  bool invert = true;           // with fractures: invert each map and sweep the window sizes
+  bool invert = true;  // with fractures: invert each map and sweep the window sizes
   // Crack extraction from the binarised map: 8-connected components, or skeleton branches
   // joined through junctions (for crossed and bent cracks; inversion/skeleton.hpp).
   enum class Extraction { components, skeleton };
   Extraction extraction = Extraction::components;
-  double tolerance = 0.05;      // optimal-window criterion (docs/coordination.md)
+  double tolerance = 0.05;  // optimal-window criterion (docs/coordination.md)
 
   bool operator==(const MeasureConfig&) const = default;
 };

@@ -1,9 +1,9 @@
 #include "io/config_overlay.hpp"
 
 #include <fmt/core.h>
+#include <toml++/toml.h>
 
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "core/error.hpp"
 
@@ -16,7 +16,8 @@ toml::table parse_layer(const TomlLayer& layer) {
     return toml::parse(layer.text, layer.source);
   } catch (const toml::parse_error& e) {
     const auto& at = e.source().begin;
-    throw Error(fmt::format("{}:{}:{}: invalid TOML: {}", layer.source, at.line, at.column, e.description()));
+    throw Error(fmt::format("{}:{}:{}: invalid TOML: {}", layer.source, at.line, at.column,
+                            e.description()));
   }
 }
 
@@ -46,13 +47,15 @@ TomlLayer toml_assignment_layer(const std::string& assignment) {
   const auto eq = assignment.find('=');
   const auto key = assignment.substr(0, eq == std::string::npos ? 0 : eq);
   if (eq == std::string::npos || key.find_first_not_of(" \t") == std::string::npos)
-    throw Error(fmt::format("{}: expected KEY=VALUE, e.g. material.bond.tensile_strength=30e6", source));
+    throw Error(
+        fmt::format("{}: expected KEY=VALUE, e.g. material.bond.tensile_strength=30e6", source));
   TomlLayer layer{assignment, source};
   try {
     (void)toml::parse(layer.text, source);
   } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}: expected KEY=VALUE with a TOML value (a number, \"text\", true, [1, 2]): {}",
-                            source, e.description()));
+    throw Error(fmt::format(
+        "{}: expected KEY=VALUE with a TOML value (a number, \"text\", true, [1, 2]): {}", source,
+        e.description()));
   }
   return layer;
 }

@@ -11,11 +11,6 @@
 // validate(), its keys to config_writer.cpp and docs/config.md.
 #include "io/config_parser.hpp"
 
-#include "dfn/dfn_spec_toml.hpp"
-#include "dfn/toml_table_reader.hpp"
-#include "imaging/image_settings.hpp"
-#include "measure/contact_counting.hpp"
-
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
@@ -34,7 +29,11 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "dfn/dfn_spec_toml.hpp"
+#include "dfn/toml_table_reader.hpp"
+#include "imaging/image_settings.hpp"
 #include "io/config_writer.hpp"
+#include "measure/contact_counting.hpp"
 
 namespace demdfn {
 namespace {
@@ -201,7 +200,8 @@ class Reader {
     const toml::node* node = find(key);
     if (node == nullptr) return;
     const toml::array* array = node->as_array();
-    if (array == nullptr) fail_at(*node, key, fmt::format("expected an array of numbers, got {}", describe(*node)));
+    if (array == nullptr)
+      fail_at(*node, key, fmt::format("expected an array of numbers, got {}", describe(*node)));
     out.clear();
     for (std::size_t k = 0; k < array->size(); ++k) out.push_back(number((*array)[k], full(key)));
   }
@@ -455,7 +455,8 @@ void parse_measure(Reader r, MeasureConfig& m) {
   r.read("spacing_factor", m.spacing_factor);
   r.read("margin", m.margin);
   r.read("invert", m.invert);
-  r.read("extraction", m.extraction, {MeasureConfig::Extraction::components, MeasureConfig::Extraction::skeleton});
+  r.read("extraction", m.extraction,
+         {MeasureConfig::Extraction::components, MeasureConfig::Extraction::skeleton});
   r.read("tolerance", m.tolerance);
   r.reject_unknown();
 }
@@ -465,8 +466,10 @@ StageConfig parse_stage(Reader r, std::size_t index) {
   StageConfig st;
   st.name = fmt::format("stage{}", index);
   r.read("name", st.name);
-  if (!r.has("at")) r.missing("at", "when to save the state: initial, strain, pre_peak, peak, post_peak or end");
-  r.read("at", st.kind, {Kind::initial, Kind::strain, Kind::pre_peak, Kind::peak, Kind::post_peak, Kind::end});
+  if (!r.has("at"))
+    r.missing("at", "when to save the state: initial, strain, pre_peak, peak, post_peak or end");
+  r.read("at", st.kind,
+         {Kind::initial, Kind::strain, Kind::pre_peak, Kind::peak, Kind::post_peak, Kind::end});
   r.read("value", st.value);
   r.reject_unknown();
   return st;
@@ -616,11 +619,12 @@ void validate_joint(const Checker& c, const JointConfig& j) {
   if (j.normal_stiffness) c.positive(*j.normal_stiffness, normal, "N/m");
   if (j.shear_stiffness) c.positive(*j.shear_stiffness, shear, "N/m");
   c.in_range(j.dilation_deg, 0.0, 90.0, false, false, "material.joint.dilation_deg", "degrees");
-  c.require(j.dilation_deg == 0.0 || j.law == JointConfig::Law::smooth,
-            "material.joint.dilation_deg", [] {
-              return std::string(
-                  "a dilation angle needs the smooth-joint law: set material.joint.model = \"smooth\"");
-            });
+  c.require(
+      j.dilation_deg == 0.0 || j.law == JointConfig::Law::smooth, "material.joint.dilation_deg",
+      [] {
+        return std::string(
+            "a dilation angle needs the smooth-joint law: set material.joint.model = \"smooth\"");
+      });
 }
 
 void check_names(const Checker& c, const std::vector<std::string>& names, std::string_view table) {
@@ -646,8 +650,9 @@ void validate_test(const Checker& c, const Config& config) {
   c.non_negative(t.max_strain, "test.max_strain", "strain");
   c.in_range(t.post_peak_fraction, 0.0, 1.0, false, false, "test.post_peak_fraction",
              "fraction of the peak stress");
-  c.require(t.record_interval >= 1, "test.record_interval",
-            [&] { return fmt::format("expected an integer >= 1 (steps), got {}", t.record_interval); });
+  c.require(t.record_interval >= 1, "test.record_interval", [&] {
+    return fmt::format("expected an integer >= 1 (steps), got {}", t.record_interval);
+  });
   c.in_range(t.fit_from, 0.0, 1.0, false, false, "test.fit_from", "fraction of the peak stress");
   c.in_range(t.fit_to, 0.0, 1.0, true, true, "test.fit_to", "fraction of the peak stress");
   c.require(t.fit_from < t.fit_to, "test.fit_from", [&] {
@@ -663,19 +668,20 @@ void validate_test(const Checker& c, const Config& config) {
     });
   if (t.kind == Kind::tension || t.kind == Kind::compression)
     c.require(!disc, "test.type", [] {
-      return std::string("tension and compression tests need a rectangular sample (sample.shape = \"rectangle\")");
+      return std::string(
+          "tension and compression tests need a rectangular sample (sample.shape = \"rectangle\")");
     });
   if (t.kind != Kind::none)
     c.require(config.walls.empty() && config.grips.empty(), "test.type", [] {
-      return std::string("a test adds its own platens or grips: remove the [[wall]] and [[grip]] tables");
+      return std::string(
+          "a test adds its own platens or grips: remove the [[wall]] and [[grip]] tables");
     });
   std::vector<std::string> names;
   for (std::size_t i = 0; i < config.stages.size(); ++i) {
     const StageConfig& st = config.stages[i];
     const std::string key = fmt::format("stage[{}]", i);
-    c.require(t.kind != Kind::none, key + ".at", [] {
-      return std::string("measurement stages need a test: set test.type");
-    });
+    c.require(t.kind != Kind::none, key + ".at",
+              [] { return std::string("measurement stages need a test: set test.type"); });
     if (st.kind == StageConfig::Kind::strain) c.positive(st.value, key + ".value", "axial strain");
     if (st.kind == StageConfig::Kind::pre_peak || st.kind == StageConfig::Kind::post_peak)
       c.in_range(st.value, 0.0, 1.0, true, false, key + ".value", "fraction of the peak stress");
@@ -823,9 +829,12 @@ void validate(const Config& config, const Checker& c) {
   c.positive(m.spacing_factor, "measure.spacing_factor", "window spacing / R_w");
   c.non_negative(m.margin, "measure.margin", "mean particle diameters");
   c.non_negative(m.tolerance, "measure.tolerance", "relative length error");
-  c.require(m.window_ratios.empty() || config.test.kind != TestConfig::Kind::none, "measure.window_ratios", [] {
-    return std::string("measurements are made at the measurement stages of a test: set test.type and add [[stage]] tables");
-  });
+  c.require(m.window_ratios.empty() || config.test.kind != TestConfig::Kind::none,
+            "measure.window_ratios", [] {
+              return std::string(
+                  "measurements are made at the measurement stages of a test: set test.type and "
+                  "add [[stage]] tables");
+            });
 }
 
 // `path` as an absolute path (a config read from a relative path gives relative ones).
@@ -862,7 +871,8 @@ void check_image_entry(const toml::table& entry, const DfnSpec& spec, const std:
 std::string resolved_dfn_entry(const toml::table& entry, const std::string& source) {
   const DfnSpec spec = parse_dfn_spec(entry, source);
   toml::table copy = entry;
-  if (spec.kind == DfnSpec::Kind::file) copy.insert_or_assign("path", absolute_path(spec.file.path));
+  if (spec.kind == DfnSpec::Kind::file)
+    copy.insert_or_assign("path", absolute_path(spec.file.path));
   if (spec.kind == DfnSpec::Kind::image) {
     check_image_entry(entry, spec, source);
     copy.insert_or_assign("path", absolute_path(spec.image.path));

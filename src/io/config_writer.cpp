@@ -221,7 +221,8 @@ std::string to_toml(const Config& c) {
 
   w.header("[material.joint]");
   const JointConfig& joint = c.material.joint;
-  w.name("model", name_of(joint.law), "\"frictional\" | \"smooth\" (smooth joint along the fracture plane)");
+  w.name("model", name_of(joint.law),
+         "\"frictional\" | \"smooth\" (smooth joint along the fracture plane)");
   w.number("friction", joint.friction, "Coulomb coefficient of joint contacts");
   if (joint.normal_stiffness) w.number("normal_stiffness", *joint.normal_stiffness, "N/m");
   if (joint.shear_stiffness) w.number("shear_stiffness", *joint.shear_stiffness, "N/m");

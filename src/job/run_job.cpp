@@ -10,6 +10,12 @@
 
 #include "core/error.hpp"
 #include "core/parallel.hpp"
+#include "coupling/aperture_series.hpp"
+#include "coupling/crack_aperture.hpp"
+#include "coupling/fracture_coupling.hpp"
+#include "dfn/dfn_spec.hpp"
+#include "dfn/fracture_io.hpp"
+#include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config_parser.hpp"
@@ -18,21 +24,15 @@
 #include "io/state_tables.hpp"
 #include "io/summary.hpp"
 #include "io/vtk_writer.hpp"
-#include "coupling/aperture_series.hpp"
-#include "coupling/crack_aperture.hpp"
-#include "coupling/fracture_coupling.hpp"
-#include "dfn/dfn_spec.hpp"
-#include "dfn/fracture_io.hpp"
 #include "job/image_entries.hpp"
-#include "inversion/window_sweep.hpp"
 #include "lab/lab_outputs.hpp"
+#include "lab/lab_test.hpp"
+#include "measure/contact_counting.hpp"
 #include "measure/coordination_map.hpp"
 #include "measure/window_layout.hpp"
-#include "lab/lab_test.hpp"
-#include "solver/time_step.hpp"
-#include "measure/contact_counting.hpp"
 #include "solver/model_builder.hpp"
 #include "solver/runner.hpp"
+#include "solver/time_step.hpp"
 
 namespace demdfn {
 
@@ -67,23 +67,27 @@ std::string format_duration(double seconds) {
 }
 
 std::string progress_line(const RunProgress& p) {
-  const double pct = p.target > 0 ? 100.0 * static_cast<double>(p.step) / static_cast<double>(p.target) : 100.0;
-  return fmt::format("step {}/{} ({:5.1f} %)  t = {:.4g} s  {}{:.0f} steps/s  ETA {}  unbalanced {:.2e}  cracks {}",
-                     p.step, p.target, pct, p.simulated_time, p.status.empty() ? "" : p.status + "  ",
-                     p.steps_per_second, format_duration(p.eta_seconds), p.unbalanced_force_ratio, p.cracks);
+  const double pct =
+      p.target > 0 ? 100.0 * static_cast<double>(p.step) / static_cast<double>(p.target) : 100.0;
+  return fmt::format(
+      "step {}/{} ({:5.1f} %)  t = {:.4g} s  {}{:.0f} steps/s  ETA {}  unbalanced {:.2e}  cracks "
+      "{}",
+      p.step, p.target, pct, p.simulated_time, p.status.empty() ? "" : p.status + "  ",
+      p.steps_per_second, format_duration(p.eta_seconds), p.unbalanced_force_ratio, p.cracks);
 }
 
 struct Job {
   Config config;
-  std::string config_text;         // resolved TOML, written to the run folder
-  std::uint64_t config_print = 0;  // fingerprint of the resolved values (not of where they came from)
+  std::string config_text;  // resolved TOML, written to the run folder
+  std::uint64_t config_print =
+      0;  // fingerprint of the resolved values (not of where they came from)
   fs::path out;
   Model model;
   PvdSeries series;
   BuildReport build;
-  std::unique_ptr<LabTest> lab;  // when the config has a [test]
-  FractureSet fractures;         // from the config's [[dfn]] entries
-  CouplingReport coupling;       // what inserting them removed
+  std::unique_ptr<LabTest> lab;            // when the config has a [test]
+  FractureSet fractures;                   // from the config's [[dfn]] entries
+  CouplingReport coupling;                 // what inserting them removed
   std::vector<ApertureRow> aperture_rows;  // fracture_apertures.csv rows so far
 
   Job(Config c, fs::path folder) : config(std::move(c)), out(std::move(folder)), series(out) {
@@ -108,7 +112,8 @@ struct Job {
     for (std::size_t k = 0; k < config.dfn.size(); ++k)
       for (DfnSpec& spec : parse_dfn_spec_document(config.dfn[k], config.source).entries) {
         // Messages name the entry's line in the config file, not in its resolved text.
-        if (k < config.dfn_lines.size() && config.dfn_lines[k] != 0) spec.line = config.dfn_lines[k];
+        if (k < config.dfn_lines.size() && config.dfn_lines[k] != 0)
+          spec.line = config.dfn_lines[k];
         specs.push_back(std::move(spec));
       }
     fractures = build_fractures(specs, sample_domain(), run_image_builder(out));
@@ -144,8 +149,10 @@ struct Job {
   void sample_apertures(const Model& m, bool now) {
     if (coupling.fractures.empty()) return;
     const OutputConfig& o = config.output;
-    const std::uint64_t every = o.aperture_interval > 0 ? o.aperture_interval : config.test.record_interval;
-    if (now || (every > 0 && m.step_count % every == 0)) record_apertures(aperture_rows, m, coupling);
+    const std::uint64_t every =
+        o.aperture_interval > 0 ? o.aperture_interval : config.test.record_interval;
+    if (now || (every > 0 && m.step_count % every == 0))
+      record_apertures(aperture_rows, m, coupling);
   }
 
   // The DFN (CSV and VTK) and, per fracture, what its insertion removed and its aperture now.
@@ -172,10 +179,14 @@ struct Job {
     const fs::path dir = out / "stages" / stage.name;
     fs::create_directories(dir);
     if (config.output.state_files) write_stage_state(dir, state);
-    nlohmann::json j = {{"name", stage.name},         {"at", std::string(name_of(stage.kind))},
-                        {"value", stage.value},       {"step", row.step},
-                        {"time_s", row.time},         {"axial_strain", row.axial_strain},
-                        {"axial_stress_pa", row.axial_stress}, {"cracks", state.cracks.size()}};
+    nlohmann::json j = {{"name", stage.name},
+                        {"at", std::string(name_of(stage.kind))},
+                        {"value", stage.value},
+                        {"step", row.step},
+                        {"time_s", row.time},
+                        {"axial_strain", row.axial_strain},
+                        {"axial_stress_pa", row.axial_stress},
+                        {"cracks", state.cracks.size()}};
     write_json(dir / "stage.json", j);
     measure_stage(dir, state, stage.name);
   }
@@ -203,7 +214,8 @@ struct Job {
     if (mc.window_ratios.empty()) return;
     WindowOptions window;
     window.rule = *count_rule_from_name(mc.rule);
-    window.form = mc.form == MeasureConfig::Form::thornton ? CoordinationForm::thornton : CoordinationForm::itasca;
+    window.form = mc.form == MeasureConfig::Form::thornton ? CoordinationForm::thornton
+                                                           : CoordinationForm::itasca;
     const Domain sample = packed_domain(state, sample_domain());
     const double mean_r = state.mean_radius();
     const fs::path maps = dir / "maps";
@@ -233,7 +245,8 @@ struct Job {
     sweep_options.inversion.skeleton = mc.extraction == MeasureConfig::Extraction::skeleton;
     const SweepResult sweep = run_window_sweep(state, sample, fractures, sweep_options);
     write_sweep_csv(dir / "window_sweep.csv", sweep);
-    write_sweep_png(dir / "window_sweep.png", sweep, fmt::format("stage '{}': crack length error", name));
+    write_sweep_png(dir / "window_sweep.png", sweep,
+                    fmt::format("stage '{}': crack length error", name));
     write_json(dir / "window_sweep.json", sweep_json(sweep));
   }
 
@@ -269,12 +282,15 @@ struct Job {
     std::vector<std::int64_t> bonds;
     std::vector<std::uint64_t> contacts;
     for (const JointPair& jp : coupling.joint_pairs) {
-      if (jp.bond >= 0) bonds.push_back(jp.bond);
-      else contacts.push_back(Model::pair_key(jp.i, jp.j));
+      if (jp.bond >= 0)
+        bonds.push_back(jp.bond);
+      else
+        contacts.push_back(Model::pair_key(jp.i, jp.j));
     }
     std::sort(bonds.begin(), bonds.end());
     std::sort(contacts.begin(), contacts.end());
-    coupling.removed_links = static_cast<std::size_t>(std::unique(bonds.begin(), bonds.end()) - bonds.begin());
+    coupling.removed_links =
+        static_cast<std::size_t>(std::unique(bonds.begin(), bonds.end()) - bonds.begin());
     coupling.joint_contact_pairs =
         static_cast<std::size_t>(std::unique(contacts.begin(), contacts.end()) - contacts.begin());
   }
@@ -335,7 +351,8 @@ struct Job {
       summary["poisson_ratio"] = r.poisson_ratio;
       summary["peak_stress_pa"] = r.peak_stress;
       summary["strain_at_peak"] = r.strain_at_peak;
-      if (config.test.kind == TestConfig::Kind::brazilian) summary["tensile_strength_pa"] = lab->tensile_strength();
+      if (config.test.kind == TestConfig::Kind::brazilian)
+        summary["tensile_strength_pa"] = lab->tensile_strength();
     }
     summary["config"] = kConfigFile;
     summary["time_step"] = {{"automatic", build.automatic_time_step},
@@ -355,9 +372,10 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
   const auto start = std::chrono::steady_clock::now();
   RunLog log(job.out / "log.txt");
   const bool tty = options.progress && isatty(fileno(stderr));
-  log.line(fmt::format("{} at step {} with {} thread(s): {} particles, {} bonds, time step {:.6g} s",
-                       resumed ? "resumed" : "started", job.model.step_count, thread_count(),
-                       job.model.particles.size(), job.model.bonds.size(), job.model.time_step));
+  log.line(
+      fmt::format("{} at step {} with {} thread(s): {} particles, {} bonds, time step {:.6g} s",
+                  resumed ? "resumed" : "started", job.model.step_count, thread_count(),
+                  job.model.particles.size(), job.model.bonds.size(), job.model.time_step));
 
   RunSchedule schedule;
   schedule.target_step = job.config.solver.steps;
@@ -369,10 +387,11 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
                                      : std::max<std::uint64_t>(1000, schedule.target_step / 10);
   RunCallbacks cb;
   if (job.config.output.state_files) cb.on_frame = [&](const Model&) { job.write_frame(); };
-  const StageCallback on_stage = [&](const StageConfig& st, const Model& state, const CurveRow& row) {
+  const StageCallback on_stage = [&](const StageConfig& st, const Model& state,
+                                     const CurveRow& row) {
     job.save_stage(st, state, row);
-    log.line(fmt::format("stage '{}' ({}) saved at step {}: strain {:.4g}, stress {:.4g} Pa", st.name,
-                         name_of(st.kind), row.step, row.axial_strain, row.axial_stress));
+    log.line(fmt::format("stage '{}' ({}) saved at step {}: strain {:.4g}, stress {:.4g} Pa",
+                         st.name, name_of(st.kind), row.step, row.axial_strain, row.axial_stress));
   };
   if (job.lab) {
     if (!resumed) job.lab->start(job.model, on_stage);
@@ -380,7 +399,8 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
     cb.status = [&]() -> std::string {
       const auto& rows = job.lab->curve();
       if (rows.empty()) return "loading starts";
-      return fmt::format("strain {:.4e}  stress {:.4g} MPa", rows.back().axial_strain, rows.back().axial_stress * 1e-6);
+      return fmt::format("strain {:.4e}  stress {:.4g} MPa", rows.back().axial_strain,
+                         rows.back().axial_stress * 1e-6);
     };
   }
   if (!job.coupling.fractures.empty()) {
@@ -406,7 +426,8 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
   cb.stop_requested = [&]() {
     if (options.stop_requested && options.stop_requested()) return true;
     if (options.time_limit_seconds > 0.0) {
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       return elapsed >= options.time_limit_seconds;
     }
     return false;
@@ -420,13 +441,15 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
     log.line(fmt::format("error: {}", e.what()));
     throw;
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.steps = job.model.step_count;
   result.state_hash = job.model.state_hash();
   if (result.status == RunJobStatus::stopped) {
     if (tty) fmt::print(stderr, "\n");
-    log.line(fmt::format("stopped at step {}; checkpoint written; continue with: demdfn run --resume {}",
-                         job.model.step_count, job.out.string()));
+    log.line(
+        fmt::format("stopped at step {}; checkpoint written; continue with: demdfn run --resume {}",
+                    job.model.step_count, job.out.string()));
     return result;
   }
   job.sample_apertures(job.model, true);
@@ -452,7 +475,9 @@ void apply_threads(const RunJobOptions& options, const Config& config) {
 RunJobResult run_job(const Config& config, const RunJobOptions& options) {
   std::error_code ec;
   fs::create_directories(options.out, ec);
-  if (ec) throw Error(fmt::format("cannot create output folder '{}': {}", options.out.string(), ec.message()));
+  if (ec)
+    throw Error(
+        fmt::format("cannot create output folder '{}': {}", options.out.string(), ec.message()));
   apply_threads(options, config);
   Job job(config, options.out);
   write_text_file(job.out / kConfigFile, job.config_text);
@@ -466,7 +491,8 @@ RunJobResult run_job(const Config& config, const RunJobOptions& options) {
 RunJobResult resume_job(const fs::path& folder, RunJobOptions options) {
   const fs::path config_path = folder / kConfigFile;
   if (!fs::exists(config_path))
-    throw Error(fmt::format("'{}' is not a demdfn run folder (no {})", folder.string(), kConfigFile));
+    throw Error(
+        fmt::format("'{}' is not a demdfn run folder (no {})", folder.string(), kConfigFile));
   Config config = load_config_file(config_path.string());
   options.out = folder;
   apply_threads(options, config);

@@ -12,12 +12,12 @@
 namespace demdfn {
 
 struct RunJobOptions {
-  std::filesystem::path out;                // output folder (created)
-  int threads = 0;                          // 0: config's solver.threads, then OpenMP default
-  std::uint64_t checkpoint_interval = 0;    // steps; 0: automatic (about every 10 % of the run)
-  double time_limit_seconds = 0.0;          // wall clock; 0: none. On expiry: checkpoint, stop.
-  bool progress = true;                     // progress lines on stderr
-  std::function<bool()> stop_requested;     // e.g. set by SIGINT/SIGTERM
+  std::filesystem::path out;              // output folder (created)
+  int threads = 0;                        // 0: config's solver.threads, then OpenMP default
+  std::uint64_t checkpoint_interval = 0;  // steps; 0: automatic (about every 10 % of the run)
+  double time_limit_seconds = 0.0;        // wall clock; 0: none. On expiry: checkpoint, stop.
+  bool progress = true;                   // progress lines on stderr
+  std::function<bool()> stop_requested;   // e.g. set by SIGINT/SIGTERM
 };
 
 enum class RunJobStatus { finished, stopped };

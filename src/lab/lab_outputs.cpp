@@ -13,10 +13,12 @@ namespace fs = std::filesystem;
 
 void write_curve_csv(const fs::path& path, const std::vector<CurveRow>& rows) {
   CsvWriter csv(path, {"step", "time", "axial_strain", "gauge_axial_strain", "gauge_lateral_strain",
-                       "axial_stress", "gauge_axial_stress", "force_top", "force_bottom", "broken_tension", "broken_shear"});
+                       "axial_stress", "gauge_axial_stress", "force_top", "force_bottom",
+                       "broken_tension", "broken_shear"});
   for (const CurveRow& r : rows)
-    csv.row(r.step, r.time, r.axial_strain, r.gauge_axial_strain, r.gauge_lateral_strain, r.axial_stress,
-            r.gauge_axial_stress, r.force_top, r.force_bottom, r.broken_tension, r.broken_shear);
+    csv.row(r.step, r.time, r.axial_strain, r.gauge_axial_strain, r.gauge_lateral_strain,
+            r.axial_stress, r.gauge_axial_stress, r.force_top, r.force_bottom, r.broken_tension,
+            r.broken_shear);
   csv.close();
 }
 
@@ -52,10 +54,13 @@ void write_curve_png(const std::filesystem::path& path, const LabTest& lab) {
     gauge_stress.push_back(r.gauge_axial_stress);
   }
   p.add("platens (force / area vs platen strain)", strain, stress);
-  if (!brazilian) p.add("gauge region (Love stress vs gauge strain)", gauge_strain, gauge_stress, plot::LineStyle::dashed);
+  if (!brazilian)
+    p.add("gauge region (Love stress vs gauge strain)", gauge_strain, gauge_stress,
+          plot::LineStyle::dashed);
   const CurveResults res = lab.results();
   if (res.has_peak) {
-    p.annotate(res.strain_at_peak, res.peak_stress, fmt::format("peak {:.3g} MPa", res.peak_stress * 1e-6));
+    p.annotate(res.strain_at_peak, res.peak_stress,
+               fmt::format("peak {:.3g} MPa", res.peak_stress * 1e-6));
     p.add_horizontal_line(lab.config().fit_from * res.peak_stress, "modulus fit range");
     p.add_horizontal_line(lab.config().fit_to * res.peak_stress, "");
   }

@@ -9,7 +9,8 @@
 namespace demdfn {
 
 // stress_strain.csv: step,time,axial_strain,gauge_axial_strain,gauge_lateral_strain,
-// axial_stress,gauge_axial_stress,force_top,force_bottom,broken_tension,broken_shear (docs/outputs.md).
+// axial_stress,gauge_axial_stress,force_top,force_bottom,broken_tension,broken_shear
+// (docs/outputs.md).
 void write_curve_csv(const std::filesystem::path& path, const std::vector<CurveRow>& rows);
 
 // stress_strain.png: platen and gauge stress against strain, peak and modulus fit range marked.

@@ -29,15 +29,18 @@ double segment_fraction_in_box(double x0, double y0, double x1, double y1, doubl
       continue;
     }
     const double t = q[k] / p[k];
-    if (p[k] < 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (p[k] < 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
     if (t0 > t1) return 0.0;
   }
   return t1 - t0;
 }
 
 bool has_stage(const std::vector<StageConfig>& stages, StageConfig::Kind kind) {
-  return std::any_of(stages.begin(), stages.end(), [&](const StageConfig& s) { return s.kind == kind; });
+  return std::any_of(stages.begin(), stages.end(),
+                     [&](const StageConfig& s) { return s.kind == kind; });
 }
 
 void save_optional_model(BinaryWriter& out, const std::unique_ptr<Model>& m) {
@@ -57,7 +60,10 @@ void load_optional_model(BinaryReader& in, std::unique_ptr<Model>& m) {
 }  // namespace
 
 LabTest::LabTest(const TestConfig& test, std::vector<StageConfig> stages, double thickness)
-    : test_(test), stages_(std::move(stages)), stage_done_(stages_.size(), 0), thickness_(thickness) {
+    : test_(test),
+      stages_(std::move(stages)),
+      stage_done_(stages_.size(), 0),
+      thickness_(thickness) {
   if (test_.kind == Kind::none) throw Error("lab test: no test type given");
 }
 
@@ -80,10 +86,14 @@ void LabTest::set_up(Model& m) {
   if (test_.kind == Kind::tension) {
     const double band = test_.grip_thickness * 2.0 * m.mean_radius();
     if (2.0 * band >= height)
-      throw Error(fmt::format("lab test: grip bands of {} m each leave no free length in a sample {} m high "
-                              "(lower test.grip_thickness)", band, height));
-    GripConfig bottom{"bottom", -1e300, 1e300, g.y_min - 1.0, g.y_min + band, {}, test_.grip_lateral_free};
-    GripConfig top{"top", -1e300, 1e300, g.y_max - band, g.y_max + 1.0, {}, test_.grip_lateral_free};
+      throw Error(fmt::format(
+          "lab test: grip bands of {} m each leave no free length in a sample {} m high "
+          "(lower test.grip_thickness)",
+          band, height));
+    GripConfig bottom{
+        "bottom", -1e300, 1e300, g.y_min - 1.0, g.y_min + band, {}, test_.grip_lateral_free};
+    GripConfig top{
+        "top", -1e300, 1e300, g.y_max - band, g.y_max + 1.0, {}, test_.grip_lateral_free};
     apply_grips(m, {bottom, top});
     for (std::size_t p = 0; p < P.size(); ++p) {
       if (P.group[p] == 0) bottom_band_.push_back(static_cast<std::uint32_t>(p));
@@ -104,7 +114,8 @@ void LabTest::set_up(Model& m) {
     m.walls = {bottom, top};
     g.gauge_length = height;
   }
-  g.platen_speed = test_.platen_velocity ? *test_.platen_velocity : 0.5 * test_.strain_rate * g.gauge_length;
+  g.platen_speed =
+      test_.platen_velocity ? *test_.platen_velocity : 0.5 * test_.strain_rate * g.gauge_length;
   // Central gauge region: the middle half in each direction.
   g.gauge_x0 = g.x_min + 0.25 * g.width;
   g.gauge_x1 = g.x_max - 0.25 * g.width;
@@ -116,8 +127,9 @@ void LabTest::set_up(Model& m) {
       gauge_.push_back(static_cast<std::uint32_t>(p));
       in_gauge_[p] = 1;
     }
-  const double sample_area = test_.kind == Kind::brazilian ? 0.25 * 3.14159265358979323846 * g.width * g.width
-                                                           : g.width * height;
+  const double sample_area = test_.kind == Kind::brazilian
+                                 ? 0.25 * 3.14159265358979323846 * g.width * g.width
+                                 : g.width * height;
   area_per_disk_ = sample_area / static_cast<double>(P.size());
   x0_ = P.x;
   y0_ = P.y;
@@ -126,7 +138,9 @@ void LabTest::set_up(Model& m) {
   drive(m);
 }
 
-std::uint64_t LabTest::loading_steps(const Model& m) const { return m.step_count - start_step_; }
+std::uint64_t LabTest::loading_steps(const Model& m) const {
+  return m.step_count - start_step_;
+}
 
 void LabTest::drive(Model& m) const {
   const std::uint64_t k = loading_steps(m);
@@ -181,7 +195,8 @@ CurveRow LabTest::measure(const Model& m) const {
   row.gauge_axial_strain = sign * fitted_slope(y0, uy);
   row.gauge_axial_stress = sign * gauge_stress_yy(m);
   row.gauge_lateral_strain = sign * fitted_slope(x0, ux);
-  for (const CrackEvent& c : m.cracks) (c.mode == BondState::broken_shear ? row.broken_shear : row.broken_tension)++;
+  for (const CrackEvent& c : m.cracks)
+    (c.mode == BondState::broken_shear ? row.broken_shear : row.broken_tension)++;
   return row;
 }
 
@@ -205,7 +220,8 @@ double LabTest::gauge_stress_yy(const Model& m) const {
   return area > 0.0 ? sum / area : 0.0;
 }
 
-void LabTest::fire(StageConfig::Kind kind, const Model& m, const CurveRow& row, const StageCallback& on_stage) {
+void LabTest::fire(StageConfig::Kind kind, const Model& m, const CurveRow& row,
+                   const StageCallback& on_stage) {
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     if (stages_[s].kind != kind || stage_done_[s]) continue;
     stage_done_[s] = 1;
@@ -237,10 +253,9 @@ void LabTest::record(Model& m, const StageCallback& on_stage) {
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     if (stage_done_[s]) continue;
     const StageConfig& st = stages_[s];
-    const bool reached =
-        (st.kind == StageConfig::Kind::strain && row.axial_strain >= st.value) ||
-        (st.kind == StageConfig::Kind::post_peak && peak_stress_ > 0.0 && row.step > peak_row_.step &&
-         row.axial_stress <= st.value * peak_stress_);
+    const bool reached = (st.kind == StageConfig::Kind::strain && row.axial_strain >= st.value) ||
+                         (st.kind == StageConfig::Kind::post_peak && peak_stress_ > 0.0 &&
+                          row.step > peak_row_.step && row.axial_stress <= st.value * peak_stress_);
     if (!reached) continue;
     stage_done_[s] = 1;
     if (on_stage) on_stage(st, m, row);
@@ -263,7 +278,9 @@ void LabTest::finish(const Model& m, const StageCallback& on_stage) {
   if (at_peak_) fire(StageConfig::Kind::peak, *at_peak_, peak_row_, on_stage);
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     const StageConfig& st = stages_[s];
-    if (st.kind != StageConfig::Kind::pre_peak || stage_done_[s] || !initial_ || peak_stress_ <= 0.0) continue;
+    if (st.kind != StageConfig::Kind::pre_peak || stage_done_[s] || !initial_ ||
+        peak_stress_ <= 0.0)
+      continue;
     // The first recorded row at or above the fraction of the peak, before the peak.
     const auto it = std::find_if(rows_.begin(), rows_.end(), [&](const CurveRow& r) {
       return r.step <= peak_row_.step && r.axial_stress >= st.value * peak_stress_;
@@ -280,7 +297,9 @@ void LabTest::finish(const Model& m, const StageCallback& on_stage) {
   fire(StageConfig::Kind::end, m, measure(m), on_stage);
 }
 
-CurveResults LabTest::results() const { return analyse_curve(rows_, test_.fit_from, test_.fit_to); }
+CurveResults LabTest::results() const {
+  return analyse_curve(rows_, test_.fit_from, test_.fit_to);
+}
 
 double LabTest::tensile_strength() const {
   return test_.kind == Kind::brazilian ? peak_stress_ : 0.0;
@@ -289,7 +308,8 @@ double LabTest::tensile_strength() const {
 void LabTest::save(BinaryWriter& out) const {
   out.vector(stage_done_);
   out.value(geometry_);
-  out.vector(x0_), out.vector(y0_), out.vector(bottom_band_), out.vector(top_band_), out.vector(gauge_);
+  out.vector(x0_), out.vector(y0_), out.vector(bottom_band_), out.vector(top_band_),
+      out.vector(gauge_);
   out.vector(in_gauge_), out.value(area_per_disk_);
   out.value(start_step_);
   out.vector(rows_);
@@ -300,7 +320,8 @@ void LabTest::save(BinaryWriter& out) const {
 
 void LabTest::load(BinaryReader& in) {
   in.vector(stage_done_);
-  if (stage_done_.size() != stages_.size()) throw Error("checkpoint: the stage list does not match the config");
+  if (stage_done_.size() != stages_.size())
+    throw Error("checkpoint: the stage list does not match the config");
   in.value(geometry_);
   in.vector(x0_), in.vector(y0_), in.vector(bottom_band_), in.vector(top_band_), in.vector(gauge_);
   in.vector(in_gauge_), in.value(area_per_disk_);

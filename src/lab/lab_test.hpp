@@ -23,9 +23,9 @@ class BinaryReader;
 
 struct LabGeometry {
   double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // extent of the disks at set-up
-  double width = 0;          // sample width (rectangle) or diameter (disc), m
-  double gauge_length = 0;   // length over which the platen strain is measured, m
-  double platen_speed = 0;   // full speed of each platen or grip, m/s
+  double width = 0;         // sample width (rectangle) or diameter (disc), m
+  double gauge_length = 0;  // length over which the platen strain is measured, m
+  double platen_speed = 0;  // full speed of each platen or grip, m/s
   double gauge_x0 = 0, gauge_x1 = 0, gauge_y0 = 0, gauge_y1 = 0;  // central gauge region
 };
 
@@ -63,7 +63,7 @@ class LabTest {
   void load(BinaryReader& in);
 
  private:
-  void drive(Model& model) const;       // platen velocities for the coming step
+  void drive(Model& model) const;  // platen velocities for the coming step
   CurveRow measure(const Model& model) const;
   double gauge_stress_yy(const Model& model) const;
   void record(Model& model, const StageCallback& on_stage);
@@ -78,16 +78,16 @@ class LabTest {
   void fire(StageConfig::Kind kind, const Model& model, const CurveRow& row,
             const StageCallback& on_stage);
 
-  Column<double> x0_, y0_;             // disk positions at set-up (gauge reference)
+  Column<double> x0_, y0_;                             // disk positions at set-up (gauge reference)
   std::vector<std::uint32_t> bottom_band_, top_band_;  // tension: the grips' disks
-  std::vector<std::uint32_t> gauge_;   // disks in the gauge region
-  std::vector<std::uint8_t> in_gauge_;  // per disk: 1 when in the gauge region
-  double area_per_disk_ = 0.0;         // sample area / disks: the gauge area is members x this
-  std::uint64_t start_step_ = 0;       // step at which the test was set up
+  std::vector<std::uint32_t> gauge_;                   // disks in the gauge region
+  std::vector<std::uint8_t> in_gauge_;                 // per disk: 1 when in the gauge region
+  double area_per_disk_ = 0.0;    // sample area / disks: the gauge area is members x this
+  std::uint64_t start_step_ = 0;  // step at which the test was set up
   std::vector<CurveRow> rows_;
   double peak_stress_ = 0.0;
-  std::unique_ptr<Model> initial_;     // state when loading starts (for pre-peak replays)
-  std::unique_ptr<Model> at_peak_;     // state at the highest stress so far
+  std::unique_ptr<Model> initial_;  // state when loading starts (for pre-peak replays)
+  std::unique_ptr<Model> at_peak_;  // state at the highest stress so far
   CurveRow peak_row_;
   bool initial_taken_ = false;
 };

@@ -43,8 +43,10 @@ CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, d
     const CurveRow& row = rows[k];
     const double mean_force = 0.5 * (row.force_top + row.force_bottom);
     if (mean_force > 0.1 * peak_force)
-      r.max_force_mismatch = std::max(r.max_force_mismatch, std::abs(row.force_top - row.force_bottom) / mean_force);
-    if (row.axial_stress < fit_from * r.peak_stress || row.axial_stress > fit_to * r.peak_stress) continue;
+      r.max_force_mismatch =
+          std::max(r.max_force_mismatch, std::abs(row.force_top - row.force_bottom) / mean_force);
+    if (row.axial_stress < fit_from * r.peak_stress || row.axial_stress > fit_to * r.peak_stress)
+      continue;
     gauge.push_back(row.gauge_axial_strain);
     platen.push_back(row.axial_strain);
     stress.push_back(row.axial_stress);

@@ -10,28 +10,28 @@ namespace demdfn {
 struct CurveRow {
   std::uint64_t step = 0;
   double time = 0.0;
-  double axial_strain = 0.0;    // from the platen (or grip) displacement, loading sense positive
+  double axial_strain = 0.0;  // from the platen (or grip) displacement, loading sense positive
   double gauge_axial_strain = 0.0;    // least-squares strain of the central gauge region
   double gauge_lateral_strain = 0.0;  // same, lateral (extension positive)
-  double axial_stress = 0.0;    // Pa, loading sense positive (compression test: compressive)
+  double axial_stress = 0.0;          // Pa, loading sense positive (compression test: compressive)
   // Average axial stress of the gauge region (Love formula over its disks' bonds and
   // contacts, measurement-circle style), loading sense positive.
   double gauge_axial_stress = 0.0;
-  double force_top = 0.0;       // N, magnitude of the axial force on the top platen / grip
-  double force_bottom = 0.0;    // N, same for the bottom one
+  double force_top = 0.0;     // N, magnitude of the axial force on the top platen / grip
+  double force_bottom = 0.0;  // N, same for the bottom one
   std::uint64_t broken_tension = 0;
   std::uint64_t broken_shear = 0;
 };
 
 struct CurveResults {
   bool has_peak = false;
-  double peak_stress = 0.0;      // Pa
-  double strain_at_peak = 0.0;   // platen strain
+  double peak_stress = 0.0;     // Pa
+  double strain_at_peak = 0.0;  // platen strain
   std::uint64_t peak_step = 0;
   std::size_t peak_row = 0;
-  double youngs_modulus = 0.0;   // Pa, gauge stress vs gauge axial strain over the fit range
+  double youngs_modulus = 0.0;          // Pa, gauge stress vs gauge axial strain over the fit range
   double youngs_modulus_platens = 0.0;  // Pa, platen stress vs platen strain, same range
-  double poisson_ratio = 0.0;    // -d(lateral)/d(axial) over the fit range, gauge strains
+  double poisson_ratio = 0.0;           // -d(lateral)/d(axial) over the fit range, gauge strains
   std::size_t fit_points = 0;
   double max_force_mismatch = 0.0;  // before the peak, where the force exceeds 10 % of its peak
 };

@@ -49,7 +49,8 @@ Domain packed_domain(const Model& model, const Domain& nominal) {
   if (p.size() == 0) throw Error("model extent: the model has no particles");
   double reach = 0.0;
   for (std::size_t k = 0; k < p.size(); ++k)
-    reach = std::max(reach, std::hypot(p.x[k] - nominal.centre.x, p.y[k] - nominal.centre.y) + p.radius[k]);
+    reach = std::max(
+        reach, std::hypot(p.x[k] - nominal.centre.x, p.y[k] - nominal.centre.y) + p.radius[k]);
   return Domain::circle(nominal.centre, reach);
 }
 

@@ -70,7 +70,9 @@ Packing hexagonal_packing(const SampleConfig& s, double r) {
   return lattice_packing(s, r, std::sqrt(3.0) * r, r);
 }
 
-Packing square_packing(const SampleConfig& s, double r) { return lattice_packing(s, r, 2.0 * r, 0.0); }
+Packing square_packing(const SampleConfig& s, double r) {
+  return lattice_packing(s, r, 2.0 * r, 0.0);
+}
 
 Packing polydisperse_packing(const SampleConfig& s, double mean_radius, double ratio,
                              std::uint64_t seed) {
@@ -116,8 +118,10 @@ Packing polydisperse_packing(const SampleConfig& s, double mean_radius, double r
     const int sides = 96;
     const double c = 0.5 * w, rw = c / std::cos(std::numbers::pi / sides);
     for (int k = 0; k < sides; ++k) {
-      const double a0 = 2.0 * std::numbers::pi * k / sides, a1 = 2.0 * std::numbers::pi * (k + 1) / sides;
-      add_wall({c + rw * std::cos(a0), c + rw * std::sin(a0)}, {c + rw * std::cos(a1), c + rw * std::sin(a1)});
+      const double a0 = 2.0 * std::numbers::pi * k / sides,
+                   a1 = 2.0 * std::numbers::pi * (k + 1) / sides;
+      add_wall({c + rw * std::cos(a0), c + rw * std::sin(a0)},
+               {c + rw * std::cos(a1), c + rw * std::sin(a1)});
     }
   } else {
     add_wall({0, 0}, {w, 0});
@@ -147,7 +151,8 @@ Packing polydisperse_packing(const SampleConfig& s, double mean_radius, double r
     set_radii(0.5 + 0.5 * stage / stages);
     m.request_rebuild();
     m.run(stage == stages ? 2000 : 150);
-    for (std::size_t k = 0; k < count; ++k) m.particles.vx[k] = m.particles.vy[k] = m.particles.omega[k] = 0.0;
+    for (std::size_t k = 0; k < count; ++k)
+      m.particles.vx[k] = m.particles.vy[k] = m.particles.omega[k] = 0.0;
   }
   Packing p;
   p.x.assign(m.particles.x.begin(), m.particles.x.end());
@@ -158,8 +163,10 @@ Packing polydisperse_packing(const SampleConfig& s, double mean_radius, double r
 
 Packing make_packing(const SampleConfig& sample, const PackingConfig& packing) {
   switch (packing.kind) {
-    case PackingConfig::Kind::hexagonal: return hexagonal_packing(sample, packing.radius);
-    case PackingConfig::Kind::square: return square_packing(sample, packing.radius);
+    case PackingConfig::Kind::hexagonal:
+      return hexagonal_packing(sample, packing.radius);
+    case PackingConfig::Kind::square:
+      return square_packing(sample, packing.radius);
     case PackingConfig::Kind::polydisperse:
       return polydisperse_packing(sample, packing.radius, packing.radius_ratio, packing.seed);
   }

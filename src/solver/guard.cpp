@@ -30,18 +30,20 @@ void DivergenceGuard::check(const Model& m) {
     double worst_ratio = -1.0;
     for (std::size_t p = 0; p < P.size(); ++p) {
       if (!finite_particle(P, p))
-        throw Error(fmt::format("diverged at step {}: particle {} has a non-finite position, "
-                                "velocity or force; {}",
-                                m.step_count, p, kTimeStepHint));
+        throw Error(
+            fmt::format("diverged at step {}: particle {} has a non-finite position, "
+                        "velocity or force; {}",
+                        m.step_count, p, kTimeStepHint));
       const double ratio = std::hypot(P.vx[p], P.vy[p]) * m.time_step / P.radius[p];
       if (ratio > worst_ratio) {
         worst_ratio = ratio;
         worst = p;
       }
     }
-    throw Error(fmt::format("diverged at step {}: particle {} moved {:.3g} of its radius in one "
-                            "step (limit 0.5); {}",
-                            m.step_count, worst, worst_ratio, kTimeStepHint));
+    throw Error(
+        fmt::format("diverged at step {}: particle {} moved {:.3g} of its radius in one "
+                    "step (limit 0.5); {}",
+                    m.step_count, worst, worst_ratio, kTimeStepHint));
   }
   // Energy balance: mechanical energy may not exceed what was there plus the work put in.
   const EnergyLedger e = m.energy();
@@ -64,10 +66,11 @@ void DivergenceGuard::check(const Model& m) {
         worst = p;
       }
     }
-    throw Error(fmt::format("diverged at step {}: mechanical energy {:.4g} J exceeds twice the "
-                            "initial energy plus boundary work ({:.4g} J) and keeps growing; "
-                            "fastest particle {}; {}",
-                            m.step_count, e.total_mechanical(), available, worst, kTimeStepHint));
+    throw Error(
+        fmt::format("diverged at step {}: mechanical energy {:.4g} J exceeds twice the "
+                    "initial energy plus boundary work ({:.4g} J) and keeps growing; "
+                    "fastest particle {}; {}",
+                    m.step_count, e.total_mechanical(), available, worst, kTimeStepHint));
   }
   previous_excess_ = excess;
 }

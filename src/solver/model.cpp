@@ -7,10 +7,10 @@
 #include "bonds/parallel_bond_law.hpp"
 #include "contact/cell_grid.hpp"
 #include "contact/linear_contact_law.hpp"
+#include "core/balanced_ranges.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "core/parallel.hpp"
-#include "core/balanced_ranges.hpp"
 #include "core/uniform_array.hpp"
 #include "solver/step_kernels.hpp"
 
@@ -114,8 +114,7 @@ void Model::rebuild_contacts() {
     grid.build(particles.x, particles.y, 2.0 * rmax + skin);
     const auto& r = particles.radius;
     grid.for_each_pair(
-        particles.x, particles.y,
-        [&](std::size_t a, std::size_t b) { return r[a] + r[b] + skin; },
+        particles.x, particles.y, [&](std::size_t a, std::size_t b) { return r[a] + r[b] + skin; },
         [&](std::size_t a, std::size_t b) {
           const auto ia = static_cast<std::int32_t>(a), ib = static_cast<std::int32_t>(b);
           const std::int64_t bond = bond_between(ia, ib);
@@ -136,7 +135,8 @@ void Model::rebuild_contacts() {
           }
           JointPlane plane;
           if (joint_law.kind == JointLaw::Kind::smooth)
-            plane = joint_plane_of(static_cast<std::size_t>(found - joint_pairs.begin()), ia, ib, touch);
+            plane = joint_plane_of(static_cast<std::size_t>(found - joint_pairs.begin()), ia, ib,
+                                   touch);
           fresh.push(ia, ib, ContactKind::joint, kn, ks, joint_friction, touch, plane);
         });
   }
@@ -164,7 +164,8 @@ void Model::rebuild_contacts() {
   carry_history(
       wall_contacts, fresh_walls,
       [](const WallContactList& l, std::size_t k) {
-        return (static_cast<std::uint64_t>(l.wall[k]) << 32) | static_cast<std::uint64_t>(l.particle[k]);
+        return (static_cast<std::uint64_t>(l.wall[k]) << 32) |
+               static_cast<std::uint64_t>(l.particle[k]);
       },
       friction_work_retired);
   wall_contacts = std::move(fresh_walls);
@@ -203,21 +204,31 @@ const Model::ConstantMasks& Model::constant_masks() {
 }
 
 DiskMotion Model::disk_motion() const {
-  return DiskMotion{particles.x.data(), particles.y.data(), particles.vx.data(), particles.vy.data(),
+  return DiskMotion{particles.x.data(),     particles.y.data(),
+                    particles.vx.data(),    particles.vy.data(),
                     particles.omega.data(), static_cast<std::int32_t>(particles.size())};
 }
 
 BondKernel Model::bond_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  return BondKernel{disk_motion(), {particles.radius.data(), mask.radius},
-                    bonds.i.data(), bonds.j.data(),
-                    {bonds.rest_length.data(), mask.rest}, {bonds.kn.data(), mask.kn},
-                    {bonds.ks.data(), mask.ks}, {bonds.kb.data(), mask.kb},
+  return BondKernel{disk_motion(),
+                    {particles.radius.data(), mask.radius},
+                    bonds.i.data(),
+                    bonds.j.data(),
+                    {bonds.rest_length.data(), mask.rest},
+                    {bonds.kn.data(), mask.kn},
+                    {bonds.ks.data(), mask.ks},
+                    {bonds.kb.data(), mask.kb},
                     {bonds.tension_limit.data(), mask.tension},
                     {bonds.moment_factor.data(), mask.moment_factor},
-                    {bonds.shear_limit.data(), mask.shear}, time_step, bonds.tan_friction,
-                    bonds.fn.data(), bonds.fs.data(), bonds.moment.data(),
-                    bonds.state.data(), bonds.force.data()};
+                    {bonds.shear_limit.data(), mask.shear},
+                    time_step,
+                    bonds.tan_friction,
+                    bonds.fn.data(),
+                    bonds.fs.data(),
+                    bonds.moment.data(),
+                    bonds.state.data(),
+                    bonds.force.data()};
 }
 
 void Model::bond_forces() {
@@ -225,7 +236,8 @@ void Model::bond_forces() {
   if (!constant_masks().any_intact_bond) return;
   const BondKernel kernel = bond_kernel_arguments();
   for (const std::uint64_t b : for_balanced_ranges<std::uint64_t>(
-           bonds.size(), [&](std::size_t begin, std::size_t end) { return bond_kernel(kernel, begin, end); }))
+           bonds.size(),
+           [&](std::size_t begin, std::size_t end) { return bond_kernel(kernel, begin, end); }))
     broken_this_step_ += b;
 }
 
@@ -259,10 +271,15 @@ void Model::record_breaks() {
 
 ContactKernel Model::contact_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  return ContactKernel{disk_motion(), particles.radius.data(),
-                       &contacts, {contacts.kn.data(), mask.contact_kn},
-                       {contacts.ks.data(), mask.contact_ks}, {contacts.friction.data(), mask.friction},
-                       {contacts.touch_distance.data(), mask.touch}, time_step, joint_law.tan_dilation,
+  return ContactKernel{disk_motion(),
+                       particles.radius.data(),
+                       &contacts,
+                       {contacts.kn.data(), mask.contact_kn},
+                       {contacts.ks.data(), mask.contact_ks},
+                       {contacts.friction.data(), mask.friction},
+                       {contacts.touch_distance.data(), mask.touch},
+                       time_step,
+                       joint_law.tan_dilation,
                        contacts.force.data()};
 }
 
@@ -298,8 +315,9 @@ void Model::wall_contact_forces() {
     const double vcx = particles.vx[p] - particles.omega[p] * d * ny;
     const double vcy = particles.vy[p] + particles.omega[p] * d * nx;
     const double dus = ((w.velocity.x - vcx) * tx + (w.velocity.y - vcy) * ty) * dt;
-    const LinearContactResult res = linear_contact(overlap, wall_contacts.kn[k], wall_contacts.ks[k],
-                                                   wall_contacts.friction[k], wall_contacts.fs[k], dus);
+    const LinearContactResult res =
+        linear_contact(overlap, wall_contacts.kn[k], wall_contacts.ks[k], wall_contacts.friction[k],
+                       wall_contacts.fs[k], dus);
     wall_contacts.fn[k] = res.fn;
     wall_contacts.fs[k] = res.fs;
     wall_contacts.slip_work[k] += res.slip_work;
@@ -318,10 +336,15 @@ void Model::wall_contact_forces() {
 
 GatherKernel Model::gather_kernel_arguments() {
   return GatherKernel{constant_masks().any_intact_bond ? &bonds.incidence : nullptr,
-                      bonds.force.data(), contacts.size() > 0 ? &contacts.incidence : nullptr,
-                      contacts.force.data(), wall_contacts.size() > 0 ? &wall_contacts.incidence : nullptr,
-                      wall_contacts.force_x.data(), wall_contacts.force_y.data(),
-                      wall_contacts.torque.data(), particles.fx.data(), particles.fy.data(),
+                      bonds.force.data(),
+                      contacts.size() > 0 ? &contacts.incidence : nullptr,
+                      contacts.force.data(),
+                      wall_contacts.size() > 0 ? &wall_contacts.incidence : nullptr,
+                      wall_contacts.force_x.data(),
+                      wall_contacts.force_y.data(),
+                      wall_contacts.torque.data(),
+                      particles.fx.data(),
+                      particles.fy.data(),
                       particles.torque.data()};
 }
 
@@ -357,19 +380,32 @@ void Model::compute_forces() {
 
 MotionKernel Model::motion_kernel_arguments() {
   const ConstantMasks& mask = constant_masks();
-  return MotionKernel{particles.x.data(), particles.y.data(), particles.theta.data(),
-                      particles.vx.data(), particles.vy.data(), particles.omega.data(),
-                      damping_work.data(), particles.fx.data(), particles.fy.data(),
-                      particles.torque.data(), {particles.inv_mass.data(), mask.inv_mass},
-                      {particles.inv_inertia.data(), mask.inv_inertia}, {particles.radius.data(), mask.radius},
-                      particles.fixed.data(), x_ref_.data(), y_ref_.data(), time_step, damping};
+  return MotionKernel{particles.x.data(),
+                      particles.y.data(),
+                      particles.theta.data(),
+                      particles.vx.data(),
+                      particles.vy.data(),
+                      particles.omega.data(),
+                      damping_work.data(),
+                      particles.fx.data(),
+                      particles.fy.data(),
+                      particles.torque.data(),
+                      {particles.inv_mass.data(), mask.inv_mass},
+                      {particles.inv_inertia.data(), mask.inv_inertia},
+                      {particles.radius.data(), mask.radius},
+                      particles.fixed.data(),
+                      x_ref_.data(),
+                      y_ref_.data(),
+                      time_step,
+                      damping};
 }
 
 void Model::move_particles() {
   const MotionKernel kernel = motion_kernel_arguments();
   MotionMaxima maxima;
   for (const MotionMaxima& m : for_balanced_ranges<MotionMaxima>(
-           particles.size(), [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); })) {
+           particles.size(),
+           [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); })) {
     maxima.displacement2 = std::max(maxima.displacement2, m.displacement2);
     maxima.step_ratio2 = std::max(maxima.step_ratio2, m.step_ratio2);
   }
@@ -469,9 +505,8 @@ double Model::unbalanced_force_ratio() const {
   const auto& P = particles;
   std::size_t free_count = 0;
   for (std::uint8_t f : P.fixed) free_count += (f == 0);
-  const double unbalanced = fixed_order_sum(P.size(), [&](std::size_t p) {
-    return P.fixed[p] ? 0.0 : std::hypot(P.fx[p], P.fy[p]);
-  });
+  const double unbalanced = fixed_order_sum(
+      P.size(), [&](std::size_t p) { return P.fixed[p] ? 0.0 : std::hypot(P.fx[p], P.fy[p]); });
   const auto& B = bonds;
   std::size_t active = 0;
   double interaction = fixed_order_sum(B.size(), [&](std::size_t k) {
@@ -485,7 +520,8 @@ double Model::unbalanced_force_ratio() const {
       ++active;
     }
   if (free_count == 0 || active == 0 || interaction <= 0.0) return 0.0;
-  return (unbalanced / static_cast<double>(free_count)) / (interaction / static_cast<double>(active));
+  return (unbalanced / static_cast<double>(free_count)) /
+         (interaction / static_cast<double>(active));
 }
 
 std::uint64_t Model::state_hash() const {

@@ -32,12 +32,12 @@ struct CrackEvent {
 // Contact stiffness either from an effective modulus (kn = E* 2 rmin t / L) or constant.
 struct ContactStiffness {
   bool by_modulus = true;
-  double modulus = 20e9;  // Pa
-  double ratio = 2.5;     // kn/ks
-  double normal = 0.0;    // N/m, when !by_modulus
-  double shear = 0.0;     // N/m, when !by_modulus
+  double modulus = 20e9;                                    // Pa
+  double ratio = 2.5;                                       // kn/ks
+  double normal = 0.0;                                      // N/m, when !by_modulus
+  double shear = 0.0;                                       // N/m, when !by_modulus
   double kn(double ri, double rj, double thickness) const;  // disk-disk
-  double kn_wall(double r, double thickness) const;          // disk-wall (L = r)
+  double kn_wall(double r, double thickness) const;         // disk-wall (L = r)
   double ks_from(double kn_value) const { return by_modulus ? kn_value / ratio : shear; }
 };
 
@@ -45,7 +45,7 @@ struct ContactStiffness {
 // Model::joint_friction.
 struct JointLaw {
   enum class Kind : std::uint8_t { frictional = 0, smooth = 1 };
-  Kind kind = Kind::frictional;  // frictional: the linear contact law along the centre line
+  Kind kind = Kind::frictional;   // frictional: the linear contact law along the centre line
   double normal_stiffness = 0.0;  // N/m; 0 (with shear 0): the pair's contact stiffness
   double shear_stiffness = 0.0;   // N/m
   double tan_dilation = 0.0;      // smooth joint: tan(psi)

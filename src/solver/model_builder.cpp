@@ -28,12 +28,14 @@ ContactStiffness contact_stiffness_from(const StiffnessInput& input) {
 
 JointLaw joint_law_from(const JointConfig& joint) {
   JointLaw law;
-  law.kind = joint.law == JointConfig::Law::smooth ? JointLaw::Kind::smooth : JointLaw::Kind::frictional;
+  law.kind =
+      joint.law == JointConfig::Law::smooth ? JointLaw::Kind::smooth : JointLaw::Kind::frictional;
   if (joint.normal_stiffness && joint.shear_stiffness) {
     law.normal_stiffness = *joint.normal_stiffness;
     law.shear_stiffness = *joint.shear_stiffness;
   }
-  law.tan_dilation = joint.dilation_deg == 0.0 ? 0.0 : std::tan(joint.dilation_deg * std::numbers::pi / 180.0);
+  law.tan_dilation =
+      joint.dilation_deg == 0.0 ? 0.0 : std::tan(joint.dilation_deg * std::numbers::pi / 180.0);
   return law;
 }
 
@@ -71,8 +73,7 @@ Model build_model(const Config& config, BuildReport* report) {
   Model m;
   m.thickness = config.sample.thickness;
   for (std::size_t k = 0; k < packing.size(); ++k)
-    m.particles.add(packing.x[k], packing.y[k], packing.r[k], config.material.density,
-                    m.thickness);
+    m.particles.add(packing.x[k], packing.y[k], packing.r[k], config.material.density, m.thickness);
   const double mean_r = m.mean_radius();
   m.damping = config.solver.damping;
   m.skin = config.solver.skin * mean_r;

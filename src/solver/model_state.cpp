@@ -71,7 +71,8 @@ void Model::save(BinaryWriter& out) const {
   out.vector(joint_pairs);
   out.vector(joint_planes);
   out.value(thickness), out.value(damping), out.value(skin), out.value(time_step);
-  out.value(contact_friction), out.value(joint_friction), out.value(joint_law), out.value(wall_friction_default);
+  out.value(contact_friction), out.value(joint_friction), out.value(joint_law),
+      out.value(wall_friction_default);
   out.value(contact_stiffness), out.value(bond_tan_friction);
   out.value(step_count), out.value(time);
   out.vector(damping_work), out.value(friction_work_retired), out.value(bond_break_energy);
@@ -94,7 +95,8 @@ void Model::load(BinaryReader& in) {
   in.vector(joint_pairs);
   in.vector(joint_planes);
   in.value(thickness), in.value(damping), in.value(skin), in.value(time_step);
-  in.value(contact_friction), in.value(joint_friction), in.value(joint_law), in.value(wall_friction_default);
+  in.value(contact_friction), in.value(joint_friction), in.value(joint_law),
+      in.value(wall_friction_default);
   in.value(contact_stiffness), in.value(bond_tan_friction);
   in.value(step_count), in.value(time);
   in.vector(damping_work), in.value(friction_work_retired), in.value(bond_break_energy);

@@ -26,7 +26,8 @@ RunStatus run_model(Model& model, const RunSchedule& schedule, const RunCallback
     p.wall_seconds = std::chrono::duration<double>(clock::now() - start).count();
     const double done = static_cast<double>(model.step_count - first_step);
     p.steps_per_second = p.wall_seconds > 0.0 ? done / p.wall_seconds : 0.0;
-    const double left = static_cast<double>(schedule.target_step - std::min(schedule.target_step, model.step_count));
+    const double left = static_cast<double>(schedule.target_step -
+                                            std::min(schedule.target_step, model.step_count));
     p.eta_seconds = p.steps_per_second > 0.0 ? left / p.steps_per_second : 0.0;
     p.unbalanced_force_ratio = model.unbalanced_force_ratio();
     p.cracks = model.cracks.size();
@@ -49,7 +50,8 @@ RunStatus run_model(Model& model, const RunSchedule& schedule, const RunCallback
     const bool last = ended_early || s == schedule.target_step;
     if (last) guard.check(model);
     if (cb.on_frame && every(s, schedule.frame_interval) && !last) cb.on_frame(model);
-    if (cb.on_checkpoint && every(s, schedule.checkpoint_interval) && !last) cb.on_checkpoint(model);
+    if (cb.on_checkpoint && every(s, schedule.checkpoint_interval) && !last)
+      cb.on_checkpoint(model);
     if (cb.on_progress) {
       bool due = last;
       if (schedule.progress_interval > 0) {

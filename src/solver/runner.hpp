@@ -12,10 +12,10 @@
 namespace demdfn {
 
 struct RunProgress {
-  std::uint64_t step = 0;        // model step counter
-  std::uint64_t target = 0;      // step the run ends at
-  double simulated_time = 0.0;   // model clock, s
-  double wall_seconds = 0.0;     // since this invocation started
+  std::uint64_t step = 0;       // model step counter
+  std::uint64_t target = 0;     // step the run ends at
+  double simulated_time = 0.0;  // model clock, s
+  double wall_seconds = 0.0;    // since this invocation started
   double steps_per_second = 0.0;
   double eta_seconds = 0.0;
   double unbalanced_force_ratio = 0.0;

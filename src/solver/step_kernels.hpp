@@ -13,9 +13,9 @@
 
 #include "bonds/bond_store.hpp"
 #include "bonds/parallel_bond_law.hpp"
+#include "contact/contact_list.hpp"
 #include "contact/linear_contact_law.hpp"
 #include "contact/smooth_joint_law.hpp"
-#include "contact/contact_list.hpp"
 #include "core/incidence.hpp"
 #include "core/uniform_array.hpp"
 #include "particles/particle_store.hpp"
@@ -100,9 +100,9 @@ std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest,
     const ParallelBondForces f = parallel_bond_update(
         constant_of(C.kn, k), constant_of(C.ks, k), constant_of(C.kb, k), d - constant_of(rest, k),
         fs_arr[k], mo_arr[k], slide, (om[b] - om[a]) * dt);
-    const BondState s = parallel_bond_failure(f, constant_of(C.tension_limit, k),
-                                              constant_of(C.moment_factor, k),
-                                              constant_of(C.shear_limit, k), tan_friction);
+    const BondState s =
+        parallel_bond_failure(f, constant_of(C.tension_limit, k), constant_of(C.moment_factor, k),
+                              constant_of(C.shear_limit, k), tan_friction);
     const bool holds = was_intact && s == BondState::intact;
     broken += (was_intact && !holds) ? 1u : 0u;
     if (was_intact) {  // masked stores
@@ -149,27 +149,31 @@ inline constexpr bool kGatherIntrinsics = false;
 // of bonds that failed. Intrinsics are used where the build has them (kBondIntrinsics) and
 // the model has at least 8 disks.
 inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::size_t end,
-                                 KernelCode code = kBondIntrinsics ? KernelCode::intrinsics : KernelCode::portable) {
+                                 KernelCode code = kBondIntrinsics ? KernelCode::intrinsics
+                                                                   : KernelCode::portable) {
   if (begin >= end) return 0;
   const bool shared = (K.kn.mask | K.ks.mask | K.kb.mask | K.tension_limit.mask |
                        K.moment_factor.mask | K.shear_limit.mask | K.radius.mask) == 0;
   auto run = [&](auto constants, auto rest) -> std::uint64_t {
 #ifdef DEMDFN_BOND_LOOP_AVX512
     if (code == KernelCode::intrinsics && K.disks.count >= 8)
-      return detail::bond_loop_avx512(K, constants, rest, begin, end, [&](std::size_t tail_begin, std::size_t e) {
-        return detail::bond_loop(K, constants, rest, tail_begin, e);
-      });
+      return detail::bond_loop_avx512(K, constants, rest, begin, end,
+                                      [&](std::size_t tail_begin, std::size_t e) {
+                                        return detail::bond_loop(K, constants, rest, tail_begin, e);
+                                      });
 #endif
     (void)code;
     return detail::bond_loop(K, constants, rest, begin, end);
   };
   auto with_rest = [&](auto rest) {
     if (shared)
-      return run(detail::BondConstants<double>{K.kn.data[0], K.ks.data[0], K.kb.data[0], K.tension_limit.data[0],
-                                               K.moment_factor.data[0], K.shear_limit.data[0], K.radius.data[0]},
+      return run(detail::BondConstants<double>{K.kn.data[0], K.ks.data[0], K.kb.data[0],
+                                               K.tension_limit.data[0], K.moment_factor.data[0],
+                                               K.shear_limit.data[0], K.radius.data[0]},
                  rest);
-    return run(detail::BondConstants<const double*>{K.kn.data, K.ks.data, K.kb.data, K.tension_limit.data,
-                                                    K.moment_factor.data, K.shear_limit.data, K.radius.data},
+    return run(detail::BondConstants<const double*>{K.kn.data, K.ks.data, K.kb.data,
+                                                    K.tension_limit.data, K.moment_factor.data,
+                                                    K.shear_limit.data, K.radius.data},
                rest);
   };
   return K.rest.mask == 0 ? with_rest(K.rest.data[0]) : with_rest(K.rest.data);
@@ -246,8 +250,7 @@ void contact_loop(const ContactKernel& K, std::size_t begin, std::size_t end) {
     // Most pairs stick: adding their zero slip would change nothing but stream the array.
     if (c.slip_work != 0.0) slip_arr[k] += c.slip_work;
     // Compression pushes i away from j (along -n).
-    out[k] =
-        PairForce{-c.fn * nx - c.fs * ny, -c.fn * ny + c.fs * nx, arm_a * c.fs, arm_b * c.fs};
+    out[k] = PairForce{-c.fn * nx - c.fs * ny, -c.fn * ny + c.fs * nx, arm_a * c.fs, arm_b * c.fs};
   }
 }
 
@@ -259,11 +262,13 @@ void contact_loop(const ContactKernel& K, std::size_t begin, std::size_t end) {
 // has at least 8 disks.
 template <bool SmoothJoints>
 void contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end,
-                    KernelCode code = kContactIntrinsics ? KernelCode::intrinsics : KernelCode::portable) {
+                    KernelCode code = kContactIntrinsics ? KernelCode::intrinsics
+                                                         : KernelCode::portable) {
 #ifdef DEMDFN_CONTACT_LOOP_AVX512
   if (!SmoothJoints && code == KernelCode::intrinsics && K.disks.count >= 8)
-    return detail::contact_loop_avx512(
-        K, begin, end, [&](std::size_t tail_begin, std::size_t e) { detail::contact_loop<false>(K, tail_begin, e); });
+    return detail::contact_loop_avx512(K, begin, end, [&](std::size_t tail_begin, std::size_t e) {
+      detail::contact_loop<false>(K, tail_begin, e);
+    });
 #endif
   (void)code;
   detail::contact_loop<SmoothJoints>(K, begin, end);
@@ -290,7 +295,8 @@ struct GatherKernel {
 // +0.0 never changes its bits, so it needs no test. Intrinsics where the build has them
 // (kGatherIntrinsics).
 inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t end,
-                          KernelCode code = kGatherIntrinsics ? KernelCode::intrinsics : KernelCode::portable) {
+                          KernelCode code = kGatherIntrinsics ? KernelCode::intrinsics
+                                                              : KernelCode::portable) {
 #ifdef DEMDFN_GATHER_AVX2
   if (code == KernelCode::intrinsics) return detail::gather_avx2(K, begin, end);
 #endif
@@ -323,7 +329,8 @@ inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t e
     }
     if (c_off) {
       prefetch_pair_records(c_off, c_ent, cf, p, end);
-      for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e) add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
+      for (std::uint32_t e = c_off[p]; e < c_off[p + 1]; ++e)
+        add(cf[c_ent[e] >> 1], c_ent[e], fx, fy, tq);
     }
     if (w_off) add_wall_forces(w_off, w_ent, K.wall_fx, K.wall_fy, K.wall_torque, p, fx, fy, tq);
     out_fx[p] = fx;
@@ -365,7 +372,8 @@ struct DiskConstants {
 };
 
 template <class Constants>
-MotionMaxima motion_loop(const MotionKernel& K, const Constants C, std::size_t begin, std::size_t end) {
+MotionMaxima motion_loop(const MotionKernel& K, const Constants C, std::size_t begin,
+                         std::size_t end) {
   double* __restrict x = K.x;
   double* __restrict y = K.y;
   double* __restrict th = K.theta;
@@ -402,9 +410,10 @@ MotionMaxima motion_loop(const MotionKernel& K, const Constants C, std::size_t b
     const double vy_new = vy[p] + gy * im * dt;
     const double om_new = om[p] + gt * constant_of(C.inv_inertia, p) * dt;
     // Work of the damping forces over the step, with the step's mean velocity.
-    dwork[p] -= ((gx - fx[p] * free_x) * (vx[p] + vx_new) + (gy - fy[p] * free_y) * (vy[p] + vy_new) +
-                 (gt - tq[p] * free_r) * (om[p] + om_new)) *
-                0.5 * dt;
+    dwork[p] -=
+        ((gx - fx[p] * free_x) * (vx[p] + vx_new) + (gy - fy[p] * free_y) * (vy[p] + vy_new) +
+         (gt - tq[p] * free_r) * (om[p] + om_new)) *
+        0.5 * dt;
     vx[p] = vx_new;
     vy[p] = vy_new;
     om[p] = om_new;
@@ -416,7 +425,8 @@ MotionMaxima motion_loop(const MotionKernel& K, const Constants C, std::size_t b
     const double r = constant_of(C.radius, p);
     const double ratio2 = (vx_new * vx_new + vy_new * vy_new) * (dt * dt) / (r * r);
     // NaN compares false: make it the largest ratio so the guard sees it.
-    max_ratio2 = std::max(max_ratio2, ratio2 == ratio2 ? ratio2 : std::numeric_limits<double>::infinity());
+    max_ratio2 =
+        std::max(max_ratio2, ratio2 == ratio2 ? ratio2 : std::numeric_limits<double>::infinity());
   }
   return {max_disp2, max_ratio2};
 }
@@ -428,9 +438,12 @@ inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::
   if (begin >= end) return {};
   if ((K.inv_mass.mask | K.inv_inertia.mask | K.radius.mask) == 0)
     return detail::motion_loop(
-        K, detail::DiskConstants<double>{K.inv_mass.data[0], K.inv_inertia.data[0], K.radius.data[0]}, begin, end);
+        K,
+        detail::DiskConstants<double>{K.inv_mass.data[0], K.inv_inertia.data[0], K.radius.data[0]},
+        begin, end);
   return detail::motion_loop(
-      K, detail::DiskConstants<const double*>{K.inv_mass.data, K.inv_inertia.data, K.radius.data}, begin, end);
+      K, detail::DiskConstants<const double*>{K.inv_mass.data, K.inv_inertia.data, K.radius.data},
+      begin, end);
 }
 
 }  // namespace demdfn

@@ -9,9 +9,9 @@
 namespace demdfn {
 
 struct CriticalStep {
-  double time_step = 0.0;      // s
-  std::size_t particle = 0;    // the disk that sets it
-  bool rotational = false;     // set by rotation rather than translation
+  double time_step = 0.0;    // s
+  std::size_t particle = 0;  // the disk that sets it
+  bool rotational = false;   // set by rotation rather than translation
 };
 
 // Uses intact bonds, the contact candidates of the current lists (whether touching or not,

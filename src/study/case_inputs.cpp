@@ -10,8 +10,8 @@
 #include "dfn/transform.hpp"
 #include "imaging/image_outputs.hpp"
 #include "imaging/image_pipeline.hpp"
-#include "imaging/pipeline_presets.hpp"
 #include "imaging/image_reader.hpp"
+#include "imaging/pipeline_presets.hpp"
 #include "imaging/stage_pictures.hpp"
 #include "imaging/synthetic_image.hpp"
 
@@ -35,18 +35,21 @@ nlohmann::json dfn_facts(const FractureSet& dfn) {
 }
 
 // Scales a trace map onto [0, W] x [0, H] (its extent, or the crop, onto the width), y up.
-FractureSet fit_trace_map(FractureSet map, const CaseSource& source, double width, double height, bool flip_y) {
+FractureSet fit_trace_map(FractureSet map, const CaseSource& source, double width, double height,
+                          bool flip_y) {
   if (source.crop) {
     const auto& c = *source.crop;
     if (!(c[2] > c[0] && c[3] > c[1]))
-      throw Error(fmt::format("--crop {} {} {} {}: expected x0 y0 x1 y1 with x1 > x0 and y1 > y0", c[0], c[1], c[2], c[3]));
+      throw Error(fmt::format("--crop {} {} {} {}: expected x0 y0 x1 y1 with x1 > x0 and y1 > y0",
+                              c[0], c[1], c[2], c[3]));
     map = clip_to_domain(map, Domain::rectangle(c[0], c[1], c[2], c[3]));
     map.domain = Domain::rectangle(c[0], c[1], c[2], c[3]);
   } else {
     const Box b = map.bounds();
     map.domain = Domain::rectangle(b.x0, b.y0, b.x1, b.y1);
   }
-  if (map.fractures.empty()) throw Error(fmt::format("'{}': no traces inside the crop", source.traces));
+  if (map.fractures.empty())
+    throw Error(fmt::format("'{}': no traces inside the crop", source.traces));
   CoordinateTransform t;
   t.flip_y = flip_y;
   t.fit = std::array<double, 2>{width, height};
@@ -75,13 +78,18 @@ ImageDfnResult extract_case_image(const Raster& raster, ImagePipelineOptions opt
   for (const std::string& file : write_image_dfn_outputs(raster, result, options, dir.string())) {
     if (!file.ends_with(".png")) continue;
     input.pictures.push_back((fs::path(kInput) / "image" / file).string());
-    if (fs::path(file).filename() == kTracesPictureName) input.report_pictures.push_back(input.pictures.back());
+    if (fs::path(file).filename() == kTracesPictureName)
+      input.report_pictures.push_back(input.pictures.back());
   }
   input.sample_width = width;
-  input.sample_height = width * static_cast<double>(raster.height) / static_cast<double>(raster.width);
-  input.dfn = clip_to_domain(result.dfn, Domain::rectangle(0.0, 0.0, input.sample_width, input.sample_height));
-  input.facts["image"] = {{"width_px", raster.width}, {"height_px", raster.height},
-                          {"pixel_size_m", width / raster.width}, {"traces", result.dfn.size()}};
+  input.sample_height =
+      width * static_cast<double>(raster.height) / static_cast<double>(raster.width);
+  input.dfn = clip_to_domain(result.dfn,
+                             Domain::rectangle(0.0, 0.0, input.sample_width, input.sample_height));
+  input.facts["image"] = {{"width_px", raster.width},
+                          {"height_px", raster.height},
+                          {"pixel_size_m", width / raster.width},
+                          {"traces", result.dfn.size()}};
   return result;
 }
 
@@ -93,22 +101,28 @@ CaseInput prepare_case_1(const CaseSource& source, double sample_width, const fs
     throw Error("case-1: give either --image or --traces, not both");
   if (!source.traces.empty()) {
     const FractureSet map = read_trace_file(source.traces);
-    const Box b = source.crop ? Box{(*source.crop)[0], (*source.crop)[1], (*source.crop)[2], (*source.crop)[3]}
+    const Box b = source.crop ? Box{(*source.crop)[0], (*source.crop)[1], (*source.crop)[2],
+                                    (*source.crop)[3]}
                               : map.bounds();
-    if (!(b.width() > 0.0 && b.height() > 0.0)) throw Error(fmt::format("--traces '{}': the map has no extent", source.traces));
+    if (!(b.width() > 0.0 && b.height() > 0.0))
+      throw Error(fmt::format("--traces '{}': the map has no extent", source.traces));
     input.sample_width = sample_width;
     input.sample_height = sample_width * b.height() / b.width();
     input.dfn = fit_trace_map(map, source, input.sample_width, input.sample_height, true);
-    input.description = fmt::format("the trace map '{}'{}, scaled to a {:.0f} mm wide sample", source.traces,
-                                    source.crop ? " (cropped)" : "", 1e3 * sample_width);
+    input.description =
+        fmt::format("the trace map '{}'{}, scaled to a {:.0f} mm wide sample", source.traces,
+                    source.crop ? " (cropped)" : "", 1e3 * sample_width);
   } else if (!source.image.empty()) {
-    if (!fs::exists(source.image)) throw Error(fmt::format("--image '{}': no such file", source.image));
+    if (!fs::exists(source.image))
+      throw Error(fmt::format("--image '{}': no such file", source.image));
     const Raster raster = read_image(source.image);
-    extract_case_image(raster, source.binary_image ? binary_fracture_map_options() : outcrop_photograph_options(), sample_width,
-                       study_dir, input);
-    input.description = fmt::format("the {} '{}' through the image pipeline ({} settings), {:.0f} mm wide",
-                                    source.binary_image ? "binary fracture map" : "photograph", source.image,
-                                    source.binary_image ? "binary-map" : "photograph", 1e3 * sample_width);
+    extract_case_image(
+        raster, source.binary_image ? binary_fracture_map_options() : outcrop_photograph_options(),
+        sample_width, study_dir, input);
+    input.description =
+        fmt::format("the {} '{}' through the image pipeline ({} settings), {:.0f} mm wide",
+                    source.binary_image ? "binary fracture map" : "photograph", source.image,
+                    source.binary_image ? "binary-map" : "photograph", 1e3 * sample_width);
   } else {
     // demdfn's own example: crossed fractures drawn with a known ground truth, read back by
     // the pipeline as a user's image would be.
@@ -125,9 +139,10 @@ CaseInput prepare_case_1(const CaseSource& source, double sample_width, const fs
     t.scale = sample_width / (example.pixel_size * raster.width);
     truth = transform_fractures(truth, t);
     input.facts["example_truth"] = dfn_facts(truth);
-    input.description = fmt::format("demdfn's example image of crossed fractures ({}: {}), drawn with its ground "
-                                    "truth and read back by the image pipeline, {:.0f} mm wide",
-                                    example.name, example.description, 1e3 * sample_width);
+    input.description = fmt::format(
+        "demdfn's example image of crossed fractures ({}: {}), drawn with its ground "
+        "truth and read back by the image pipeline, {:.0f} mm wide",
+        example.name, example.description, 1e3 * sample_width);
   }
   write_dfn(input, study_dir);
   return input;
@@ -135,22 +150,26 @@ CaseInput prepare_case_1(const CaseSource& source, double sample_width, const fs
 
 CaseInput prepare_case_2(const CaseSource& source, double diameter, const fs::path& study_dir) {
   CaseInput input;
-  if (!source.image.empty()) throw Error("case-2: the fracture map is given as --traces FILE (a trace map), not --image");
+  if (!source.image.empty())
+    throw Error("case-2: the fracture map is given as --traces FILE (a trace map), not --image");
   const Domain disc = Domain::circle({0.5 * diameter, 0.5 * diameter}, 0.5 * diameter);
   input.sample_width = input.sample_height = diameter;
   if (!source.traces.empty()) {
     // A map of traces inside a circle: its extent (or the crop) becomes the disc's square.
-    input.dfn = clip_to_domain(fit_trace_map(read_trace_file(source.traces), source, diameter, diameter, true), disc);
-    input.description = fmt::format("the trace map '{}'{}, its extent fitted to the {:.0f} mm disc and cut to it",
-                                    source.traces, source.crop ? " (cropped)" : "", 1e3 * diameter);
+    input.dfn = clip_to_domain(
+        fit_trace_map(read_trace_file(source.traces), source, diameter, diameter, true), disc);
+    input.description =
+        fmt::format("the trace map '{}'{}, its extent fitted to the {:.0f} mm disc and cut to it",
+                    source.traces, source.crop ? " (cropped)" : "", 1e3 * diameter);
   } else {
     const ExampleImage example = example_disc_map();
     FractureSet map = example_truth_model(example);
     CoordinateTransform t;
     t.scale = diameter / (2.0 * example.region.r * example.pixel_size);
     input.dfn = clip_to_domain(transform_fractures(map, t), disc);
-    input.description = fmt::format("demdfn's example fracture map cut to a circle ({}: {}), a {:.0f} mm disc",
-                                    example.name, example.description, 1e3 * diameter);
+    input.description =
+        fmt::format("demdfn's example fracture map cut to a circle ({}: {}), a {:.0f} mm disc",
+                    example.name, example.description, 1e3 * diameter);
   }
   if (input.dfn.fractures.empty()) throw Error("case-2: no fracture trace lies inside the disc");
   input.dfn.domain = disc;

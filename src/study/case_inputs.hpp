@@ -12,36 +12,37 @@
 #pragma once
 #include <array>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "dfn/fracture.hpp"
 
 namespace demdfn {
 
 struct CaseSource {
-  std::string image;             // a picture of fractures (case 1)
-  bool binary_image = false;     // the picture is a binary fracture map, not a photograph
-  std::string traces;            // a trace file (any format of dfn/fracture_io.hpp)
+  std::string image;          // a picture of fractures (case 1)
+  bool binary_image = false;  // the picture is a binary fracture map, not a photograph
+  std::string traces;         // a trace file (any format of dfn/fracture_io.hpp)
   std::optional<std::array<double, 4>> crop;  // x0, y0, x1, y1 of the trace map, its units
 };
 
 struct CaseInput {
   std::string description;  // one sentence for the report
   std::filesystem::path dfn_file;
-  FractureSet dfn;          // model coordinates, cut to the sample
+  FractureSet dfn;                                 // model coordinates, cut to the sample
   double sample_width = 0.0, sample_height = 0.0;  // case 1: the rectangle the image maps onto
-  std::vector<std::string> pictures;         // input pictures, relative to the study folder
-  std::vector<std::string> report_pictures;  // those of them the report shows
-  nlohmann::json facts;     // counts, lengths, pipeline accuracy on the example's ground truth
+  std::vector<std::string> pictures;               // input pictures, relative to the study folder
+  std::vector<std::string> report_pictures;        // those of them the report shows
+  nlohmann::json facts;  // counts, lengths, pipeline accuracy on the example's ground truth
 };
 
 // `sample_width`: the rectangle's width (case 1); its height follows the image or map.
-CaseInput prepare_case_1(const CaseSource& source, double sample_width, const std::filesystem::path& study_dir);
+CaseInput prepare_case_1(const CaseSource& source, double sample_width,
+                         const std::filesystem::path& study_dir);
 // `diameter`: the Brazilian disc (case 2), centred at (D/2, D/2).
-CaseInput prepare_case_2(const CaseSource& source, double diameter, const std::filesystem::path& study_dir);
+CaseInput prepare_case_2(const CaseSource& source, double diameter,
+                         const std::filesystem::path& study_dir);
 
 }  // namespace demdfn

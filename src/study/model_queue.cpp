@@ -67,8 +67,9 @@ ModelStatus run_one(const QueuedModel& m, int threads, const QueueOptions& optio
 
 // Work estimate: particles times the test's expected steps (compression runs longest).
 double cost_of(const Config& c) {
-  const double area = c.sample.shape == SampleConfig::Shape::disc ? 0.785 * c.sample.diameter * c.sample.diameter
-                                                                  : c.sample.width * c.sample.height;
+  const double area = c.sample.shape == SampleConfig::Shape::disc
+                          ? 0.785 * c.sample.diameter * c.sample.diameter
+                          : c.sample.width * c.sample.height;
   const double particles = area / (c.packing.radius * c.packing.radius);
   return particles * (c.test.kind == TestConfig::Kind::compression ? 10.0 : 1.0);
 }
@@ -77,11 +78,16 @@ double cost_of(const Config& c) {
 
 const char* name_of(ModelOutcome outcome) {
   switch (outcome) {
-    case ModelOutcome::computed: return "computed";
-    case ModelOutcome::reused: return "already done";
-    case ModelOutcome::resumed: return "resumed";
-    case ModelOutcome::stopped: return "stopped";
-    case ModelOutcome::failed: return "FAILED";
+    case ModelOutcome::computed:
+      return "computed";
+    case ModelOutcome::reused:
+      return "already done";
+    case ModelOutcome::resumed:
+      return "resumed";
+    case ModelOutcome::stopped:
+      return "stopped";
+    case ModelOutcome::failed:
+      return "FAILED";
   }
   return "?";
 }
@@ -90,14 +96,17 @@ bool finished_run(const fs::path& folder, const Config& config) {
   return fs::exists(folder / "summary.json") && same_config(folder, config);
 }
 
-std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models, const QueueOptions& options) {
+std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models,
+                                         const QueueOptions& options) {
   std::vector<std::size_t> order(models.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return cost_of(models[a].config) > cost_of(models[b].config); });
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return cost_of(models[a].config) > cost_of(models[b].config);
+  });
 
   const int cores = std::max(1, omp_get_num_procs());
-  const int jobs = std::clamp(options.jobs > 0 ? options.jobs : cores, 1, std::max<int>(1, static_cast<int>(models.size())));
+  const int jobs = std::clamp(options.jobs > 0 ? options.jobs : cores, 1,
+                              std::max<int>(1, static_cast<int>(models.size())));
   const int threads = jobs > 1 ? 1 : 0;  // one model at a time: all cores on it
   std::vector<ModelStatus> result(models.size());
   std::atomic<std::size_t> next{0};
@@ -118,9 +127,11 @@ std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models,
       const std::lock_guard<std::mutex> lock(print);
       ++done;
       if (!options.progress) continue;
-      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::string line = fmt::format("[{}/{}] {}: {} in {:.1f} s (elapsed {:.0f} s)", done, models.size(),
-                                     models[k].label, name_of(result[k].outcome), result[k].seconds, elapsed);
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      std::string line =
+          fmt::format("[{}/{}] {}: {} in {:.1f} s (elapsed {:.0f} s)", done, models.size(),
+                      models[k].label, name_of(result[k].outcome), result[k].seconds, elapsed);
       if (!result[k].error.empty()) line += ": " + result[k].error;
       fmt::print(stderr, "{}\n", line);
     }

@@ -28,8 +28,8 @@ struct ModelStatus {
 };
 
 struct QueueOptions {
-  int jobs = 0;              // models at once; 0: the number of cores
-  bool progress = true;      // a line on stderr per model
+  int jobs = 0;          // models at once; 0: the number of cores
+  bool progress = true;  // a line on stderr per model
   std::function<bool()> stop_requested;
 };
 
@@ -37,6 +37,7 @@ struct QueueOptions {
 bool finished_run(const std::filesystem::path& folder, const Config& config);
 
 // Runs the models longest first (the order given is kept in the result).
-std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models, const QueueOptions& options);
+std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models,
+                                         const QueueOptions& options);
 
 }  // namespace demdfn

@@ -23,30 +23,36 @@ double parse_value(std::string_view text, const std::string& where) {
 
 }  // namespace
 
-std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text, const std::string& source) {
+std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text,
+                                                    const std::string& source) {
   const std::vector<TextLine> lines = split_lines(text);
   if (lines.empty()) throw Error(fmt::format("{}: empty table", source));
   const std::vector<CsvField> header = split_csv_fields(lines[0].text);
-  const std::vector<std::string> needed{"model", "arrangement", "length_m", "dip_deg", "radius_m", "L_over_2R",
-                                        "stage", "optimal_ratio", "optimal_ratio_knee", "error_smallest",
-                                        "error_at_optimal"};
+  const std::vector<std::string> needed{"model",          "arrangement",     "length_m",
+                                        "dip_deg",        "radius_m",        "L_over_2R",
+                                        "stage",          "optimal_ratio",   "optimal_ratio_knee",
+                                        "error_smallest", "error_at_optimal"};
   std::map<std::string, std::size_t, std::less<>> column;
   for (std::size_t k = 0; k < header.size(); ++k) column[std::string(header[k].text)] = k;
   for (const std::string& name : needed)
     if (!column.count(name))
-      throw Error(fmt::format("{}: line 1: missing column '{}' (an optimal_windows.csv of demdfn study)", source, name));
+      throw Error(
+          fmt::format("{}: line 1: missing column '{}' (an optimal_windows.csv of demdfn study)",
+                      source, name));
   std::vector<OptimalWindowRow> rows;
   for (std::size_t l = 1; l < lines.size(); ++l) {
     const TextLine& line = lines[l];
     if (trim(line.text).empty()) continue;
     const std::vector<CsvField> f = split_csv_fields(line.text);
     if (f.size() != header.size())
-      throw Error(fmt::format("{}: line {}: expected {} fields, got {}", source, line.number, header.size(), f.size()));
+      throw Error(fmt::format("{}: line {}: expected {} fields, got {}", source, line.number,
+                              header.size(), f.size()));
     const auto index_of = [&](const char* name) { return column.find(name)->second; };
     const auto text_of = [&](const char* name) { return std::string(f[index_of(name)].text); };
     const auto num = [&](const char* name) {
       const std::size_t c = index_of(name);
-      return parse_value(f[c].text, fmt::format("{}: line {}, column {} ({})", source, line.number, c + 1, name));
+      return parse_value(
+          f[c].text, fmt::format("{}: line {}, column {} ({})", source, line.number, c + 1, name));
     };
     OptimalWindowRow r;
     r.model = text_of("model");
@@ -69,9 +75,14 @@ std::vector<OptimalWindowRow> read_optimal_windows(const std::string& path) {
   return parse_optimal_windows(read_text_file(path), path);
 }
 
-Recommendation recommend_window(const std::vector<OptimalWindowRow>& table, const RecommendationQuery& q) {
-  if (!(q.particle_radius > 0.0)) throw Error(fmt::format("--particle-radius: expected a positive length (m), got {}", q.particle_radius));
-  if (!(q.crack_length > 0.0)) throw Error(fmt::format("--crack-length: expected a positive length (m), got {}", q.crack_length));
+Recommendation recommend_window(const std::vector<OptimalWindowRow>& table,
+                                const RecommendationQuery& q) {
+  if (!(q.particle_radius > 0.0))
+    throw Error(fmt::format("--particle-radius: expected a positive length (m), got {}",
+                            q.particle_radius));
+  if (!(q.crack_length > 0.0))
+    throw Error(
+        fmt::format("--crack-length: expected a positive length (m), got {}", q.crack_length));
   Recommendation rec;
   rec.query = q;
   rec.length_ratio = q.crack_length / (2.0 * q.particle_radius);
@@ -85,17 +96,19 @@ Recommendation recommend_window(const std::vector<OptimalWindowRow>& table, cons
   if (rows.empty()) {
     std::string have;
     for (const std::string& a : arrangements) have += (have.empty() ? "" : ", ") + a;
-    throw Error(fmt::format("--arrangement {}: the table has no results for it; it has: {}", q.arrangement,
-                            have.empty() ? "nothing" : have));
+    throw Error(fmt::format("--arrangement {}: the table has no results for it; it has: {}",
+                            q.arrangement, have.empty() ? "nothing" : have));
   }
   rec.stage = q.stage.empty() ? rows.front().stage : q.stage;
   std::erase_if(rows, [&](const OptimalWindowRow& r) { return r.stage != rec.stage; });
-  if (rows.empty()) throw Error(fmt::format("--stage {}: the table has no results at this stage", rec.stage));
+  if (rows.empty())
+    throw Error(fmt::format("--stage {}: the table has no results at this stage", rec.stage));
 
   std::map<double, std::vector<OptimalWindowRow>> by_dip;
   for (const OptimalWindowRow& r : rows) by_dip[r.dip_deg].push_back(r);
   for (auto& [dip, group] : by_dip) {
-    std::sort(group.begin(), group.end(), [](const auto& a, const auto& b) { return a.length_ratio < b.length_ratio; });
+    std::sort(group.begin(), group.end(),
+              [](const auto& a, const auto& b) { return a.length_ratio < b.length_ratio; });
     DipEstimate e;
     e.dip_deg = dip;
     const double x = rec.length_ratio;
@@ -115,19 +128,23 @@ Recommendation recommend_window(const std::vector<OptimalWindowRow>& table, cons
     rec.dips.push_back(std::move(e));
   }
   if (q.dip_deg) {
-    const auto nearest = std::min_element(rec.dips.begin(), rec.dips.end(), [&](const auto& a, const auto& b) {
-      return std::abs(a.dip_deg - *q.dip_deg) < std::abs(b.dip_deg - *q.dip_deg);
-    });
+    const auto nearest =
+        std::min_element(rec.dips.begin(), rec.dips.end(), [&](const auto& a, const auto& b) {
+          return std::abs(a.dip_deg - *q.dip_deg) < std::abs(b.dip_deg - *q.dip_deg);
+        });
     rec.window_ratio = nearest->ratio;
-    rec.basis = fmt::format("the {} results at dip {:g} deg (nearest to {:g} deg), interpolated in L/2R", q.arrangement,
-                            nearest->dip_deg, *q.dip_deg);
+    rec.basis =
+        fmt::format("the {} results at dip {:g} deg (nearest to {:g} deg), interpolated in L/2R",
+                    q.arrangement, nearest->dip_deg, *q.dip_deg);
   } else {
-    const auto low = std::min_element(rec.dips.begin(), rec.dips.end(),
-                                      [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
+    const auto low =
+        std::min_element(rec.dips.begin(), rec.dips.end(),
+                         [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
     rec.window_ratio = low->ratio;
-    rec.basis = fmt::format("the smallest over the {} dip angles of the {} results (dip {:g} deg), interpolated in "
-                            "L/2R: within tolerance for any orientation",
-                            rec.dips.size(), q.arrangement, low->dip_deg);
+    rec.basis = fmt::format(
+        "the smallest over the {} dip angles of the {} results (dip {:g} deg), interpolated in "
+        "L/2R: within tolerance for any orientation",
+        rec.dips.size(), q.arrangement, low->dip_deg);
   }
   rec.window_radius = rec.window_ratio * 2.0 * q.particle_radius;
   return rec;
@@ -138,9 +155,15 @@ nlohmann::json to_json(const Recommendation& r) {
   for (const DipEstimate& d : r.dips) {
     nlohmann::json ev = nlohmann::json::array();
     for (const OptimalWindowRow& row : d.evidence)
-      ev.push_back({{"model", row.model}, {"L_over_2R", row.length_ratio}, {"optimal_ratio", row.optimal_ratio},
-                    {"error_smallest", row.error_smallest}, {"error_at_optimal", row.error_at_optimal}});
-    dips.push_back({{"dip_deg", d.dip_deg}, {"ratio", d.ratio}, {"extrapolated", d.extrapolated}, {"evidence", ev}});
+      ev.push_back({{"model", row.model},
+                    {"L_over_2R", row.length_ratio},
+                    {"optimal_ratio", row.optimal_ratio},
+                    {"error_smallest", row.error_smallest},
+                    {"error_at_optimal", row.error_at_optimal}});
+    dips.push_back({{"dip_deg", d.dip_deg},
+                    {"ratio", d.ratio},
+                    {"extrapolated", d.extrapolated},
+                    {"evidence", ev}});
   }
   return {{"particle_radius_m", r.query.particle_radius},
           {"crack_length_m", r.query.crack_length},
@@ -156,17 +179,19 @@ nlohmann::json to_json(const Recommendation& r) {
 
 std::string describe(const Recommendation& r) {
   std::string out = fmt::format(
-      "recommended window: R_w/2R = {:.2f}, R_w = {:.4g} m (windows {:.4g} m apart on a tangent grid)\n"
+      "recommended window: R_w/2R = {:.2f}, R_w = {:.4g} m (windows {:.4g} m apart on a tangent "
+      "grid)\n"
       "for R = {:.4g} m, L = {:.4g} m (L/2R = {:.1f}), {} arrangement, stage '{}'\n"
       "basis: {}\n"
       "evidence (optimal R_w/2R by dip angle):\n",
-      r.window_ratio, r.window_radius, 2.0 * r.window_radius, r.query.particle_radius, r.query.crack_length,
-      r.length_ratio, r.query.arrangement, r.stage, r.basis);
+      r.window_ratio, r.window_radius, 2.0 * r.window_radius, r.query.particle_radius,
+      r.query.crack_length, r.length_ratio, r.query.arrangement, r.stage, r.basis);
   for (const DipEstimate& d : r.dips) {
     std::string rows;
     for (const OptimalWindowRow& e : d.evidence)
-      rows += fmt::format("{}{} (L/2R {:.0f}: {:.2f}, error {:.3f} -> {:.3f})", rows.empty() ? "" : "; ", e.model,
-                          e.length_ratio, e.optimal_ratio, e.error_smallest, e.error_at_optimal);
+      rows += fmt::format("{}{} (L/2R {:.0f}: {:.2f}, error {:.3f} -> {:.3f})",
+                          rows.empty() ? "" : "; ", e.model, e.length_ratio, e.optimal_ratio,
+                          e.error_smallest, e.error_at_optimal);
     out += fmt::format("  dip {:>4g} deg: {:.2f}{}  from {}\n", d.dip_deg, d.ratio,
                        d.extrapolated ? " (outside the studied L/2R: nearest value)" : "", rows);
   }

@@ -8,11 +8,10 @@
 //   within the error tolerance whatever the crack's orientation), or the nearest dip's value
 //   when a dip is given. R_w = (R_w/2R) * 2R.
 #pragma once
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 namespace demdfn {
 
@@ -24,7 +23,8 @@ struct OptimalWindowRow {
 
 // Reads an optimal_windows.csv (file name in messages as `source`). Throws demdfn::Error naming
 // the line and column for a malformed table.
-std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text, const std::string& source);
+std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text,
+                                                    const std::string& source);
 std::vector<OptimalWindowRow> read_optimal_windows(const std::string& path);
 // The table shipped with demdfn (from its paper study), compiled into the program.
 std::vector<OptimalWindowRow> shipped_optimal_windows();
@@ -40,8 +40,8 @@ struct RecommendationQuery {
 
 struct DipEstimate {
   double dip_deg = 0.0;
-  double ratio = 0.0;        // interpolated optimal R_w/2R
-  bool extrapolated = false;  // L/2R outside this dip's rows: the nearest end's value
+  double ratio = 0.0;                      // interpolated optimal R_w/2R
+  bool extrapolated = false;               // L/2R outside this dip's rows: the nearest end's value
   std::vector<OptimalWindowRow> evidence;  // the rows interpolated between
 };
 
@@ -57,7 +57,8 @@ struct Recommendation {
 
 // Throws demdfn::Error for non-positive inputs or when the table has no rows for the
 // arrangement (listing those it has).
-Recommendation recommend_window(const std::vector<OptimalWindowRow>& table, const RecommendationQuery& query);
+Recommendation recommend_window(const std::vector<OptimalWindowRow>& table,
+                                const RecommendationQuery& query);
 nlohmann::json to_json(const Recommendation& r);
 std::string describe(const Recommendation& r);  // a few lines for the terminal
 

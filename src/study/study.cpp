@@ -26,7 +26,8 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 std::optional<Recommendation> case_guideline(const StudyPlan& plan) {
   const double median = plan.case_input.facts["dfn"]["median_length_m"].get<double>();
   try {
-    return recommend_window(shipped_optimal_windows(), {plan.base.packing.radius, median, "single", {}, {}});
+    return recommend_window(shipped_optimal_windows(),
+                            {plan.base.packing.radius, median, "single", {}, {}});
   } catch (const Error&) {
     return std::nullopt;
   }
@@ -47,19 +48,23 @@ void combine_optimal_tables(const fs::path& out, const std::vector<StudyPlan>& p
 
 }  // namespace
 
-StudyRunResult run_studies(const std::vector<StudyKind>& kinds, const StudySettings& settings, const fs::path& out,
-                           const StudyRunOptions& options) {
+StudyRunResult run_studies(const std::vector<StudyKind>& kinds, const StudySettings& settings,
+                           const fs::path& out, const StudyRunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const bool several = kinds.size() > 1;
   std::vector<StudyPlan> plans;
-  for (StudyKind kind : kinds) plans.push_back(plan_study(kind, settings, several ? out / name_of(kind) : out));
+  for (StudyKind kind : kinds)
+    plans.push_back(plan_study(kind, settings, several ? out / name_of(kind) : out));
 
   std::vector<QueuedModel> queue;
   for (const StudyPlan& p : plans)
-    for (const StudyModel& m : p.models) queue.push_back({fmt::format("{}/{}", name_of(p.kind), m.name), m.folder, m.config});
+    for (const StudyModel& m : p.models)
+      queue.push_back({fmt::format("{}/{}", name_of(p.kind), m.name), m.folder, m.config});
   if (options.progress)
-    fmt::print(stderr, "study {}: {} models, {} at a time, into {}\n", several ? "paper" : name_of(kinds.front()),
-               queue.size(), options.jobs > 0 ? fmt::format("{}", options.jobs) : std::string("one per core"), out.string());
+    fmt::print(stderr, "study {}: {} models, {} at a time, into {}\n",
+               several ? "paper" : name_of(kinds.front()), queue.size(),
+               options.jobs > 0 ? fmt::format("{}", options.jobs) : std::string("one per core"),
+               out.string());
   QueueOptions qo;
   qo.jobs = options.jobs;
   qo.progress = options.progress;
@@ -80,8 +85,9 @@ StudyRunResult run_studies(const std::vector<StudyKind>& kinds, const StudySetti
   for (const StudyPlan& p : plans) {
     StudyOutcome o;
     o.plan = &p;
-    const std::vector<ModelStatus> mine(status.begin() + static_cast<long>(offset),
-                                        status.begin() + static_cast<long>(offset + p.models.size()));
+    const std::vector<ModelStatus> mine(
+        status.begin() + static_cast<long>(offset),
+        status.begin() + static_cast<long>(offset + p.models.size()));
     offset += p.models.size();
     o.results = collect_results(p, mine);
     write_study_tables(p, o.results);

@@ -18,7 +18,7 @@ struct StudyRunOptions {
 };
 
 struct StudyRunResult {
-  bool stopped = false;    // interrupted: rerun the same command to continue
+  bool stopped = false;  // interrupted: rerun the same command to continue
   std::size_t models = 0, failed = 0;
   double wall_seconds = 0.0;
 };

@@ -18,7 +18,8 @@ namespace {
 std::vector<std::string> arrangements_of(const std::vector<ModelResult>& results) {
   std::vector<std::string> out;
   for (const ModelResult& r : results)
-    if (std::find(out.begin(), out.end(), r.model->arrangement) == out.end()) out.push_back(r.model->arrangement);
+    if (std::find(out.begin(), out.end(), r.model->arrangement) == out.end())
+      out.push_back(r.model->arrangement);
   return out;
 }
 
@@ -27,7 +28,9 @@ std::vector<double> distinct(const std::vector<ModelResult>& results, Get get) {
   std::vector<double> v;
   for (const ModelResult& r : results) v.push_back(get(r));
   std::sort(v.begin(), v.end());
-  v.erase(std::unique(v.begin(), v.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }), v.end());
+  v.erase(
+      std::unique(v.begin(), v.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }),
+      v.end());
   return v;
 }
 
@@ -39,40 +42,49 @@ std::string nice_arrangement(const std::string& a) {
   return a == "single" ? std::string("single crack") : a + " double cracks";
 }
 
-StudyFigure error_figure(const StudyPlan& plan, const std::vector<ModelResult>& results, std::size_t stage,
-                         const std::string& arrangement, double dip) {
+StudyFigure error_figure(const StudyPlan& plan, const std::vector<ModelResult>& results,
+                         std::size_t stage, const std::string& arrangement, double dip) {
   plot::LinePlot lp;
   const std::string stage_name = plan.stage_names[stage];
-  lp.title = fmt::format("{}, dip {:g} deg: crack length error (stage '{}')", nice_arrangement(arrangement), dip, stage_name);
+  lp.title = fmt::format("{}, dip {:g} deg: crack length error (stage '{}')",
+                         nice_arrangement(arrangement), dip, stage_name);
   lp.x_axis.label = "window size R_w / 2R";
   lp.y_axis.label = "relative crack length error |L_est - L| / L";
   lp.y_axis.min = 0.0;
   for (const ModelResult& r : results) {
-    if (!r.available || r.model->arrangement != arrangement || std::abs(r.model->dip_deg - dip) > 1e-9) continue;
+    if (!r.available || r.model->arrangement != arrangement ||
+        std::abs(r.model->dip_deg - dip) > 1e-9)
+      continue;
     const SweepCurve& c = r.curves[stage];
-    lp.add(fmt::format("L = {:g} mm (L/2R = {:.0f})", 1e3 * r.model->length, r.length_ratio()), c.ratios, c.errors,
-           plot::LineStyle::line_and_markers);
+    lp.add(fmt::format("L = {:g} mm (L/2R = {:.0f})", 1e3 * r.model->length, r.length_ratio()),
+           c.ratios, c.errors, plot::LineStyle::line_and_markers);
   }
   const PaperReference& ref = reference_of(arrangement);
-  lp.add_horizontal_line(ref.error_level, fmt::format("paper: errors around {:g} for R_w/2R < 1", ref.error_level));
+  lp.add_horizontal_line(ref.error_level,
+                         fmt::format("paper: errors around {:g} for R_w/2R < 1", ref.error_level));
   lp.add_vertical_line(1.0, "R_w/2R = 1");
   lp.legend = plot::LegendPlace::outside_right;
   const std::string file = fmt::format("figures/error_{}_dip{:02.0f}.png", arrangement, dip);
   lp.save_png((plan.dir / file).string(), 1400, 800);
-  return {file, fmt::format("Error of the estimated crack length versus R_w/2R, {}, dip {:g} deg (paper: Figure {}).",
-                            nice_arrangement(arrangement), dip, arrangement == "single" ? "7" : "10")};
+  return {
+      file,
+      fmt::format(
+          "Error of the estimated crack length versus R_w/2R, {}, dip {:g} deg (paper: Figure {}).",
+          nice_arrangement(arrangement), dip, arrangement == "single" ? "7" : "10")};
 }
 
-StudyFigure optimal_figure(const StudyPlan& plan, const std::vector<ModelResult>& results, std::size_t stage,
-                           const std::string& arrangement) {
+StudyFigure optimal_figure(const StudyPlan& plan, const std::vector<ModelResult>& results,
+                           std::size_t stage, const std::string& arrangement) {
   plot::LinePlot lp;
-  lp.title = fmt::format("{}: optimal window (stage '{}')", nice_arrangement(arrangement), plan.stage_names[stage]);
+  lp.title = fmt::format("{}: optimal window (stage '{}')", nice_arrangement(arrangement),
+                         plan.stage_names[stage]);
   lp.x_axis.label = "crack size L / 2R";
   lp.y_axis.label = "optimal window size R_w / 2R";
   std::vector<ModelResult> mine;
   for (const ModelResult& r : results)
     if (r.available && r.model->arrangement == arrangement) mine.push_back(r);
-  const auto markers = {plot::Marker::circle, plot::Marker::square, plot::Marker::triangle, plot::Marker::diamond};
+  const auto markers = {plot::Marker::circle, plot::Marker::square, plot::Marker::triangle,
+                        plot::Marker::diamond};
   std::size_t index = 0;
   for (double dip : distinct(mine, [](const ModelResult& r) { return r.model->dip_deg; })) {
     std::vector<double> x, y;
@@ -81,11 +93,13 @@ StudyFigure optimal_figure(const StudyPlan& plan, const std::vector<ModelResult>
         x.push_back(r.length_ratio());
         y.push_back(r.curves[stage].optimal_tolerance);
       }
-    plot::Series& s = lp.add(fmt::format("dip {:g} deg", dip), x, y, plot::LineStyle::line_and_markers);
+    plot::Series& s =
+        lp.add(fmt::format("dip {:g} deg", dip), x, y, plot::LineStyle::line_and_markers);
     s.marker = *(markers.begin() + static_cast<long>(index++ % markers.size()));
   }
   const PaperReference& ref = reference_of(arrangement);
-  lp.add_horizontal_line(ref.optimal_min, fmt::format("paper range {:g}-{:g}", ref.optimal_min, ref.optimal_max));
+  lp.add_horizontal_line(ref.optimal_min,
+                         fmt::format("paper range {:g}-{:g}", ref.optimal_min, ref.optimal_max));
   lp.add_horizontal_line(ref.optimal_max);
   const auto ratios = plan.base.measure.window_ratios;
   lp.y_axis.min = std::min(ref.optimal_min, *std::min_element(ratios.begin(), ratios.end())) - 0.05;
@@ -93,36 +107,46 @@ StudyFigure optimal_figure(const StudyPlan& plan, const std::vector<ModelResult>
   lp.legend = plot::LegendPlace::outside_right;
   const std::string file = fmt::format("figures/optimal_{}.png", arrangement);
   lp.save_png((plan.dir / file).string(), 1400, 800);
-  return {file, fmt::format("Optimal R_w/2R (tolerance criterion) versus L/2R per dip angle, {} (paper: Figure {}).",
-                            nice_arrangement(arrangement), arrangement == "single" ? "8" : "11")};
+  return {
+      file,
+      fmt::format(
+          "Optimal R_w/2R (tolerance criterion) versus L/2R per dip angle, {} (paper: Figure {}).",
+          nice_arrangement(arrangement), arrangement == "single" ? "8" : "11")};
 }
 
-std::vector<StudyFigure> case_figures(const StudyPlan& plan, const std::vector<ModelResult>& results, std::size_t stage) {
+std::vector<StudyFigure> case_figures(const StudyPlan& plan,
+                                      const std::vector<ModelResult>& results, std::size_t stage) {
   std::vector<StudyFigure> figures;
   const ModelResult& r = results.front();
   const std::string stage_name = plan.stage_names[stage];
   for (const std::string& picture : plan.case_input.report_pictures)
     figures.push_back({picture, "Input: " + fs::path(picture).filename().string()});
-  figures.push_back({fs::relative(r.model->folder / "cracks.png", plan.dir).string(),
-                     "The DEM-DFN model after the test: joint disks and the fracture traces, bond breaks."});
+  figures.push_back(
+      {fs::relative(r.model->folder / "cracks.png", plan.dir).string(),
+       "The DEM-DFN model after the test: joint disks and the fracture traces, bond breaks."});
   if (!r.available) return figures;
   const SweepCurve& c = r.curves[stage];
   plot::LinePlot lp;
-  lp.title = fmt::format("{}: crack length error of the DFN (stage '{}')", name_of(plan.kind), stage_name);
+  lp.title =
+      fmt::format("{}: crack length error of the DFN (stage '{}')", name_of(plan.kind), stage_name);
   lp.x_axis.label = "window size R_w / 2R";
   lp.y_axis.label = "relative DFN length error";
   lp.y_axis.min = 0.0;
   lp.add("DFN length error", c.ratios, c.errors, plot::LineStyle::line_and_markers);
-  lp.annotate(c.optimal_tolerance, c.error_at(c.optimal_tolerance), fmt::format("optimal: {:.1f}", c.optimal_tolerance));
+  lp.annotate(c.optimal_tolerance, c.error_at(c.optimal_tolerance),
+              fmt::format("optimal: {:.1f}", c.optimal_tolerance));
   const PaperReference& ref = plan.kind == StudyKind::case_1 ? paper_case_1() : paper_case_2();
   lp.add_vertical_line(ref.optimal_min, fmt::format("paper: {}", ref.optimal_text));
   if (ref.optimal_max != ref.optimal_min) lp.add_vertical_line(ref.optimal_max);
   const std::string file = fmt::format("figures/error_{}.png", name_of(plan.kind));
   lp.save_png((plan.dir / file).string(), 1200, 800);
-  figures.push_back({file, "Error of the DFN length estimated from the coordination maps versus R_w/2R."});
-  const auto maps = plan.base.measure.map_ratios.empty() ? plan.base.measure.window_ratios : plan.base.measure.map_ratios;
+  figures.push_back(
+      {file, "Error of the DFN length estimated from the coordination maps versus R_w/2R."});
+  const auto maps = plan.base.measure.map_ratios.empty() ? plan.base.measure.window_ratios
+                                                         : plan.base.measure.map_ratios;
   for (double ratio : maps) {
-    const fs::path map = r.model->folder / "stages" / stage_name / "maps" / fmt::format("coordination_rw{:.2f}.png", ratio);
+    const fs::path map = r.model->folder / "stages" / stage_name / "maps" /
+                         fmt::format("coordination_rw{:.2f}.png", ratio);
     if (fs::exists(map))
       figures.push_back({fs::relative(map, plan.dir).string(),
                          fmt::format("Coordination map, R_w/2R = {:.2f} (paper: Figure {}).", ratio,
@@ -133,10 +157,12 @@ std::vector<StudyFigure> case_figures(const StudyPlan& plan, const std::vector<M
 
 }  // namespace
 
-std::vector<StudyFigure> write_study_figures(const StudyPlan& plan, const std::vector<ModelResult>& results,
+std::vector<StudyFigure> write_study_figures(const StudyPlan& plan,
+                                             const std::vector<ModelResult>& results,
                                              std::size_t stage) {
   fs::create_directories(plan.dir / "figures");
-  if (plan.kind == StudyKind::case_1 || plan.kind == StudyKind::case_2) return case_figures(plan, results, stage);
+  if (plan.kind == StudyKind::case_1 || plan.kind == StudyKind::case_2)
+    return case_figures(plan, results, stage);
   std::vector<StudyFigure> figures;
   std::vector<ModelResult> available;
   for (const ModelResult& r : results)

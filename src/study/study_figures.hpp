@@ -15,11 +15,12 @@
 namespace demdfn {
 
 struct StudyFigure {
-  std::string file;     // relative to the study folder
+  std::string file;  // relative to the study folder
   std::string caption;
 };
 
-std::vector<StudyFigure> write_study_figures(const StudyPlan& plan, const std::vector<ModelResult>& results,
+std::vector<StudyFigure> write_study_figures(const StudyPlan& plan,
+                                             const std::vector<ModelResult>& results,
                                              std::size_t stage);
 
 }  // namespace demdfn

@@ -60,10 +60,14 @@ std::vector<double> sweep_ratios(bool quick) {
 
 const char* name_of(StudyKind kind) {
   switch (kind) {
-    case StudyKind::single_crack: return "single-crack";
-    case StudyKind::double_crack: return "double-crack";
-    case StudyKind::case_1: return "case-1";
-    case StudyKind::case_2: return "case-2";
+    case StudyKind::single_crack:
+      return "single-crack";
+    case StudyKind::double_crack:
+      return "double-crack";
+    case StudyKind::case_1:
+      return "case-1";
+    case StudyKind::case_2:
+      return "case-2";
   }
   return "?";
 }
@@ -81,10 +85,13 @@ std::vector<StudyKind> paper_studies() {
 std::vector<double> preset_map_ratios(StudyKind kind, bool quick) {
   switch (kind) {
     case StudyKind::single_crack:
-    case StudyKind::double_crack: return quick ? std::vector<double>{0.8} : std::vector<double>{0.6, 1.0, 1.5};
+    case StudyKind::double_crack:
+      return quick ? std::vector<double>{0.8} : std::vector<double>{0.6, 1.0, 1.5};
     // The four sizes of the paper's Figures 12 and 14.
-    case StudyKind::case_1: return quick ? std::vector<double>{0.8, 1.4} : std::vector<double>{1.5, 1.2, 0.9, 0.8};
-    case StudyKind::case_2: return quick ? std::vector<double>{0.5, 1.1} : std::vector<double>{1.2, 0.9, 0.7, 0.6};
+    case StudyKind::case_1:
+      return quick ? std::vector<double>{0.8, 1.4} : std::vector<double>{1.5, 1.2, 0.9, 0.8};
+    case StudyKind::case_2:
+      return quick ? std::vector<double>{0.5, 1.1} : std::vector<double>{1.2, 0.9, 0.7, 0.6};
   }
   return {};
 }
@@ -95,7 +102,8 @@ std::string study_preset(StudyKind kind, bool quick) {
     case StudyKind::single_crack:
     case StudyKind::double_crack:
       // The paper's 100 mm square sample pulled by grips (quick: 50 mm).
-      sample = fmt::format("[sample]\nshape = \"rectangle\"\nwidth = {0}\nheight = {0}\n", quick ? 0.05 : 0.1);
+      sample = fmt::format("[sample]\nshape = \"rectangle\"\nwidth = {0}\nheight = {0}\n",
+                           quick ? 0.05 : 0.1);
       test = "[test]\ntype = \"tension\"\nstrain_rate = 0.5\npost_peak_fraction = 0.7\n";
       break;
     case StudyKind::case_1:
@@ -107,19 +115,23 @@ std::string study_preset(StudyKind kind, bool quick) {
       // The paper loads at 0.015/s; 0.2/s keeps the platen forces balanced within a few per
       // cent before the peak (the reports give the quasi-static check) at 1/75 of the cost.
       sample = "[sample]\nshape = \"disc\"\ndiameter = 0.1\n";
-      test = fmt::format("[test]\ntype = \"brazilian\"\nstrain_rate = {}\npost_peak_fraction = 0.7\n", quick ? 0.5 : 0.2);
+      test =
+          fmt::format("[test]\ntype = \"brazilian\"\nstrain_rate = {}\npost_peak_fraction = 0.7\n",
+                      quick ? 0.5 : 0.2);
       break;
   }
-  std::string text = fmt::format("# demdfn study {}: preset{}\n", name_of(kind), quick ? " (quick)" : "");
+  std::string text =
+      fmt::format("# demdfn study {}: preset{}\n", name_of(kind), quick ? " (quick)" : "");
   // R = 0.5 mm as in the paper; the quick case studies use 1 mm disks (a quarter as many).
   const bool coarse = quick && (kind == StudyKind::case_1 || kind == StudyKind::case_2);
-  const std::string packing = fmt::format("\n[packing]\ntype = \"hexagonal\"\nradius = {}\n", coarse ? "1.0e-3" : "0.5e-3");
+  const std::string packing =
+      fmt::format("\n[packing]\ntype = \"hexagonal\"\nradius = {}\n", coarse ? "1.0e-3" : "0.5e-3");
   // The quick case studies stop early (their measurement is the initial stage): loading a
   // fractured sample to its peak is the slow part, and the quick variant is a fast check.
   if (coarse) test += "max_strain = 2e-4\n";
   text += sample + "\n" + test + packing + kMaterial + (coarse ? "" : kPeakStage);
-  text += fmt::format("\n[measure]\nwindow_ratios = {}\nmap_ratios = {}\n", ratio_list(sweep_ratios(quick)),
-                      ratio_list(preset_map_ratios(kind, quick)));
+  text += fmt::format("\n[measure]\nwindow_ratios = {}\nmap_ratios = {}\n",
+                      ratio_list(sweep_ratios(quick)), ratio_list(preset_map_ratios(kind, quick)));
   // Crossed and bent traces: skeleton branches joined through junctions, not components.
   if (kind == StudyKind::case_1 || kind == StudyKind::case_2) text += "extraction = \"skeleton\"\n";
   return text;

@@ -15,25 +15,31 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string millimetres(double metres) { return fmt::format("{:g}", std::round(metres * 1e4) / 10.0); }
+std::string millimetres(double metres) {
+  return fmt::format("{:g}", std::round(metres * 1e4) / 10.0);
+}
 
 // The model's own layer: lean output unless asked otherwise, its fractures last.
-std::string model_layer(bool keep_states, const std::string& dfn_entry, const std::string& extra = {}) {
+std::string model_layer(bool keep_states, const std::string& dfn_entry,
+                        const std::string& extra = {}) {
   std::string text = fmt::format("[output]\nstate_files = {}\n", keep_states ? "true" : "false");
   if (!keep_states) text += "vtk_interval = 0\n";
   return text + extra + "\n[[dfn]]\n" + dfn_entry;
 }
 
-Config model_config(const std::string& base_text, const std::string& layer, const fs::path& folder) {
-  const std::string text = merge_toml_layers({{base_text, "base_config.toml"}, {layer, "model layer"}});
+Config model_config(const std::string& base_text, const std::string& layer,
+                    const fs::path& folder) {
+  const std::string text =
+      merge_toml_layers({{base_text, "base_config.toml"}, {layer, "model layer"}});
   return parse_config(text, (folder / "config.toml").string());
 }
 
 void refuse_fractures(const std::string& base_text, StudyKind kind) {
   if (toml_has_key(base_text, "dfn"))
-    throw Error(fmt::format("study {}: the configuration has [[dfn]] entries, but the study places the fractures "
-                            "itself; remove them from the --config file",
-                            name_of(kind)));
+    throw Error(fmt::format(
+        "study {}: the configuration has [[dfn]] entries, but the study places the fractures "
+        "itself; remove them from the --config file",
+        name_of(kind)));
 }
 
 void plan_crack_models(StudyPlan& plan, const StudySettings& s, const std::string& base_text) {
@@ -42,17 +48,21 @@ void plan_crack_models(StudyPlan& plan, const StudySettings& s, const std::strin
   const double side = std::min(plan.base.sample.width, plan.base.sample.height);
   for (double length : lengths)
     if (!(length > 0.0) || !(length <= side))
-      throw Error(fmt::format("--lengths: expected crack lengths (m) in (0, {:g}] (the sample's smaller side), got {:g}",
-                              side, length));
+      throw Error(
+          fmt::format("--lengths: expected crack lengths (m) in (0, {:g}] (the sample's smaller "
+                      "side), got {:g}",
+                      side, length));
   for (double dip : dips)
     if (!(dip >= -90.0 && dip <= 180.0))
-      throw Error(fmt::format("--angles: expected dip angles in degrees within [-90, 180], got {:g}", dip));
+      throw Error(
+          fmt::format("--angles: expected dip angles in degrees within [-90, 180], got {:g}", dip));
   std::vector<std::string> arrangements{"single"};
   if (plan.kind == StudyKind::double_crack) {
     arrangements.clear();
-    const std::vector<DoubleArrangement> all{DoubleArrangement::distant, DoubleArrangement::collinear,
-                                             DoubleArrangement::stacked};
-    for (DoubleArrangement a : s.arrangements.empty() ? all : s.arrangements) arrangements.push_back(to_string(a));
+    const std::vector<DoubleArrangement> all{
+        DoubleArrangement::distant, DoubleArrangement::collinear, DoubleArrangement::stacked};
+    for (DoubleArrangement a : s.arrangements.empty() ? all : s.arrangements)
+      arrangements.push_back(to_string(a));
   }
   for (const std::string& arrangement : arrangements)
     for (double length : lengths)
@@ -63,10 +73,11 @@ void plan_crack_models(StudyPlan& plan, const StudySettings& s, const std::strin
         m.dip_deg = dip;
         m.name = fmt::format("{}_L{}_dip{:g}", arrangement, millimetres(length), dip);
         m.folder = plan.dir / "models" / m.name;
-        std::string entry = arrangement == "single"
-                                ? fmt::format("kind = \"single\"\nlength = {}\ndip = {}\n", length, dip)
-                                : fmt::format("kind = \"double\"\narrangement = \"{}\"\nlength = {}\ndip = {}\n",
-                                              arrangement, length, dip);
+        std::string entry =
+            arrangement == "single"
+                ? fmt::format("kind = \"single\"\nlength = {}\ndip = {}\n", length, dip)
+                : fmt::format("kind = \"double\"\narrangement = \"{}\"\nlength = {}\ndip = {}\n",
+                              arrangement, length, dip);
         m.config = model_config(base_text, model_layer(s.keep_states, entry), m.folder);
         plan.models.push_back(std::move(m));
       }
@@ -89,7 +100,8 @@ void plan_case_model(StudyPlan& plan, const StudySettings& s, const std::string&
     plan.case_input = prepare_case_2(s.case_2, plan.base.sample.diameter, plan.dir);
   }
   // The path as a TOML literal string: no escapes to worry about.
-  const std::string entry = fmt::format("kind = \"file\"\npath = '{}'\nformat = \"csv\"\n", plan.case_input.dfn_file.string());
+  const std::string entry = fmt::format("kind = \"file\"\npath = '{}'\nformat = \"csv\"\n",
+                                        plan.case_input.dfn_file.string());
   m.config = model_config(base_text, model_layer(s.keep_states, entry, extra), m.folder);
   plan.models.push_back(std::move(m));
 }
@@ -112,7 +124,8 @@ StudyPlan plan_study(StudyKind kind, const StudySettings& settings, const fs::pa
   plan.quick = settings.quick;
   plan.dir = dir;
   fs::create_directories(dir);
-  std::vector<TomlLayer> layers{{study_preset(kind, settings.quick), fmt::format("{} preset", name_of(kind))}};
+  std::vector<TomlLayer> layers{
+      {study_preset(kind, settings.quick), fmt::format("{} preset", name_of(kind))}};
   layers.insert(layers.end(), settings.overrides.begin(), settings.overrides.end());
   const std::string base_text = merge_toml_layers(layers);
   refuse_fractures(base_text, kind);
@@ -120,9 +133,11 @@ StudyPlan plan_study(StudyKind kind, const StudySettings& settings, const fs::pa
   write_text_file(base_path, base_text);
   plan.base = parse_config(base_text, base_path.string());
   if (plan.base.measure.window_ratios.size() < 2)
-    throw Error(fmt::format("{}: measure.window_ratios: a study sweeps at least two window sizes", base_path.string()));
+    throw Error(fmt::format("{}: measure.window_ratios: a study sweeps at least two window sizes",
+                            base_path.string()));
   if (plan.base.stages.empty())
-    throw Error(fmt::format("{}: a study measures at its [[stage]]s; none is given", base_path.string()));
+    throw Error(
+        fmt::format("{}: a study measures at its [[stage]]s; none is given", base_path.string()));
   for (const StageConfig& st : plan.base.stages) plan.stage_names.push_back(st.name);
   if (kind == StudyKind::single_crack || kind == StudyKind::double_crack) {
     plan_crack_models(plan, settings, base_text);

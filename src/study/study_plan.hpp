@@ -25,7 +25,7 @@ struct StudySettings {
   std::vector<DoubleArrangement> arrangements;
   std::vector<TomlLayer> overrides;  // the --config file, then each --set, in order
   CaseSource case_1, case_2;
-  bool keep_states = false;          // full model folders (state files) instead of lean ones
+  bool keep_states = false;  // full model folders (state files) instead of lean ones
 };
 
 // Crack-study defaults: L = 20..50 mm (quick: 15 and 25 mm in the 50 mm sample), dips 0..45
@@ -46,14 +46,15 @@ struct StudyPlan {
   StudyKind kind = StudyKind::single_crack;
   bool quick = false;
   std::filesystem::path dir;
-  Config base;                          // merged preset and overrides, no fractures
+  Config base;                           // merged preset and overrides, no fractures
   std::vector<std::string> stage_names;  // measurement stages; the first is the primary one
   std::vector<StudyModel> models;
-  CaseInput case_input;                 // case studies
+  CaseInput case_input;  // case studies
 };
 
 // Writes dir/base_config.toml and (case studies) dir/input/, and returns the plan. Throws
 // demdfn::Error for invalid overrides (naming base_config.toml's line and the key) or inputs.
-StudyPlan plan_study(StudyKind kind, const StudySettings& settings, const std::filesystem::path& dir);
+StudyPlan plan_study(StudyKind kind, const StudySettings& settings,
+                     const std::filesystem::path& dir);
 
 }  // namespace demdfn

@@ -1,11 +1,10 @@
 // A study's REPORT.md (its figures, and its results beside those Xu et al. 2021 report, with
 // a plain statement where they differ) and summary.json (the headline numbers).
 #pragma once
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "study/recommendation.hpp"
 #include "study/study_figures.hpp"
@@ -19,7 +18,7 @@ struct StudyOutcome {
   std::vector<StudyFigure> figures;
   std::optional<Recommendation> guideline;  // case studies: the window recommend() gives
   double wall_seconds = 0.0;
-  nlohmann::json summary;                   // filled by write_study_report
+  nlohmann::json summary;  // filled by write_study_report
 };
 
 // Writes REPORT.md and summary.json in the study folder; fills outcome.summary.

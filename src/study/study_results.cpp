@@ -44,14 +44,16 @@ SweepCurve read_curve(const nlohmann::json& j, const std::string& stage) {
     c.missed.push_back(static_cast<int>(p.at("missed_fracture_ids").size()));
     c.false_positives.push_back(static_cast<int>(p.at("false_positive_cracks").size()));
   }
-  for (const auto& d : j.at("first_differences")) c.first_differences.push_back(d.is_number() ? d.get<double>() : kNaN);
+  for (const auto& d : j.at("first_differences"))
+    c.first_differences.push_back(d.is_number() ? d.get<double>() : kNaN);
   c.optimal_tolerance = number(j, "optimal_ratio_tolerance");
   c.optimal_knee = number(j, "optimal_ratio_knee");
   c.matrix_value = j.at("points").empty() ? kNaN : number(j.at("points")[0], "matrix_value");
   return c;
 }
 
-ModelResult read_model(const StudyModel& m, const ModelStatus& status, const std::vector<std::string>& stages) {
+ModelResult read_model(const StudyModel& m, const ModelStatus& status,
+                       const std::vector<std::string>& stages) {
   ModelResult r;
   r.model = &m;
   r.status = status;
@@ -93,7 +95,9 @@ double quantile(std::vector<double> v, double q) {
   return v[k] + (pos - static_cast<double>(k)) * (v[k + 1] - v[k]);
 }
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -113,39 +117,45 @@ double SweepCurve::best_ratio() const {
   return best;
 }
 
-std::vector<ModelResult> collect_results(const StudyPlan& plan, const std::vector<ModelStatus>& status) {
+std::vector<ModelResult> collect_results(const StudyPlan& plan,
+                                         const std::vector<ModelStatus>& status) {
   std::vector<ModelResult> results;
   for (std::size_t k = 0; k < plan.models.size(); ++k)
-    results.push_back(read_model(plan.models[k], k < status.size() ? status[k] : ModelStatus{}, plan.stage_names));
+    results.push_back(read_model(plan.models[k], k < status.size() ? status[k] : ModelStatus{},
+                                 plan.stage_names));
   return results;
 }
 
 void write_study_tables(const StudyPlan& plan, const std::vector<ModelResult>& results) {
-  CsvWriter curves(plan.dir / "error_curves.csv",
-                   {"model", "arrangement", "length_m", "dip_deg", "L_over_2R", "stage", "ratio", "radius_m",
-                    "dfn_error", "first_difference", "cracks", "merged", "missed", "false_positives"});
-  CsvWriter optimal(plan.dir / "optimal_windows.csv",
-                    {"model", "arrangement", "length_m", "dip_deg", "radius_m", "L_over_2R", "stage",
-                     "optimal_ratio", "optimal_ratio_knee", "error_smallest", "error_at_optimal"});
+  CsvWriter curves(
+      plan.dir / "error_curves.csv",
+      {"model", "arrangement", "length_m", "dip_deg", "L_over_2R", "stage", "ratio", "radius_m",
+       "dfn_error", "first_difference", "cracks", "merged", "missed", "false_positives"});
+  CsvWriter optimal(
+      plan.dir / "optimal_windows.csv",
+      {"model", "arrangement", "length_m", "dip_deg", "radius_m", "L_over_2R", "stage",
+       "optimal_ratio", "optimal_ratio_knee", "error_smallest", "error_at_optimal"});
   CsvWriter models(plan.dir / "models.csv",
-                   {"model", "arrangement", "length_m", "dip_deg", "outcome", "available", "particles",
-                    "removed_links", "joint_particles", "bond_breaks", "youngs_modulus_pa", "poisson_ratio",
-                    "peak_stress_pa", "strain_at_peak", "tensile_strength_pa", "force_mismatch_before_peak",
-                    "wall_seconds"});
+                   {"model", "arrangement", "length_m", "dip_deg", "outcome", "available",
+                    "particles", "removed_links", "joint_particles", "bond_breaks",
+                    "youngs_modulus_pa", "poisson_ratio", "peak_stress_pa", "strain_at_peak",
+                    "tensile_strength_pa", "force_mismatch_before_peak", "wall_seconds"});
   for (const ModelResult& r : results) {
     const StudyModel& m = *r.model;
-    models.row(m.name, m.arrangement, m.length, m.dip_deg, name_of(r.status.outcome), r.available ? 1 : 0,
-               r.particles, r.removed_links, r.joint_particles, r.cracks, r.youngs_modulus, r.poisson_ratio,
-               r.peak_stress, r.strain_at_peak, r.tensile_strength, r.force_mismatch, r.wall_seconds);
+    models.row(m.name, m.arrangement, m.length, m.dip_deg, name_of(r.status.outcome),
+               r.available ? 1 : 0, r.particles, r.removed_links, r.joint_particles, r.cracks,
+               r.youngs_modulus, r.poisson_ratio, r.peak_stress, r.strain_at_peak,
+               r.tensile_strength, r.force_mismatch, r.wall_seconds);
     if (!r.available) continue;
     for (const SweepCurve& c : r.curves) {
       for (std::size_t k = 0; k < c.ratios.size(); ++k)
-        curves.row(m.name, m.arrangement, m.length, m.dip_deg, r.length_ratio(), c.stage, c.ratios[k],
-                   2.0 * r.mean_radius * c.ratios[k], c.errors[k],
-                   k < c.first_differences.size() ? c.first_differences[k] : kNaN, c.cracks[k], c.merged[k],
-                   c.missed[k], c.false_positives[k]);
-      optimal.row(m.name, m.arrangement, m.length, m.dip_deg, r.mean_radius, r.length_ratio(), c.stage,
-                  c.optimal_tolerance, c.optimal_knee, c.errors.front(), c.error_at(c.optimal_tolerance));
+        curves.row(m.name, m.arrangement, m.length, m.dip_deg, r.length_ratio(), c.stage,
+                   c.ratios[k], 2.0 * r.mean_radius * c.ratios[k], c.errors[k],
+                   k < c.first_differences.size() ? c.first_differences[k] : kNaN, c.cracks[k],
+                   c.merged[k], c.missed[k], c.false_positives[k]);
+      optimal.row(m.name, m.arrangement, m.length, m.dip_deg, r.mean_radius, r.length_ratio(),
+                  c.stage, c.optimal_tolerance, c.optimal_knee, c.errors.front(),
+                  c.error_at(c.optimal_tolerance));
     }
   }
   curves.close();

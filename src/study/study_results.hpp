@@ -4,10 +4,9 @@
 // written from them; and the statistics the report compares with the paper.
 #pragma once
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "study/model_queue.hpp"
 #include "study/study_plan.hpp"
@@ -38,7 +37,8 @@ struct ModelResult {
   double length_ratio() const { return model->length / (2.0 * mean_radius); }  // L/2R
 };
 
-std::vector<ModelResult> collect_results(const StudyPlan& plan, const std::vector<ModelStatus>& status);
+std::vector<ModelResult> collect_results(const StudyPlan& plan,
+                                         const std::vector<ModelStatus>& status);
 
 // error_curves.csv (one row per model, stage and window size), optimal_windows.csv (one row
 // per model and stage) and models.csv (macro results per model) in the study folder.
