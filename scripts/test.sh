@@ -11,7 +11,8 @@ for preset in release asan; do
   if [ "$preset" = asan ]; then
     # The end-to-end study runs (whole studies through the program) are release-only: under
     # the sanitizers they take minutes, and the code they drive is covered by the unit tests.
-    ctest --preset "$preset" -j "$jobs" -E '^StudyEndToEnd'
+    # GoldenHashes runs the examples and the quick study through the program for their bits.
+    ctest --preset "$preset" -j "$jobs" -E '^(StudyEndToEnd|GoldenHashes)'
   else
     ctest --preset "$preset" -j "$jobs"
   fi

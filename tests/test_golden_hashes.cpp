@@ -1,0 +1,78 @@
+// Golden data: the state hashes of the shipped examples (at 1 and 2 threads) and of the quick
+// paper study's models, run through the program as a user runs them, against
+// tests/golden/state_hashes.csv. They pin the bits of the whole pipeline (packing, bonds,
+// coupling, lab tests, kernels), so that refactorings and kernel paths can be checked to change
+// nothing. (Release only: scripts/test.sh leaves GoldenHashes out of the sanitizer pass.)
+#include <gtest/gtest.h>
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli_support.hpp"
+
+namespace demdfn {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::read_file;
+using testing::run_demdfn;
+using testing::test_dir;
+
+std::map<std::string, std::string> golden_hashes() {
+  std::map<std::string, std::string> hashes;
+  std::istringstream in(read_file(fs::path(DEMDFN_SOURCE_DIR) / "tests/golden/state_hashes.csv"));
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto comma = line.find(',');
+    hashes[line.substr(0, comma)] = line.substr(comma + 1);
+  }
+  return hashes;
+}
+
+std::string state_hash_of(const fs::path& summary) {
+  return nlohmann::json::parse(read_file(summary))["state_hash"].get<std::string>();
+}
+
+class GoldenExample : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(GoldenExample, StateHashMatchesAtOneAndTwoThreads) {
+  const std::string name = GetParam();
+  const auto golden = golden_hashes();
+  ASSERT_TRUE(golden.count("example/" + name)) << name;
+  for (int threads : {1, 2}) {
+    const fs::path out = test_dir("golden_" + name + "_" + std::to_string(threads));
+    const auto r = run_demdfn("run " + std::string(DEMDFN_SOURCE_DIR) + "/examples/" + name +
+                              ".toml --out " + out.string() + " --threads " +
+                              std::to_string(threads));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(state_hash_of(out / "summary.json"), golden.at("example/" + name))
+        << name << " at " << threads << " threads";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(GoldenHashes, GoldenExample,
+                         ::testing::Values("hex_compression_small", "hex_tension_grips",
+                                           "image_dfn_compression", "paper_single_crack_tension",
+                                           "polydisperse_disc"));
+
+TEST(GoldenHashes, QuickPaperStudyModels) {
+  const fs::path out = test_dir("golden_quick_study");
+  const auto r = run_demdfn("study paper --quick --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::size_t checked = 0;
+  for (const auto& [scenario, hash] : golden_hashes()) {
+    if (scenario.rfind("quick/", 0) != 0) continue;
+    const std::string rest = scenario.substr(6);
+    const auto slash = rest.find('/');
+    const fs::path summary =
+        out / rest.substr(0, slash) / "models" / rest.substr(slash + 1) / "summary.json";
+    ASSERT_TRUE(fs::exists(summary)) << summary;
+    EXPECT_EQ(state_hash_of(summary), hash) << scenario;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 9u);
+}
+
+}  // namespace
+}  // namespace demdfn
