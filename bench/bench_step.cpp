@@ -10,8 +10,8 @@
 #include <map>
 #include <memory>
 
+#include "config/config.hpp"
 #include "core/parallel.hpp"
-#include "io/config.hpp"
 #include "solver/model.hpp"
 #include "solver/model_builder.hpp"
 

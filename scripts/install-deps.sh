@@ -6,7 +6,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
-  build-essential cmake ninja-build git \
+  build-essential cmake ninja-build git clang-format \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libomp-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libopencv-imgproc-dev libopencv-imgcodecs-dev \

@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# The whole test suite: installs the dependencies, builds the release and the
-# AddressSanitizer + UndefinedBehaviorSanitizer variants, and runs every test in both.
+# The whole test suite: installs the dependencies, checks the layering of the includes and
+# the formatting, builds the release and the AddressSanitizer + UndefinedBehaviorSanitizer
+# variants, and runs every test in both.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
+/usr/bin/python3 scripts/check_layers.py
+bash scripts/check_format.sh
 jobs=$(nproc)
 for preset in release asan; do
   cmake --preset "$preset" -G Ninja >/dev/null

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "contact/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 #include "core/rng.hpp"
 #include "solver/model.hpp"
 

@@ -9,7 +9,7 @@
 
 #include "core/vec2.hpp"
 #include "dfn/segment_geometry.hpp"
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn::imaging_test {
 

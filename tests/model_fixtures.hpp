@@ -2,14 +2,14 @@
 #pragma once
 #include <cmath>
 
-#include "io/config.hpp"
+#include "config/config.hpp"
 #include "solver/model.hpp"
 #include "solver/model_builder.hpp"
 
 namespace demdfn::testing {
 
 // A bonded rectangular sample with the given packing, no walls, no damping by default.
-inline Config lattice_config(PackingConfig::Kind kind, double width, double height, double radius) {
+inline Config lattice_config(PackingParams::Kind kind, double width, double height, double radius) {
   Config c;
   c.sample.width = width;
   c.sample.height = height;

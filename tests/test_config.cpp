@@ -15,10 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "config/config.hpp"
+#include "config/config_parser.hpp"
+#include "config/config_writer.hpp"
 #include "core/error.hpp"
-#include "io/config.hpp"
-#include "io/config_parser.hpp"
-#include "io/config_writer.hpp"
 
 namespace demdfn {
 namespace {
@@ -134,10 +134,10 @@ TEST(Config, EmptyFileGivesTheDefaults) {
   const Config c = parse_config("", "empty.toml");
   EXPECT_EQ(c, Config{});
   EXPECT_EQ(c.source, "empty.toml");
-  EXPECT_EQ(c.sample.shape, SampleConfig::Shape::rectangle);
+  EXPECT_EQ(c.sample.shape, SampleParams::Shape::rectangle);
   EXPECT_DOUBLE_EQ(c.sample.width, 0.1);
   EXPECT_DOUBLE_EQ(c.sample.thickness, 1.0);
-  EXPECT_EQ(c.packing.kind, PackingConfig::Kind::hexagonal);
+  EXPECT_EQ(c.packing.kind, PackingParams::Kind::hexagonal);
   EXPECT_DOUBLE_EQ(c.packing.radius, 0.5e-3);
   EXPECT_DOUBLE_EQ(c.material.density, 2650.0);
   EXPECT_EQ(c.material.contact.stiffness.modulus, 20e9);
@@ -164,12 +164,12 @@ TEST(Config, DefaultConfigIsValid) {
 
 TEST(Config, FullFileParsesToItsValues) {
   const Config c = parse_config(kFull, "full.toml");
-  EXPECT_EQ(c.sample.shape, SampleConfig::Shape::rectangle);
+  EXPECT_EQ(c.sample.shape, SampleParams::Shape::rectangle);
   EXPECT_EQ(c.sample.width, 0.02);
   EXPECT_EQ(c.sample.height, 0.03);
   EXPECT_EQ(c.sample.diameter, 0.05);
   EXPECT_EQ(c.sample.thickness, 0.5);
-  EXPECT_EQ(c.packing.kind, PackingConfig::Kind::polydisperse);
+  EXPECT_EQ(c.packing.kind, PackingParams::Kind::polydisperse);
   EXPECT_EQ(c.packing.radius, 0.25e-3);
   EXPECT_EQ(c.packing.radius_ratio, 2.0);
   EXPECT_EQ(c.packing.seed, 42u);
@@ -181,7 +181,7 @@ TEST(Config, FullFileParsesToItsValues) {
   EXPECT_EQ(cs.normal, 1.5e9);
   EXPECT_EQ(cs.shear, 6e8);
   EXPECT_EQ(c.material.contact.friction, 0.6);
-  const BondConfig& b = c.material.bond;
+  const BondParams& b = c.material.bond;
   EXPECT_FALSE(b.enabled);
   EXPECT_EQ(b.stiffness.modulus, 30e9);
   EXPECT_EQ(b.stiffness.stiffness_ratio, 2.0);
@@ -190,7 +190,7 @@ TEST(Config, FullFileParsesToItsValues) {
   EXPECT_EQ(b.cohesion, 25e6);
   EXPECT_EQ(b.friction_angle_deg, 30.0);
   EXPECT_EQ(b.radius_multiplier, 0.8);
-  EXPECT_EQ(b.strength_scatter, BondConfig::Scatter::weibull);
+  EXPECT_EQ(b.strength_scatter, BondParams::Scatter::weibull);
   EXPECT_EQ(b.weibull_modulus, 6.0);
   EXPECT_EQ(b.coefficient_of_variation, 0.2);
   EXPECT_EQ(b.scatter_seed, 7u);
@@ -296,15 +296,15 @@ TEST(ConfigRoundTrip, FullFile) {
 
 TEST(ConfigRoundTrip, DiscWithDirectStiffnessAndAwkwardValues) {
   Config c;
-  c.sample.shape = SampleConfig::Shape::disc;
+  c.sample.shape = SampleParams::Shape::disc;
   c.sample.diameter = 0.1 + 0.2;  // not exactly 0.3
   c.sample.thickness = 1.0 / 3.0;
-  c.packing.kind = PackingConfig::Kind::square;
+  c.packing.kind = PackingParams::Kind::square;
   c.packing.radius = 1.2345678901234567e-4;
   c.packing.seed = std::uint64_t{1} << 62;
   c.material.contact.stiffness = StiffnessInput{std::nullopt, std::nullopt, 3e9, 7e9};
   c.material.bond.stiffness = StiffnessInput{std::nullopt, std::nullopt, 2e13, 8e12};
-  c.material.bond.strength_scatter = BondConfig::Scatter::normal;
+  c.material.bond.strength_scatter = BondParams::Scatter::normal;
   c.material.bond.friction_angle_deg = 89.999999999999986;
   c.solver.time_step = std::numeric_limits<double>::denorm_min();
   c.solver.damping = 0.0;

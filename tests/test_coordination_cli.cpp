@@ -19,7 +19,7 @@ namespace {
 
 std::filesystem::path cracked_state(const std::filesystem::path& dir) {
   Model m =
-      build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.03, 0.02, 0.5e-3));
+      build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.03, 0.02, 0.5e-3));
   FractureSet truth;
   truth.fractures.push_back(make_segment_fracture({0.0151, 0.01013}, 0.012, 0.0, 4));
   couple_fractures(m, truth);

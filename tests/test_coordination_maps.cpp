@@ -14,16 +14,17 @@
 #include "coupling/fracture_coupling.hpp"
 #include "dfn/segment_geometry.hpp"
 #include "inversion/window_sweep.hpp"
-#include "io/state_tables.hpp"
 #include "measure/coordination_map.hpp"
 #include "model_fixtures.hpp"
+#include "output/map_outputs.hpp"
+#include "output/state_tables.hpp"
 
 namespace demdfn {
 namespace {
 
 constexpr double kR = 0.5e-3;
 
-Model lattice(PackingConfig::Kind kind, double w, double h) {
+Model lattice(PackingParams::Kind kind, double w, double h) {
   return build_model(testing::lattice_config(kind, w, h, kR));
 }
 
@@ -35,7 +36,7 @@ CoordinationMap interior_map(const Model& m, double w, double h, double ratio) {
 }
 
 TEST(CoordinationMap, IntactHexagonalReadsSix) {
-  const Model m = lattice(PackingConfig::Kind::hexagonal, 0.02, 0.02);
+  const Model m = lattice(PackingParams::Kind::hexagonal, 0.02, 0.02);
   for (double ratio : {0.5, 1.0, 1.6}) {
     const CoordinationMap map = interior_map(m, 0.02, 0.02, ratio);
     std::size_t interior = 0;
@@ -49,7 +50,7 @@ TEST(CoordinationMap, IntactHexagonalReadsSix) {
 }
 
 TEST(CoordinationMap, IntactSquareReadsFour) {
-  const Model m = lattice(PackingConfig::Kind::square, 0.02, 0.02);
+  const Model m = lattice(PackingParams::Kind::square, 0.02, 0.02);
   const CoordinationMap map = interior_map(m, 0.02, 0.02, 1.0);
   std::size_t interior = 0;
   for (std::size_t k = 0; k < map.windows.size(); ++k)
@@ -68,7 +69,7 @@ struct CrackedSample {
 
 CrackedSample single_crack(double length, double dip_deg) {
   CrackedSample s;
-  s.model = lattice(PackingConfig::Kind::hexagonal, 0.04, 0.03);
+  s.model = lattice(PackingParams::Kind::hexagonal, 0.04, 0.03);
   s.truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, length, dip_deg, 1));
   couple_fractures(s.model, s.truth);
   return s;

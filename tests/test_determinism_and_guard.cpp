@@ -14,17 +14,17 @@ namespace {
 // A polydisperse sample pulled apart by grips while a wall pushes on one side: bonds break,
 // contacts form and slide, walls and grips do work.
 Model busy_model() {
-  Config c = testing::lattice_config(PackingConfig::Kind::polydisperse, 0.012, 0.012, 0.3e-3);
+  Config c = testing::lattice_config(PackingParams::Kind::polydisperse, 0.012, 0.012, 0.3e-3);
   c.packing.seed = 5;
   c.packing.bond_gap_tolerance = 0.05;
   c.material.bond.tensile_strength = 2e6;
   c.material.bond.cohesion = 4e6;
-  c.material.bond.strength_scatter = BondConfig::Scatter::weibull;
+  c.material.bond.strength_scatter = BondParams::Scatter::weibull;
   c.solver.damping = 0.3;
-  GripConfig bottom{"bottom", -1e300, 1e300, 0.0, 0.001, {0.0, -0.5}};
-  GripConfig top{"top", -1e300, 1e300, 0.011, 0.012, {0.0, 0.5}};
+  GripParams bottom{"bottom", -1e300, 1e300, 0.0, 0.001, {0.0, -0.5}};
+  GripParams top{"top", -1e300, 1e300, 0.011, 0.012, {0.0, 0.5}};
   c.grips = {bottom, top};
-  WallConfig side;
+  WallParams side;
   side.name = "side";
   side.p1 = {0.0, 0.0};
   side.p2 = {0.0, 0.012};
@@ -63,7 +63,7 @@ TEST(Determinism, StateHashIsIdenticalForOneAndTwoThreads) {
 }
 
 TEST(Determinism, SameSeedSameResultDifferentSeedDifferentPacking) {
-  Config c = testing::lattice_config(PackingConfig::Kind::polydisperse, 0.01, 0.01, 0.3e-3);
+  Config c = testing::lattice_config(PackingParams::Kind::polydisperse, 0.01, 0.01, 0.3e-3);
   c.packing.seed = 9;
   const Model a = build_model(c);
   const Model b = build_model(c);
@@ -74,7 +74,7 @@ TEST(Determinism, SameSeedSameResultDifferentSeedDifferentPacking) {
 }
 
 TEST(Guard, TooLargeTimeStepIsStoppedWithStepParticleAndCause) {
-  Config c = testing::lattice_config(PackingConfig::Kind::hexagonal, 0.01, 0.01, 0.5e-3);
+  Config c = testing::lattice_config(PackingParams::Kind::hexagonal, 0.01, 0.01, 0.5e-3);
   c.material.bond.tensile_strength = c.material.bond.cohesion = 1e15;
   Model m = build_model(c);
   m.time_step *= 5.0;  // far beyond the stability limit

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "cli_support.hpp"
+#include "config/config_parser.hpp"
+#include "config/config_writer.hpp"
 #include "core/error.hpp"
 #include "dfn/dfn_spec.hpp"
 #include "dfn/fracture_io.hpp"
@@ -19,8 +21,6 @@
 #include "imaging/image_settings.hpp"
 #include "imaging/synthetic_image.hpp"
 #include "imaging_test_support.hpp"
-#include "io/config_parser.hpp"
-#include "io/config_writer.hpp"
 
 namespace demdfn {
 namespace {

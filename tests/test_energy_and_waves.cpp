@@ -12,7 +12,7 @@ namespace demdfn {
 namespace {
 
 TEST(Energy, UndampedBondedLatticeConservesTotalEnergy) {
-  Config c = testing::lattice_config(PackingConfig::Kind::hexagonal, 0.02, 0.02, 0.5e-3);
+  Config c = testing::lattice_config(PackingParams::Kind::hexagonal, 0.02, 0.02, 0.5e-3);
   c.material.bond.tensile_strength = c.material.bond.cohesion = 1e15;  // elastic only
   Model m = build_model(c);
   Rng rng(7);

@@ -42,9 +42,9 @@ TEST_P(GoldenExample, StateHashMatchesAtOneAndTwoThreads) {
   ASSERT_TRUE(golden.count("example/" + name)) << name;
   for (int threads : {1, 2}) {
     const fs::path out = test_dir("golden_" + name + "_" + std::to_string(threads));
-    const auto r = run_demdfn("run " + std::string(DEMDFN_SOURCE_DIR) + "/examples/" + name +
-                              ".toml --out " + out.string() + " --threads " +
-                              std::to_string(threads));
+    const auto r =
+        run_demdfn("run " + std::string(DEMDFN_SOURCE_DIR) + "/examples/" + name + ".toml --out " +
+                   out.string() + " --threads " + std::to_string(threads));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(state_hash_of(out / "summary.json"), golden.at("example/" + name))
         << name << " at " << threads << " threads";

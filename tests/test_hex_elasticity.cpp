@@ -60,7 +60,7 @@ Interior measure_interior(const Model& m, const std::vector<double>& x0,
 
 void check_lattice_constants(double stiffness_ratio, double sign) {
   const double r = 0.5e-3, width = 0.03, height = 0.03;
-  Config c = testing::lattice_config(PackingConfig::Kind::hexagonal, width, height, r);
+  Config c = testing::lattice_config(PackingParams::Kind::hexagonal, width, height, r);
   c.material.bond.stiffness.stiffness_ratio = stiffness_ratio;
   c.material.bond.tensile_strength = c.material.bond.cohesion = 1e15;
   c.solver.damping = 0.7;

@@ -14,10 +14,10 @@
 #include "imaging/image_region.hpp"
 #include "imaging/mask_cleaning.hpp"
 #include "imaging/polyline_simplification.hpp"
-#include "imaging/skeleton_graph.hpp"
-#include "imaging/thinning.hpp"
 #include "imaging/trace_assembly.hpp"
 #include "imaging_test_support.hpp"
+#include "raster/skeleton_graph.hpp"
+#include "raster/thinning.hpp"
 
 namespace demdfn {
 namespace {

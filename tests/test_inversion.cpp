@@ -8,11 +8,11 @@
 
 #include "core/error.hpp"
 #include "inversion/binarise.hpp"
-#include "inversion/components.hpp"
 #include "inversion/crack_extraction.hpp"
 #include "inversion/crack_matching.hpp"
 #include "inversion/optimal_window.hpp"
 #include "inversion/skeleton.hpp"
+#include "raster/components.hpp"
 
 namespace demdfn {
 namespace {

@@ -9,8 +9,9 @@
 #include "cli_support.hpp"
 #include "coupling/fracture_coupling.hpp"
 #include "inversion/window_sweep.hpp"
-#include "io/summary.hpp"
 #include "model_fixtures.hpp"
+#include "output/model_summary.hpp"
+#include "output/sweep_outputs.hpp"
 
 namespace demdfn {
 namespace {
@@ -18,7 +19,7 @@ namespace {
 constexpr double kR = 0.5e-3;
 
 TEST(InversionSweep, SingleCrackErrorCurveAndOutputs) {
-  Model m = build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.04, 0.03, kR));
+  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
   FractureSet truth;
   truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 30.0, 1));
   couple_fractures(m, truth);
@@ -53,7 +54,7 @@ TEST(InversionSweep, SingleCrackErrorCurveAndOutputs) {
 }
 
 TEST(InversionSweep, NearbyCollinearCracksMergeAtLargeWindows) {
-  Model m = build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.04, 0.03, kR));
+  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
   FractureSet truth;
   truth.fractures.push_back(make_segment_fracture({0.0141, 0.01663}, 0.01, 0.0, 1));
   truth.fractures.push_back(make_segment_fracture({0.0261, 0.01663}, 0.01, 0.0, 2));
@@ -76,7 +77,7 @@ TEST(InversionSweep, NearbyCollinearCracksMergeAtLargeWindows) {
 }
 
 TEST(InversionSweep, CrossedCracksSeparateWithTheSkeleton) {
-  Model m = build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.04, 0.03, kR));
+  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
   FractureSet truth;
   truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 0.0, 1));
   truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 90.0, 2));

@@ -120,7 +120,7 @@ class BondLoopAvx512 : public ::testing::Test {
 
 TEST_F(BondLoopAvx512, HexagonalLatticeSameBitsAsGenericLoop) {
   const Model m = stirred(
-      build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.012, 0.01, 0.25e-3)),
+      build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.012, 0.01, 0.25e-3)),
       1);
   ASSERT_GT(m.bonds.size(), 1000u);
   const std::uint64_t failures = expect_same_as_generic(m, 0, m.bonds.size());
@@ -132,7 +132,7 @@ TEST_F(BondLoopAvx512, HexagonalLatticeSameBitsAsGenericLoop) {
 
 TEST_F(BondLoopAvx512, PolydispersePackingPerItemConstantsSameBits) {
   const Model m = stirred(
-      build_model(testing::lattice_config(PackingConfig::Kind::polydisperse, 0.012, 0.012, 0.3e-3)),
+      build_model(testing::lattice_config(PackingParams::Kind::polydisperse, 0.012, 0.012, 0.3e-3)),
       2);
   ASSERT_NE(uniform_mask(m.particles.radius), 0u);  // radii read per disk
   EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size()), 0u);
@@ -141,7 +141,7 @@ TEST_F(BondLoopAvx512, PolydispersePackingPerItemConstantsSameBits) {
 TEST_F(BondLoopAvx512, ShuffledBondsFallBackToGathersSameBits) {
   // Bonds in random order: the ends of a block span many disks, so the loop gathers.
   Model m = stirred(
-      build_model(testing::lattice_config(PackingConfig::Kind::square, 0.01, 0.01, 0.25e-3)), 3);
+      build_model(testing::lattice_config(PackingParams::Kind::square, 0.01, 0.01, 0.25e-3)), 3);
   std::mt19937_64 rng(4);
   for (std::size_t k = m.bonds.size(); k > 1; --k) {
     const std::size_t o = rng() % k;
@@ -154,7 +154,7 @@ TEST_F(BondLoopAvx512, ShuffledBondsFallBackToGathersSameBits) {
 TEST_F(BondLoopAvx512, FailureModesAgreeBondByBond) {
   // Large shear histories: many bonds fail in shear, and (stretched) others in tension.
   Model m = stirred(
-      build_model(testing::lattice_config(PackingConfig::Kind::hexagonal, 0.006, 0.006, 0.25e-3)),
+      build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.006, 0.006, 0.25e-3)),
       5);
   for (std::size_t k = 0; k < m.bonds.size(); ++k) {
     if (k % 3 == 0) m.bonds.fs[k] = 1.5 * m.bonds.shear_limit[k];
@@ -171,7 +171,7 @@ TEST_F(BondLoopAvx512, FailureModesAgreeBondByBond) {
 // velocities and shear histories: some pairs apart, most touching, some sliding.
 Model contact_case(std::uint64_t seed, double shrink) {
   Model m =
-      build_model(testing::lattice_config(PackingConfig::Kind::polydisperse, 0.01, 0.01, 0.3e-3));
+      build_model(testing::lattice_config(PackingParams::Kind::polydisperse, 0.01, 0.01, 0.3e-3));
   for (BondState& s : m.bonds.state) s = BondState::broken_tension;
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0.0, 1.0);
@@ -234,7 +234,7 @@ TEST(ContactLoopAvx512, SameBitsAsPortableLoopApartTouchingSliding) {
 // two sides; every force record holds random values, so that a wrong sign, side or order shows.
 Model gather_case(std::uint64_t seed) {
   Model m =
-      build_model(testing::lattice_config(PackingConfig::Kind::polydisperse, 0.01, 0.01, 0.3e-3));
+      build_model(testing::lattice_config(PackingParams::Kind::polydisperse, 0.01, 0.01, 0.3e-3));
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> unit(0.0, 1.0);
   for (std::size_t k = 0; k < m.bonds.size(); ++k)

@@ -18,13 +18,13 @@ namespace {
 using testing::read_file;
 using testing::test_dir;
 
-Config lab_config(TestConfig::Kind kind, double width, double height) {
-  Config c = testing::lattice_config(PackingConfig::Kind::hexagonal, width, height, 0.5e-3);
+Config lab_config(TestParams::Kind kind, double width, double height) {
+  Config c = testing::lattice_config(PackingParams::Kind::hexagonal, width, height, 0.5e-3);
   c.solver.damping = 0.7;
   c.solver.steps = 200000;
   c.test.kind = kind;
-  if (kind == TestConfig::Kind::brazilian) {
-    c.sample.shape = SampleConfig::Shape::disc;
+  if (kind == TestParams::Kind::brazilian) {
+    c.sample.shape = SampleParams::Shape::disc;
     c.sample.diameter = width;
   }
   return c;
@@ -45,7 +45,7 @@ double hex_poisson_ratio(double kn, double ks) {
   return (kn - ks) / (3.0 * kn + ks);
 }
 
-void expect_elastic_constants(TestConfig::Kind kind, const std::string& name) {
+void expect_elastic_constants(TestParams::Kind kind, const std::string& name) {
   Config c = lab_config(kind, 0.02, 0.04);  // 2:1, so that the ends do not disturb the gauge
   c.test.max_strain = 6e-4;                 // elastic range only
   const auto s = run(c, name);
@@ -57,15 +57,15 @@ void expect_elastic_constants(TestConfig::Kind kind, const std::string& name) {
 }
 
 TEST(LabTest, CompressionGivesHexLatticeElasticConstants) {
-  expect_elastic_constants(TestConfig::Kind::compression, "lab_compression");
+  expect_elastic_constants(TestParams::Kind::compression, "lab_compression");
 }
 
 TEST(LabTest, TensionGivesHexLatticeElasticConstants) {
-  expect_elastic_constants(TestConfig::Kind::tension, "lab_tension");
+  expect_elastic_constants(TestParams::Kind::tension, "lab_tension");
 }
 
 TEST(LabTest, DefaultLoadingRateIsQuasiStaticBeforeThePeak) {
-  for (auto kind : {TestConfig::Kind::tension, TestConfig::Kind::compression}) {
+  for (auto kind : {TestParams::Kind::tension, TestParams::Kind::compression}) {
     Config c = lab_config(kind, 0.02, 0.02);
     c.test.post_peak_fraction = 0.5;
     c.test.max_strain = 0.01;
@@ -80,7 +80,7 @@ TEST(LabTest, TensileStrengthScalesLinearlyWithBondStrength) {
   double peaks[2];
   const double strengths[2] = {10e6, 20e6};
   for (int k = 0; k < 2; ++k) {
-    Config c = lab_config(TestConfig::Kind::tension, 0.02, 0.02);
+    Config c = lab_config(TestParams::Kind::tension, 0.02, 0.02);
     c.material.bond.tensile_strength = strengths[k];
     c.material.bond.cohesion = 200e6;  // failure in tension
     c.test.post_peak_fraction = 0.5;
@@ -90,7 +90,7 @@ TEST(LabTest, TensileStrengthScalesLinearlyWithBondStrength) {
 }
 
 TEST(LabTest, BrazilianStrengthFromTheFormulaAndCracksAlongTheLoadedDiameter) {
-  Config c = lab_config(TestConfig::Kind::brazilian, 0.03, 0.03);
+  Config c = lab_config(TestParams::Kind::brazilian, 0.03, 0.03);
   c.test.post_peak_fraction = 0.6;
   const auto dir = test_dir("lab_brazilian");
   RunJobOptions o;
@@ -132,7 +132,7 @@ TEST(LabTest, BrazilianStrengthFromTheFormulaAndCracksAlongTheLoadedDiameter) {
 
 TEST(LabTest, HorizontalCrackLowersTensilePeakVerticalMuchLess) {
   auto peak_with = [&](int dip) {
-    Config c = lab_config(TestConfig::Kind::tension, 0.02, 0.02);
+    Config c = lab_config(TestParams::Kind::tension, 0.02, 0.02);
     c.test.post_peak_fraction = 0.5;
     if (dip >= 0)
       c.dfn = {"[[dfn]]\nkind = \"single\"\nlength = 0.008\ndip = " + std::to_string(dip) + "\n"};
@@ -151,12 +151,12 @@ TEST(LabTest, HorizontalCrackLowersTensilePeakVerticalMuchLess) {
 }
 
 TEST(LabTest, MeasurementStagesAreSavedWhereConfigured) {
-  Config c = lab_config(TestConfig::Kind::tension, 0.02, 0.02);
+  Config c = lab_config(TestParams::Kind::tension, 0.02, 0.02);
   c.test.post_peak_fraction = 0.5;
   c.stages = {
-      {"start", StageConfig::Kind::initial, 0.0},  {"half", StageConfig::Kind::pre_peak, 0.5},
-      {"top", StageConfig::Kind::peak, 0.0},       {"after", StageConfig::Kind::post_peak, 0.8},
-      {"strain", StageConfig::Kind::strain, 1e-4}, {"last", StageConfig::Kind::end, 0.0}};
+      {"start", StageParams::Kind::initial, 0.0},  {"half", StageParams::Kind::pre_peak, 0.5},
+      {"top", StageParams::Kind::peak, 0.0},       {"after", StageParams::Kind::post_peak, 0.8},
+      {"strain", StageParams::Kind::strain, 1e-4}, {"last", StageParams::Kind::end, 0.0}};
   const auto dir = test_dir("lab_stages");
   RunJobOptions o;
   o.out = dir;
@@ -183,9 +183,9 @@ TEST(LabTest, MeasurementStagesAreSavedWhereConfigured) {
 }
 
 TEST(LabTest, StoppedAndResumedTestEqualsUninterruptedTest) {
-  Config c = lab_config(TestConfig::Kind::tension, 0.02, 0.02);
+  Config c = lab_config(TestParams::Kind::tension, 0.02, 0.02);
   c.test.post_peak_fraction = 0.5;
-  c.stages = {{"half", StageConfig::Kind::pre_peak, 0.5}, {"top", StageConfig::Kind::peak, 0.0}};
+  c.stages = {{"half", StageParams::Kind::pre_peak, 0.5}, {"top", StageParams::Kind::peak, 0.0}};
   const auto whole = test_dir("lab_resume_whole"), parts = test_dir("lab_resume_parts");
   RunJobOptions o;
   o.progress = false;
@@ -205,9 +205,9 @@ TEST(LabTest, StoppedAndResumedTestEqualsUninterruptedTest) {
 }
 
 TEST(LabTest, StagesAreMeasuredWithTheConfiguredWindows) {
-  Config c = lab_config(TestConfig::Kind::tension, 0.03, 0.03);
+  Config c = lab_config(TestParams::Kind::tension, 0.03, 0.03);
   c.test.max_strain = 1e-4;
-  c.stages = {{"start", StageConfig::Kind::initial, 0.0}};
+  c.stages = {{"start", StageParams::Kind::initial, 0.0}};
   c.dfn = {"[[dfn]]\nkind = \"single\"\nlength = 0.012\ndip = 0\n"};
   c.measure.window_ratios = {0.6, 1.0};
   const auto dir = test_dir("lab_measure");

@@ -17,10 +17,11 @@
 
 #include "core/error.hpp"
 #include "io/csv_writer.hpp"
-#include "io/state_tables.hpp"
-#include "io/summary.hpp"
 #include "io/vtk_writer.hpp"
 #include "measure/contact_counting.hpp"
+#include "output/model_summary.hpp"
+#include "output/model_vtk.hpp"
+#include "output/state_tables.hpp"
 #include "solver/model.hpp"
 
 namespace demdfn {

@@ -6,10 +6,11 @@
 #include <cmath>
 #include <set>
 
-#include "contact/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 #include "core/rng.hpp"
 #include "model_fixtures.hpp"
 #include "particles/packing.hpp"
+#include "solver/relaxed_packing.hpp"
 
 namespace demdfn {
 namespace {
@@ -21,7 +22,7 @@ std::vector<int> intact_bond_counts(const Model& m) {
   return counts;
 }
 
-void expect_interior_coordination(PackingConfig::Kind kind, int expected) {
+void expect_interior_coordination(PackingParams::Kind kind, int expected) {
   const double r = 0.5e-3, w = 0.02, h = 0.015;
   Model m = build_model(testing::lattice_config(kind, w, h, r));
   const auto counts = intact_bond_counts(m);
@@ -36,14 +37,14 @@ void expect_interior_coordination(PackingConfig::Kind kind, int expected) {
 }
 
 TEST(Coordination, IntactHexagonalInteriorIsSix) {
-  expect_interior_coordination(PackingConfig::Kind::hexagonal, 6);
+  expect_interior_coordination(PackingParams::Kind::hexagonal, 6);
 }
 TEST(Coordination, IntactSquareInteriorIsFour) {
-  expect_interior_coordination(PackingConfig::Kind::square, 4);
+  expect_interior_coordination(PackingParams::Kind::square, 4);
 }
 
 TEST(Packing, HexagonalRectangleCountAndContainment) {
-  SampleConfig s;
+  SampleParams s;
   s.width = 0.1;
   s.height = 0.1;
   const Packing p = hexagonal_packing(s, 0.5e-3);
@@ -60,8 +61,8 @@ TEST(Packing, HexagonalRectangleCountAndContainment) {
 }
 
 TEST(Packing, DiscSamplesLieInsideTheDisc) {
-  SampleConfig s;
-  s.shape = SampleConfig::Shape::disc;
+  SampleParams s;
+  s.shape = SampleParams::Shape::disc;
   s.diameter = 0.05;
   for (const Packing& p : {hexagonal_packing(s, 0.5e-3), square_packing(s, 0.5e-3)}) {
     ASSERT_GT(p.size(), 500u);
@@ -71,7 +72,7 @@ TEST(Packing, DiscSamplesLieInsideTheDisc) {
 }
 
 TEST(Packing, PolydisperseIsDenseReproducibleAndWithinRadiusBounds) {
-  SampleConfig s;
+  SampleParams s;
   s.width = 0.02;
   s.height = 0.02;
   const double mean = 0.4e-3, ratio = 1.66;
@@ -95,7 +96,7 @@ TEST(Packing, PolydisperseIsDenseReproducibleAndWithinRadiusBounds) {
   EXPECT_GT(solid / (0.02 * 0.02), 0.78);  // dense: porosity below 0.22
   EXPECT_LT(max_overlap, 0.1);             // relaxed: overlaps below a tenth of the smaller radius
   // Bonded, most disks have at least 3 neighbours (a connected skeleton).
-  Config cfg = testing::lattice_config(PackingConfig::Kind::polydisperse, 0.02, 0.02, mean);
+  Config cfg = testing::lattice_config(PackingParams::Kind::polydisperse, 0.02, 0.02, mean);
   cfg.packing.seed = 42;
   cfg.packing.bond_gap_tolerance = 0.02;
   Model m = build_model(cfg);
@@ -128,7 +129,7 @@ TEST(CellGrid, PairsEqualBruteForceOnRandomPolydisperseSet) {
 }
 
 TEST(ContactList, UnbondedCandidatesEqualBruteForceAfterRebuild) {
-  Config cfg = testing::lattice_config(PackingConfig::Kind::polydisperse, 0.015, 0.015, 0.4e-3);
+  Config cfg = testing::lattice_config(PackingParams::Kind::polydisperse, 0.015, 0.015, 0.4e-3);
   cfg.packing.bond_gap_tolerance = 0.0;  // bond only overlapping pairs
   Model m = build_model(cfg);
   // Break a third of the bonds by hand: those pairs must come back as contact candidates.

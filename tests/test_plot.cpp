@@ -450,7 +450,7 @@ TEST(PlotFigures, TooSmallPictureThrows) {
 }
 
 TEST(PlotScene, PaperSampleWithCracksByValueAndCategory) {
-  SampleConfig sample;
+  SampleParams sample;
   sample.width = 0.1;
   sample.height = 0.1;
   const Packing pk = hexagonal_packing(sample, 0.0005);

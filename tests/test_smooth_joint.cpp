@@ -17,12 +17,12 @@
 #include <vector>
 
 #include "cli_support.hpp"
+#include "config/config_parser.hpp"
+#include "config/config_writer.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "coupling/fracture_coupling.hpp"
 #include "dfn/placements.hpp"
-#include "io/config_parser.hpp"
-#include "io/config_writer.hpp"
 #include "job/run_job.hpp"
 #include "model_fixtures.hpp"
 
@@ -279,7 +279,7 @@ struct Slide {
 
 Slide slide_down_the_fracture(JointLaw::Kind law, double dip_deg, double mu) {
   const double r = 0.5e-3, w = 0.012, h = 0.008;
-  Config c = testing::lattice_config(PackingConfig::Kind::hexagonal, w, h, r);
+  Config c = testing::lattice_config(PackingParams::Kind::hexagonal, w, h, r);
   c.material.bond.tensile_strength = c.material.bond.cohesion = 1e12;
   c.solver.damping = 0.3;
   Model m = build_model(c);
@@ -351,14 +351,14 @@ Config resolved(const Config& c) {
 }
 
 Config smooth_compression_config() {
-  Config c = testing::lattice_config(PackingConfig::Kind::hexagonal, 0.01, 0.012, 0.5e-3);
+  Config c = testing::lattice_config(PackingParams::Kind::hexagonal, 0.01, 0.012, 0.5e-3);
   c.solver.damping = 0.7;
   c.solver.steps = 200000;
-  c.test.kind = TestConfig::Kind::compression;
+  c.test.kind = TestParams::Kind::compression;
   c.test.strain_rate = 2.0;
   c.test.max_strain = 4e-4;
   c.test.ramp_steps = 500;
-  c.material.joint.law = JointConfig::Law::smooth;
+  c.material.joint.law = JointParams::Law::smooth;
   c.material.joint.friction = 0.2;
   c.material.joint.dilation_deg = 5.0;
   c.dfn = {"[[dfn]]\nkind = \"single\"\nlength = 0.008\ndip = 40\n"};
@@ -433,10 +433,10 @@ std::vector<ApertureCsvRow> read_apertures(const std::filesystem::path& path) {
 }
 
 TEST(ApertureSeries, OpeningGrowsInATensionRunAcrossTheLoadAndResumeGivesTheSameCsv) {
-  Config c = testing::lattice_config(PackingConfig::Kind::hexagonal, 0.01, 0.012, 0.5e-3);
+  Config c = testing::lattice_config(PackingParams::Kind::hexagonal, 0.01, 0.012, 0.5e-3);
   c.solver.damping = 0.7;
   c.solver.steps = 200000;
-  c.test.kind = TestConfig::Kind::tension;
+  c.test.kind = TestParams::Kind::tension;
   c.test.strain_rate = 2.0;
   c.test.max_strain = 3e-4;
   c.test.ramp_steps = 500;
@@ -497,13 +497,13 @@ std::string parse_error(std::string_view text) {
                HasSubstr(rule));
 }
 
-TEST(JointConfig, SmoothJointKeysParseAndRoundTrip) {
+TEST(JointParams, SmoothJointKeysParseAndRoundTrip) {
   const Config c = parse_config(
       "[material.joint]\nmodel = \"smooth\"\nfriction = 0.3\nnormal_stiffness = "
       "2e9\nshear_stiffness = 8e8\n"
       "dilation_deg = 7.5\n[output]\naperture_interval = 40\n",
       "test.toml");
-  EXPECT_EQ(c.material.joint.law, JointConfig::Law::smooth);
+  EXPECT_EQ(c.material.joint.law, JointParams::Law::smooth);
   EXPECT_EQ(c.material.joint.friction, 0.3);
   EXPECT_EQ(c.material.joint.normal_stiffness, 2e9);
   EXPECT_EQ(c.material.joint.shear_stiffness, 8e8);
@@ -512,7 +512,7 @@ TEST(JointConfig, SmoothJointKeysParseAndRoundTrip) {
   EXPECT_EQ(parse_config(to_toml(c), "resolved.toml"), c);
   // Defaults: frictional, stiffness from the contacts, no dilation.
   const Config d = parse_config("", "test.toml");
-  EXPECT_EQ(d.material.joint.law, JointConfig::Law::frictional);
+  EXPECT_EQ(d.material.joint.law, JointParams::Law::frictional);
   EXPECT_FALSE(d.material.joint.normal_stiffness);
   EXPECT_EQ(d.material.joint.dilation_deg, 0.0);
   EXPECT_EQ(parse_config(to_toml(d), "resolved.toml"), d);
@@ -522,7 +522,7 @@ TEST(JointConfig, SmoothJointKeysParseAndRoundTrip) {
   EXPECT_NEAR(law.tan_dilation, std::tan(7.5 * kPi / 180.0), 1e-15);
 }
 
-TEST(JointConfig, BadModelNameNegativeStiffnessAndOtherErrors) {
+TEST(JointParams, BadModelNameNegativeStiffnessAndOtherErrors) {
   EXPECT_THAT(parse_error("[material.joint]\nmodel = \"smoth\"\n"),
               names(2, "material.joint.model",
                     "expected one of \"frictional\", \"smooth\", got \"smoth\""));

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "cli_support.hpp"
+#include "config/config_overlay.hpp"
 #include "core/error.hpp"
 #include "dfn/dfn_spec.hpp"
-#include "io/config_overlay.hpp"
 #include "study/recommendation.hpp"
 #include "study/study_plan.hpp"
 
@@ -51,7 +51,7 @@ TEST(StudyPlan, SingleCrackPresetHasTheSixteenPaperModels) {
   EXPECT_EQ(plan.base.measure.window_ratios.size(), 12u);
   EXPECT_DOUBLE_EQ(plan.base.sample.width, 0.1);
   EXPECT_DOUBLE_EQ(plan.base.packing.radius, 0.5e-3);
-  EXPECT_EQ(plan.base.test.kind, TestConfig::Kind::tension);
+  EXPECT_EQ(plan.base.test.kind, TestParams::Kind::tension);
   EXPECT_EQ(plan.models[5].name, "single_L30_dip15");
   EXPECT_DOUBLE_EQ(plan.models[5].length, 0.03);
   EXPECT_DOUBLE_EQ(plan.models[5].dip_deg, 15.0);
@@ -121,12 +121,12 @@ TEST(StudyPlan, CaseInputsAreWrittenWithTheirSample) {
   ASSERT_EQ(c1.models.size(), 1u);
   EXPECT_TRUE(std::filesystem::exists(c1.case_input.dfn_file));
   EXPECT_GE(c1.case_input.dfn.size(), 5u);
-  EXPECT_EQ(c1.models[0].config.test.kind, TestConfig::Kind::compression);
+  EXPECT_EQ(c1.models[0].config.test.kind, TestParams::Kind::compression);
   // The example image is square: the sample is too.
   EXPECT_NEAR(c1.models[0].config.sample.height, c1.models[0].config.sample.width, 1e-12);
   const StudyPlan c2 = plan_study(StudyKind::case_2, {}, dir / "c2");
-  EXPECT_EQ(c2.models[0].config.sample.shape, SampleConfig::Shape::disc);
-  EXPECT_EQ(c2.models[0].config.test.kind, TestConfig::Kind::brazilian);
+  EXPECT_EQ(c2.models[0].config.sample.shape, SampleParams::Shape::disc);
+  EXPECT_EQ(c2.models[0].config.test.kind, TestParams::Kind::brazilian);
   // Every trace lies inside the disc.
   const Domain disc = Domain::circle({0.05, 0.05}, 0.05 + 1e-9);
   for (const Fracture& f : c2.case_input.dfn.fractures)

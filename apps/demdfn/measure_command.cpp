@@ -16,8 +16,10 @@
 #include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
-#include "io/summary.hpp"
 #include "measure/coordination_map.hpp"
+#include "output/map_outputs.hpp"
+#include "output/model_summary.hpp"
+#include "output/sweep_outputs.hpp"
 #include "solver/model.hpp"
 
 namespace demdfn::cli {

@@ -2,8 +2,8 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "config/config_parser.hpp"
 #include "core/error.hpp"
-#include "io/config_parser.hpp"
 #include "job/run_job.hpp"
 #include "stop_signal.hpp"
 

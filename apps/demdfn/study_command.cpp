@@ -11,7 +11,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
-#include "io/summary.hpp"
+#include "output/model_summary.hpp"
 #include "stop_signal.hpp"
 #include "study/recommendation.hpp"
 #include "study/study.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "contact/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 
@@ -14,24 +14,23 @@ BondStiffness bond_stiffness(const StiffnessInput& input, double ri, double rj) 
   if (input.modulus) {
     // Deformability method: kn = E_c A / L with L = r_i + r_j, i.e. kn_bar = E_c / L.
     const double kn_bar = *input.modulus / (ri + rj);
-    return {kn_bar, kn_bar / input.stiffness_ratio.value_or(2.5)};
+    return {kn_bar, kn_bar / input.stiffness_ratio.value_or(*StiffnessInput{}.stiffness_ratio)};
   }
   if (input.normal && input.shear) return {*input.normal, *input.shear};
-  // Neither form given: the documented defaults (E_c = 20 GPa, kn/ks = 2.5).
-  const double kn_bar = 20e9 / (ri + rj);
-  return {kn_bar, kn_bar / 2.5};
+  // Neither form given: the documented defaults.
+  return bond_stiffness(StiffnessInput{}, ri, rj);
 }
 
 namespace {
 
 // Strength of one bond around `mean` with the configured scatter (mean preserved).
-double scattered(const BondConfig& c, double mean, Rng& rng) {
+double scattered(const BondParams& c, double mean, Rng& rng) {
   switch (c.strength_scatter) {
-    case BondConfig::Scatter::none:
+    case BondParams::Scatter::none:
       return mean;
-    case BondConfig::Scatter::weibull:
+    case BondParams::Scatter::weibull:
       return rng.weibull(c.weibull_modulus, mean / std::tgamma(1.0 + 1.0 / c.weibull_modulus));
-    case BondConfig::Scatter::normal:
+    case BondParams::Scatter::normal:
       for (int tries = 0; tries < 1000; ++tries) {
         const double v = rng.normal(mean, c.coefficient_of_variation * mean);
         if (v > 0.0) return v;
@@ -43,12 +42,10 @@ double scattered(const BondConfig& c, double mean, Rng& rng) {
 
 }  // namespace
 
-void create_bonds(Model& model, const BondConfig& config, double gap_tolerance) {
-  auto& P = model.particles;
-  auto& B = model.bonds;
-  if (B.size() != 0) throw Error("create_bonds: the model already has bonds");
+BondStore create_bonds(const ParticleStore& P, const BondParams& config, double gap_tolerance,
+                       double thickness) {
+  BondStore B;
   B.tan_friction = std::tan(config.friction_angle_deg * std::numbers::pi / 180.0);
-  model.bond_tan_friction = B.tan_friction;
   const std::size_t n = P.size();
   if (config.enabled && n > 1) {
     double rmax = 0.0;
@@ -56,7 +53,7 @@ void create_bonds(Model& model, const BondConfig& config, double gap_tolerance) 
     CellGrid grid;
     grid.build(P.x, P.y, 2.0 * rmax + gap_tolerance);
     Rng rng(config.scatter_seed);
-    const double t = model.thickness;
+    const double t = thickness;
     grid.for_each_pair(
         P.x, P.y,
         [&](std::size_t a, std::size_t b) { return P.radius[a] + P.radius[b] + gap_tolerance; },
@@ -74,6 +71,7 @@ void create_bonds(Model& model, const BondConfig& config, double gap_tolerance) 
         });
   }
   B.build_incidence(n);
+  return B;
 }
 
 }  // namespace demdfn

@@ -1,9 +1,10 @@
 // Creates the parallel bonds of a packing: one bond between every pair of disks whose gap
-// is below a tolerance, with stiffness from the bond config and (optionally scattered)
+// is below a tolerance, with stiffness from the bond parameters and (optionally scattered)
 // strengths.
 #pragma once
-#include "io/config.hpp"
-#include "solver/model.hpp"
+#include "bonds/bond_params.hpp"
+#include "bonds/bond_store.hpp"
+#include "particles/particle_store.hpp"
 
 namespace demdfn {
 
@@ -13,7 +14,8 @@ struct BondStiffness {
 };
 BondStiffness bond_stiffness(const StiffnessInput& input, double ri, double rj);
 
-// Adds bonds to model.bonds (which must be empty) and builds the incidence table.
-void create_bonds(Model& model, const BondConfig& config, double gap_tolerance);
+// The bonds of the disks of `particles` (thickness t, m) with the incidence table built.
+BondStore create_bonds(const ParticleStore& particles, const BondParams& params,
+                       double gap_tolerance, double thickness);
 
 }  // namespace demdfn

@@ -2,6 +2,7 @@
 // A bond is never erased: failure flips its state in place (as LAMMPS BPM does), so bond
 // indices stay stable for outputs, checkpoints and crack events.
 #pragma once
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -58,6 +59,21 @@ struct BondStore {
            double sigma_c, double c);
   // Rebuilds the particle -> bond table (after creation or after loading a state).
   void build_incidence(std::size_t particle_count);
+  // Index of the bond between a and b in any state, -1 when none (needs the incidence).
+  std::int64_t bond_between(std::int32_t a, std::int32_t b) const {
+    for (std::uint32_t e = incidence.offsets[a]; e < incidence.offsets[a + 1]; ++e) {
+      const std::uint32_t k = incidence.entries[e] >> 1;
+      if (i[k] == b || j[k] == b) return k;
+    }
+    return -1;
+  }
+  // Centre distance below which the unbonded pair (a, b), radii summing to `radius_sum`,
+  // touches: the sum, or the bonded distance of a pair whose (no longer intact) bond `bond`
+  // was made while the disks overlapped, so that losing a bond releases no energy that the
+  // bond did not hold.
+  double touch_distance(double radius_sum, std::int64_t bond) const {
+    return bond >= 0 ? std::min(radius_sum, rest_length[bond]) : radius_sum;
+  }
 };
 
 }  // namespace demdfn

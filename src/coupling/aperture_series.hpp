@@ -1,10 +1,9 @@
 // Crack aperture per fracture as a time series during a run (fracture_apertures.csv, long
 // format: one row per sampled step and fracture). Each sample is measure_apertures() of the
-// model at that step; the rows are kept in memory, saved in checkpoints and written whole, so
-// a stopped and resumed run has every row exactly once.
+// model at that step; the rows are kept in memory, saved in checkpoints and written whole
+// (output/aperture_outputs.hpp), so a stopped and resumed run has every row exactly once.
 #pragma once
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -27,13 +26,5 @@ struct ApertureRow {
 // row is already of this step. Returns whether rows were added.
 bool record_apertures(std::vector<ApertureRow>& rows, const Model& model,
                       const CouplingReport& coupling);
-
-// step,time_s,fracture_id,pairs,mean_opening,max_opening,mean_slip,max_abs_slip. Written to a
-// temporary file and renamed over `path`, so a reader never sees half a table.
-void write_aperture_csv(const std::filesystem::path& path, const std::vector<ApertureRow>& rows);
-
-// Mean opening versus time, one line per fracture (the first 8 when there are more: the
-// palette's distinct colours). Writes nothing when fewer than two steps were sampled.
-void write_aperture_png(const std::filesystem::path& path, const std::vector<ApertureRow>& rows);
 
 }  // namespace demdfn

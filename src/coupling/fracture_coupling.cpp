@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "contact/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 #include "core/error.hpp"
 #include "dfn/segment_geometry.hpp"
 #include "dfn/segment_index.hpp"

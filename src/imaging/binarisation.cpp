@@ -14,18 +14,6 @@ namespace demdfn {
 
 using imaging_detail::as_mat;
 
-const char* to_string(ThresholdMethod method) {
-  switch (method) {
-    case ThresholdMethod::fixed:
-      return "fixed";
-    case ThresholdMethod::otsu:
-      return "otsu";
-    case ThresholdMethod::adaptive:
-      return "adaptive";
-  }
-  return "?";
-}
-
 const char* to_string(FracturePolarity polarity) {
   return polarity == FracturePolarity::dark ? "dark" : "bright";
 }
@@ -42,6 +30,8 @@ void validate(const BinariseOptions& o) {
   if (o.background_median != 0 && (o.background_median < 3 || o.background_median % 2 == 0))
     throw Error(fmt::format("background median kernel {} px: expected 0 (off) or an odd size >= 3",
                             o.background_median));
+  if (o.method == ThresholdMethod::matrix_margin)
+    throw Error("threshold: the matrix-value threshold applies to coordination maps, not images");
   if (o.method == ThresholdMethod::fixed && !(o.value >= 0.0 && o.value <= 255.0))
     throw Error(fmt::format("threshold {}: expected a grey level between 0 and 255", o.value));
   if (o.method == ThresholdMethod::adaptive) {
@@ -70,33 +60,14 @@ Image8 correct_background(const Image8& grey, int kernel, FracturePolarity fract
 int otsu_threshold(const Image8& grey, const Image8& region) {
   std::array<double, 256> hist{};
   const bool masked = !region.empty();
-  double n = 0.0;
   for (std::size_t i = 0; i < grey.pixels.size(); ++i) {
     if (masked && region.pixels[i] == 0) continue;
     hist[grey.pixels[i]] += 1.0;
-    n += 1.0;
   }
-  int lo = 0, hi = 255;
-  while (lo < 256 && hist[lo] == 0.0) ++lo;
-  while (hi >= 0 && hist[hi] == 0.0) --hi;
-  if (lo >= hi) return -1;
-  double total = 0.0;
-  for (int g = 0; g < 256; ++g) total += g * hist[g];
-  double w0 = 0.0, sum0 = 0.0, best = -1.0;
-  int best_t = lo;
-  for (int t = lo; t < hi; ++t) {
-    w0 += hist[t];
-    sum0 += t * hist[t];
-    const double w1 = n - w0;
-    if (w0 == 0.0 || w1 == 0.0) continue;
-    const double m0 = sum0 / w0, m1 = (total - sum0) / w1;
-    const double between = w0 * w1 * (m0 - m1) * (m0 - m1);
-    if (between > best) {
-      best = between;
-      best_t = t;
-    }
-  }
-  return best_t;
+  std::array<double, 256> levels{};
+  for (int g = 0; g < 256; ++g) levels[g] = g;
+  const auto split = otsu_split(levels, hist);
+  return split ? static_cast<int>(*split) : -1;
 }
 
 BinariseResult binarise(const Image8& grey, const BinariseOptions& o, const Image8& region) {
@@ -134,6 +105,8 @@ BinariseResult binarise(const Image8& grey, const BinariseOptions& o, const Imag
                             dark ? o.adaptive_offset : -o.adaptive_offset);
       break;
     }
+    case ThresholdMethod::matrix_margin:
+      break;  // refused by validate
   }
   return r;
 }

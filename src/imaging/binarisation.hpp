@@ -12,8 +12,8 @@
 //
 // Thresholds, on the (corrected) grey level g in 0..255:
 //   fixed     dark fractures: g <= value; bright: g > value;
-//   otsu      the same with the value from Otsu's method (largest between-class variance of
-//             the histogram; computed inside the region mask when there is one). An image of a
+//   otsu      the same with the value from Otsu's method (raster/threshold.hpp, over the
+//             histogram; computed inside the region mask when there is one). An image of a
 //             single grey level has no threshold and gives an empty mask;
 //   adaptive  compared with the mean of a block x block neighbourhood m:
 //             dark: g <= m - offset; bright: g > m + offset.
@@ -21,13 +21,12 @@
 #include <cstdint>
 #include <string>
 
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
+#include "raster/threshold.hpp"
 
 namespace demdfn {
 
-enum class ThresholdMethod : std::uint8_t { fixed, otsu, adaptive };
 enum class FracturePolarity : std::uint8_t { dark, bright };
-const char* to_string(ThresholdMethod method);
 const char* to_string(FracturePolarity polarity);
 FracturePolarity parse_fracture_polarity(const std::string& name);  // "dark" | "bright"
 

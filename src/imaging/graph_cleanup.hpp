@@ -26,7 +26,7 @@
 #include <cstddef>
 #include <functional>
 
-#include "imaging/skeleton_graph.hpp"
+#include "raster/skeleton_graph.hpp"
 
 namespace demdfn {
 

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <string>
 
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 

@@ -12,7 +12,7 @@
 #include "dfn/dfn_image_source.hpp"
 #include "dfn/fracture.hpp"
 #include "imaging/image_pipeline.hpp"
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 

@@ -24,10 +24,10 @@
 #include "imaging/image_report.hpp"
 #include "imaging/mask_cleaning.hpp"
 #include "imaging/node_refinement.hpp"
-#include "imaging/raster.hpp"
-#include "imaging/skeleton_graph.hpp"
-#include "imaging/thinning.hpp"
 #include "imaging/trace_assembly.hpp"
+#include "raster/image.hpp"
+#include "raster/skeleton_graph.hpp"
+#include "raster/thinning.hpp"
 
 namespace demdfn {
 

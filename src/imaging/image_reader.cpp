@@ -18,12 +18,6 @@
 
 namespace demdfn {
 
-std::size_t Image8::count_nonzero() const {
-  std::size_t n = 0;
-  for (std::uint8_t v : pixels) n += v != 0;
-  return n;
-}
-
 const char* to_string(ImageFileFormat format) {
   switch (format) {
     case ImageFileFormat::png:

@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 

@@ -23,7 +23,7 @@
 #include <vector>
 
 #include "dfn/fracture.hpp"
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 

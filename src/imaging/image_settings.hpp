@@ -9,7 +9,7 @@
 #include "dfn/dfn_image_source.hpp"
 
 // Light on purpose (the config parser includes it): the option types are declared only, so
-// that no pipeline header (whose ThresholdMethod is not inversion/'s) comes with it.
+// that the pipeline's headers (and OpenCV's) stay out of the configuration.
 namespace demdfn {
 
 struct BinariseOptions;

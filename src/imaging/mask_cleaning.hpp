@@ -10,7 +10,7 @@
 #pragma once
 #include <cstddef>
 
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 

@@ -22,8 +22,8 @@
 #include <cstddef>
 
 #include "imaging/graph_cleanup.hpp"
-#include "imaging/raster.hpp"
-#include "imaging/skeleton_graph.hpp"
+#include "raster/image.hpp"
+#include "raster/skeleton_graph.hpp"
 
 namespace demdfn {
 

@@ -4,7 +4,7 @@
 #pragma once
 #include <opencv2/core.hpp>
 
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn::imaging_detail {
 

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "imaging/image_pipeline.hpp"
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 

@@ -18,7 +18,7 @@
 
 #include "dfn/fracture.hpp"
 #include "imaging/image_region.hpp"
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 

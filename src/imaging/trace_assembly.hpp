@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
-#include "imaging/skeleton_graph.hpp"
+#include "raster/skeleton_graph.hpp"
 
 namespace demdfn {
 

@@ -32,23 +32,10 @@ std::optional<double> matrix_value(const std::vector<double>& values,
 std::optional<double> otsu_threshold(const std::vector<double>& values,
                                      const std::vector<std::uint8_t>& usable) {
   const std::vector<double> v = usable_values(values, usable);
-  if (v.empty() || v.front() == v.back()) return std::nullopt;
-  const double n = static_cast<double>(v.size());
-  double total = 0.0;
-  for (double x : v) total += x;
-  double best = -1.0, best_t = 0.0, sum0 = 0.0;
-  for (std::size_t k = 0; k + 1 < v.size(); ++k) {
-    sum0 += v[k];
-    if (v[k] == v[k + 1]) continue;
-    const double n0 = static_cast<double>(k + 1), n1 = n - n0;
-    const double m0 = sum0 / n0, m1 = (total - sum0) / n1;
-    const double between = n0 * n1 * (m0 - m1) * (m0 - m1);
-    if (between > best) {
-      best = between;
-      best_t = 0.5 * (v[k] + v[k + 1]);
-    }
-  }
-  return best_t;
+  const std::vector<double> ones(v.size(), 1.0);
+  const auto split = otsu_split(v, ones);
+  if (!split) return std::nullopt;
+  return 0.5 * (v[*split] + v[*split + 1]);
 }
 
 Binarisation binarise(const std::vector<double>& values, const std::vector<std::uint8_t>& usable,
@@ -67,6 +54,8 @@ Binarisation binarise(const std::vector<double>& values, const std::vector<std::
     case ThresholdMethod::fixed:
       b.threshold = options.fixed;
       break;
+    case ThresholdMethod::adaptive:
+      throw Error("binarise: an adaptive threshold applies to images, not to coordination maps");
   }
   b.cracked.assign(values.size(), 0);
   for (std::size_t k = 0; k < values.size(); ++k)

@@ -13,9 +13,9 @@
 #include <optional>
 #include <vector>
 
-namespace demdfn {
+#include "raster/threshold.hpp"
 
-enum class ThresholdMethod { matrix_margin, otsu, fixed };
+namespace demdfn {
 
 struct ThresholdOptions {
   ThresholdMethod method = ThresholdMethod::matrix_margin;

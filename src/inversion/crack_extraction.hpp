@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
-#include "inversion/components.hpp"
+#include "raster/components.hpp"
 
 namespace demdfn {
 

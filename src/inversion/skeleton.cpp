@@ -1,11 +1,12 @@
-// Zhang-Suen thinning, junction splitting and joining of collinear branches.
+// Junction splitting and joining of collinear branches of a thinned map (raster/thinning.hpp).
 #include "inversion/skeleton.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
-#include "inversion/components.hpp"
+#include "raster/components.hpp"
+#include "raster/thinning.hpp"
 
 namespace demdfn {
 
@@ -31,35 +32,17 @@ double axial_gap(double a, double b) {
 std::vector<std::uint8_t> thin_mask(const std::vector<std::uint8_t>& mask, int nx, int ny) {
   if (nx < 0 || ny < 0 || mask.size() != static_cast<std::size_t>(nx) * ny)
     throw Error("thinning: mask size does not match the raster");
-  std::vector<std::uint8_t> m(mask.size());
-  for (std::size_t k = 0; k < mask.size(); ++k) m[k] = mask[k] ? 1 : 0;
-  std::vector<std::size_t> remove;
-  for (bool changed = true; changed;) {
-    changed = false;
-    for (int pass = 0; pass < 2; ++pass) {
-      remove.clear();
-      for (int j = 0; j < ny; ++j)
-        for (int i = 0; i < nx; ++i) {
-          const std::size_t k = static_cast<std::size_t>(j) * nx + i;
-          if (!m[k]) continue;
-          int p[8];
-          neighbours(m, nx, ny, i, j, p);
-          int b = 0, a = 0;
-          for (int q = 0; q < 8; ++q) {
-            b += p[q];
-            a += (!p[q] && p[(q + 1) % 8]);
-          }
-          if (b < 2 || b > 6 || a != 1) continue;
-          // p[0] = P2 (N), p[2] = P4 (E), p[4] = P6 (S), p[6] = P8 (W)
-          const bool c1 = pass == 0 ? !(p[0] && p[2] && p[4]) : !(p[0] && p[2] && p[6]);
-          const bool c2 = pass == 0 ? !(p[2] && p[4] && p[6]) : !(p[0] && p[4] && p[6]);
-          if (c1 && c2) remove.push_back(k);
-        }
-      for (std::size_t k : remove) m[k] = 0;
-      changed = changed || !remove.empty();
-    }
-  }
-  return m;
+  // Map rows run upwards (row j + 1 is north), image rows downwards: flip them so that the
+  // thinning's north is the map's.
+  Image8 image(nx, ny);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      image.at(i, ny - 1 - j) = mask[static_cast<std::size_t>(j) * nx + i] ? 1 : 0;
+  const Image8 thin = thin_subiterations(image, ThinningMethod::zhang_suen);
+  std::vector<std::uint8_t> out(mask.size());
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) out[static_cast<std::size_t>(j) * nx + i] = thin.at(i, ny - 1 - j);
+  return out;
 }
 
 std::vector<ExtractedCrack> skeleton_cracks(const std::vector<std::uint8_t>& cracked,

@@ -1,5 +1,6 @@
 // Skeleton-based extraction for crossed cracks (SPEC section 6, optional):
-//   1. the cracked cells are thinned to a one-cell-wide skeleton (Zhang-Suen, 1984);
+//   1. the cracked cells are thinned to a one-cell-wide skeleton (Zhang-Suen, 1984, by
+//      raster/thinning.hpp's sub-iterations);
 //   2. skeleton cells with three or more skeleton neighbours (8-neighbourhood) are junctions;
 //      removing them leaves branches (8-connected pieces of the skeleton);
 //   3. at each junction (an 8-connected group of junction cells) the two adjacent branches
@@ -18,7 +19,8 @@
 
 namespace demdfn {
 
-// Zhang-Suen thinning of a binary raster (cells outside the raster count as background).
+// Zhang-Suen thinning of a map's cells (row 0 the lowest; cells outside the raster count as
+// background).
 std::vector<std::uint8_t> thin_mask(const std::vector<std::uint8_t>& mask, int nx, int ny);
 
 struct SkeletonOptions {

@@ -2,10 +2,9 @@
 // R_w/2R (default 0.5, 0.6, ..., 1.6; R the mean particle radius), each map binarised,
 // its cracks extracted and matched to the true DFN. The error curve is the DFN relative
 // length error per window size; the optimal window follows both criteria of
-// optimal_window.hpp. Outputs: a CSV (one row per size) and a PNG of the curve with the
-// chosen points.
+// optimal_window.hpp. Its files (a CSV with one row per size, a PNG of the curve with the
+// chosen points, JSON): output/sweep_outputs.hpp.
 #pragma once
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -68,15 +67,7 @@ struct SweepResult {
   std::vector<double> errors() const;
 };
 
-SweepResult run_window_sweep(const Model& model, const Domain& sample, const FractureSet& truth,
+SweepResult run_window_sweep(const StateView& model, const Domain& sample, const FractureSet& truth,
                              const SweepOptions& options = {});
-
-// ratio,radius_m,windows,cracked,cracks,merged,missed,false_positives,dfn_error,
-// mean_crack_error,first_difference (NaN in the last row),mauldon_windows,mauldon_n,
-// mauldon_m,mauldon_mean_length_m,mauldon_p21,mauldon_p20
-void write_sweep_csv(const std::filesystem::path& path, const SweepResult& sweep);
-void write_sweep_png(const std::filesystem::path& path, const SweepResult& sweep,
-                     const std::string& title = {});
-nlohmann::json sweep_json(const SweepResult& sweep);
 
 }  // namespace demdfn

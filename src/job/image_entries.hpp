@@ -3,8 +3,6 @@
 // sample and writes each entry's stage pictures, report and traces into the run folder:
 // dfn_image/ for the first image entry, dfn_image_2/, ... for the next ones. An image that
 // gives no traces is an error (a wrong threshold would otherwise run an intact sample).
-// Its own file because the pipeline's headers cannot share a translation unit with
-// inversion/'s (both name a ThresholdMethod).
 #pragma once
 #include <filesystem>
 

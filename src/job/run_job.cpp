@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include "config/config_parser.hpp"
+#include "config/config_writer.hpp"
 #include "core/error.hpp"
 #include "core/parallel.hpp"
 #include "coupling/aperture_series.hpp"
@@ -18,18 +20,20 @@
 #include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
-#include "io/config_parser.hpp"
-#include "io/config_writer.hpp"
 #include "io/csv_writer.hpp"
-#include "io/state_tables.hpp"
-#include "io/summary.hpp"
 #include "io/vtk_writer.hpp"
 #include "job/image_entries.hpp"
-#include "lab/lab_outputs.hpp"
 #include "lab/lab_test.hpp"
 #include "measure/contact_counting.hpp"
 #include "measure/coordination_map.hpp"
 #include "measure/window_layout.hpp"
+#include "output/aperture_outputs.hpp"
+#include "output/lab_outputs.hpp"
+#include "output/map_outputs.hpp"
+#include "output/model_summary.hpp"
+#include "output/model_vtk.hpp"
+#include "output/state_tables.hpp"
+#include "output/sweep_outputs.hpp"
 #include "solver/model_builder.hpp"
 #include "solver/runner.hpp"
 #include "solver/time_step.hpp"
@@ -95,13 +99,13 @@ struct Job {
     Config anonymous = config;
     anonymous.source.clear();
     config_print = fingerprint(to_toml(anonymous));
-    if (config.test.kind != TestConfig::Kind::none)
+    if (config.test.kind != TestParams::Kind::none)
       lab = std::make_unique<LabTest>(config.test, config.stages, config.sample.thickness);
   }
 
   Domain sample_domain() const {
-    const SampleConfig& s = config.sample;
-    if (s.shape == SampleConfig::Shape::disc)
+    const SampleParams& s = config.sample;
+    if (s.shape == SampleParams::Shape::disc)
       return Domain::circle({0.5 * s.diameter, 0.5 * s.diameter}, 0.5 * s.diameter);
     return Domain::rectangle(0.0, 0.0, s.width, s.height);
   }
@@ -130,7 +134,7 @@ struct Job {
   // the critical time step).
   void build_model_and_test() {
     model = build_model(config, &build);
-    model.joint_friction = config.material.joint.friction;
+
     insert_fractures();
     if (!lab) return;
     lab->set_up(model);
@@ -148,7 +152,7 @@ struct Job {
   // record_interval), and whenever `now` (start and end of the run).
   void sample_apertures(const Model& m, bool now) {
     if (coupling.fractures.empty()) return;
-    const OutputConfig& o = config.output;
+    const OutputParams& o = config.output;
     const std::uint64_t every =
         o.aperture_interval > 0 ? o.aperture_interval : config.test.record_interval;
     if (now || (every > 0 && m.step_count % every == 0))
@@ -175,7 +179,7 @@ struct Job {
   }
 
   // Writes the contact state of a measurement stage into stages/<name>/.
-  void save_stage(const StageConfig& stage, const Model& state, const CurveRow& row) const {
+  void save_stage(const StageParams& stage, const Model& state, const CurveRow& row) const {
     const fs::path dir = out / "stages" / stage.name;
     fs::create_directories(dir);
     if (config.output.state_files) write_stage_state(dir, state);
@@ -210,11 +214,11 @@ struct Job {
   // The configured coordination-number measurements of one stage's state (docs/coordination.md):
   // a map per window size and, with fractures, the inversion sweep against them.
   void measure_stage(const fs::path& dir, const Model& state, const std::string& name) const {
-    const MeasureConfig& mc = config.measure;
+    const MeasureParams& mc = config.measure;
     if (mc.window_ratios.empty()) return;
     WindowOptions window;
     window.rule = *count_rule_from_name(mc.rule);
-    window.form = mc.form == MeasureConfig::Form::thornton ? CoordinationForm::thornton
+    window.form = mc.form == MeasureParams::Form::thornton ? CoordinationForm::thornton
                                                            : CoordinationForm::itasca;
     const Domain sample = packed_domain(state, sample_domain());
     const double mean_r = state.mean_radius();
@@ -242,7 +246,7 @@ struct Job {
     sweep_options.margin = mc.margin * 2.0 * mean_r;
     sweep_options.window = window;
     sweep_options.tolerance = mc.tolerance;
-    sweep_options.inversion.skeleton = mc.extraction == MeasureConfig::Extraction::skeleton;
+    sweep_options.inversion.skeleton = mc.extraction == MeasureParams::Extraction::skeleton;
     const SweepResult sweep = run_window_sweep(state, sample, fractures, sweep_options);
     write_sweep_csv(dir / "window_sweep.csv", sweep);
     write_sweep_png(dir / "window_sweep.png", sweep,
@@ -351,7 +355,7 @@ struct Job {
       summary["poisson_ratio"] = r.poisson_ratio;
       summary["peak_stress_pa"] = r.peak_stress;
       summary["strain_at_peak"] = r.strain_at_peak;
-      if (config.test.kind == TestConfig::Kind::brazilian)
+      if (config.test.kind == TestParams::Kind::brazilian)
         summary["tensile_strength_pa"] = lab->tensile_strength();
     }
     summary["config"] = kConfigFile;
@@ -387,7 +391,7 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
                                      : std::max<std::uint64_t>(1000, schedule.target_step / 10);
   RunCallbacks cb;
   if (job.config.output.state_files) cb.on_frame = [&](const Model&) { job.write_frame(); };
-  const StageCallback on_stage = [&](const StageConfig& st, const Model& state,
+  const StageCallback on_stage = [&](const StageParams& st, const Model& state,
                                      const CurveRow& row) {
     job.save_stage(st, state, row);
     log.line(fmt::format("stage '{}' ({}) saved at step {}: strain {:.4g}, stress {:.4g} Pa",

@@ -7,7 +7,7 @@
 #include <functional>
 #include <string>
 
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace demdfn {
 

@@ -13,7 +13,7 @@ namespace demdfn {
 
 namespace {
 
-using Kind = TestConfig::Kind;
+using Kind = TestParams::Kind;
 
 // Fraction of the segment (x0, y0)-(x1, y1) inside the box [bx0, bx1] x [by0, by1]
 // (Liang-Barsky clipping).
@@ -38,9 +38,9 @@ double segment_fraction_in_box(double x0, double y0, double x1, double y1, doubl
   return t1 - t0;
 }
 
-bool has_stage(const std::vector<StageConfig>& stages, StageConfig::Kind kind) {
+bool has_stage(const std::vector<StageParams>& stages, StageParams::Kind kind) {
   return std::any_of(stages.begin(), stages.end(),
-                     [&](const StageConfig& s) { return s.kind == kind; });
+                     [&](const StageParams& s) { return s.kind == kind; });
 }
 
 void save_optional_model(BinaryWriter& out, const std::unique_ptr<Model>& m) {
@@ -59,7 +59,7 @@ void load_optional_model(BinaryReader& in, std::unique_ptr<Model>& m) {
 
 }  // namespace
 
-LabTest::LabTest(const TestConfig& test, std::vector<StageConfig> stages, double thickness)
+LabTest::LabTest(const TestParams& test, std::vector<StageParams> stages, double thickness)
     : test_(test),
       stages_(std::move(stages)),
       stage_done_(stages_.size(), 0),
@@ -90,9 +90,9 @@ void LabTest::set_up(Model& m) {
           "lab test: grip bands of {} m each leave no free length in a sample {} m high "
           "(lower test.grip_thickness)",
           band, height));
-    GripConfig bottom{
+    GripParams bottom{
         "bottom", -1e300, 1e300, g.y_min - 1.0, g.y_min + band, {}, test_.grip_lateral_free};
-    GripConfig top{
+    GripParams top{
         "top", -1e300, 1e300, g.y_max - band, g.y_max + 1.0, {}, test_.grip_lateral_free};
     apply_grips(m, {bottom, top});
     for (std::size_t p = 0; p < P.size(); ++p) {
@@ -220,7 +220,7 @@ double LabTest::gauge_stress_yy(const Model& m) const {
   return area > 0.0 ? sum / area : 0.0;
 }
 
-void LabTest::fire(StageConfig::Kind kind, const Model& m, const CurveRow& row,
+void LabTest::fire(StageParams::Kind kind, const Model& m, const CurveRow& row,
                    const StageCallback& on_stage) {
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     if (stages_[s].kind != kind || stage_done_[s]) continue;
@@ -231,8 +231,8 @@ void LabTest::fire(StageConfig::Kind kind, const Model& m, const CurveRow& row,
 
 void LabTest::begin_loading(Model& m, const StageCallback& on_stage) {
   initial_taken_ = true;
-  if (has_stage(stages_, StageConfig::Kind::pre_peak)) initial_ = std::make_unique<Model>(m);
-  fire(StageConfig::Kind::initial, m, measure(m), on_stage);
+  if (has_stage(stages_, StageParams::Kind::pre_peak)) initial_ = std::make_unique<Model>(m);
+  fire(StageParams::Kind::initial, m, measure(m), on_stage);
 }
 
 void LabTest::start(Model& m, const StageCallback& on_stage) {
@@ -245,16 +245,16 @@ void LabTest::record(Model& m, const StageCallback& on_stage) {
   if (row.axial_stress > peak_stress_) {
     peak_stress_ = row.axial_stress;
     peak_row_ = row;
-    if (has_stage(stages_, StageConfig::Kind::peak)) {
+    if (has_stage(stages_, StageParams::Kind::peak)) {
       if (!at_peak_) at_peak_ = std::make_unique<Model>();
       *at_peak_ = m;
     }
   }
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     if (stage_done_[s]) continue;
-    const StageConfig& st = stages_[s];
-    const bool reached = (st.kind == StageConfig::Kind::strain && row.axial_strain >= st.value) ||
-                         (st.kind == StageConfig::Kind::post_peak && peak_stress_ > 0.0 &&
+    const StageParams& st = stages_[s];
+    const bool reached = (st.kind == StageParams::Kind::strain && row.axial_strain >= st.value) ||
+                         (st.kind == StageParams::Kind::post_peak && peak_stress_ > 0.0 &&
                           row.step > peak_row_.step && row.axial_stress <= st.value * peak_stress_);
     if (!reached) continue;
     stage_done_[s] = 1;
@@ -275,10 +275,10 @@ bool LabTest::after_step(Model& m, const StageCallback& on_stage) {
 }
 
 void LabTest::finish(const Model& m, const StageCallback& on_stage) {
-  if (at_peak_) fire(StageConfig::Kind::peak, *at_peak_, peak_row_, on_stage);
+  if (at_peak_) fire(StageParams::Kind::peak, *at_peak_, peak_row_, on_stage);
   for (std::size_t s = 0; s < stages_.size(); ++s) {
-    const StageConfig& st = stages_[s];
-    if (st.kind != StageConfig::Kind::pre_peak || stage_done_[s] || !initial_ ||
+    const StageParams& st = stages_[s];
+    if (st.kind != StageParams::Kind::pre_peak || stage_done_[s] || !initial_ ||
         peak_stress_ <= 0.0)
       continue;
     // The first recorded row at or above the fraction of the peak, before the peak.
@@ -294,7 +294,7 @@ void LabTest::finish(const Model& m, const StageCallback& on_stage) {
     stage_done_[s] = 1;
     if (on_stage) on_stage(st, replay, measure(replay));
   }
-  fire(StageConfig::Kind::end, m, measure(m), on_stage);
+  fire(StageParams::Kind::end, m, measure(m), on_stage);
 }
 
 CurveResults LabTest::results() const {

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "io/config.hpp"
 #include "lab/test_curve.hpp"
+#include "lab/test_params.hpp"
 #include "solver/model.hpp"
 
 namespace demdfn {
@@ -30,11 +30,11 @@ struct LabGeometry {
 };
 
 // Called when a stage is reached, with the stage, the model in that state and the curve row.
-using StageCallback = std::function<void(const StageConfig&, const Model&, const CurveRow&)>;
+using StageCallback = std::function<void(const StageParams&, const Model&, const CurveRow&)>;
 
 class LabTest {
  public:
-  LabTest(const TestConfig& test, std::vector<StageConfig> stages, double thickness);
+  LabTest(const TestParams& test, std::vector<StageParams> stages, double thickness);
 
   // Adds platens or grips to a freshly built model (which must have none) and sets their
   // initial velocities. Stages "initial" fire at the first step of loading.
@@ -55,7 +55,7 @@ class LabTest {
   const std::vector<CurveRow>& curve() const { return rows_; }
   CurveResults results() const;
   const LabGeometry& geometry() const { return geometry_; }
-  const TestConfig& config() const { return test_; }
+  const TestParams& config() const { return test_; }
   // sigma_t of the Brazilian test at the peak, 0 for other tests.
   double tensile_strength() const;
 
@@ -69,13 +69,13 @@ class LabTest {
   void record(Model& model, const StageCallback& on_stage);
   std::uint64_t loading_steps(const Model& model) const;
 
-  TestConfig test_;
-  std::vector<StageConfig> stages_;
+  TestParams test_;
+  std::vector<StageParams> stages_;
   std::vector<std::uint8_t> stage_done_;
   double thickness_ = 1.0;
   LabGeometry geometry_;
   void begin_loading(Model& model, const StageCallback& on_stage);
-  void fire(StageConfig::Kind kind, const Model& model, const CurveRow& row,
+  void fire(StageParams::Kind kind, const Model& model, const CurveRow& row,
             const StageCallback& on_stage);
 
   Column<double> x0_, y0_;                             // disk positions at set-up (gauge reference)

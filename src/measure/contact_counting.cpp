@@ -6,9 +6,9 @@
 #include <cmath>
 #include <utility>
 
-#include "contact/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 #include "core/error.hpp"
-#include "solver/model.hpp"
+#include "core/pair_key.hpp"
 
 namespace demdfn {
 
@@ -28,7 +28,7 @@ constexpr NamedRule kPresets[] = {
 };
 
 std::uint64_t key_of(std::int32_t a, std::int32_t b) {
-  return Model::pair_key(a, b);
+  return pair_key(a, b);
 }
 
 // Sorted keys of the pairs joined by at least one intact bond.
@@ -78,7 +78,7 @@ const std::vector<std::string>& count_rule_names() {
   return names;
 }
 
-std::vector<TouchingPair> touching_pairs(const Model& model) {
+std::vector<TouchingPair> touching_pairs(const StateView& model) {
   const ParticleStore& P = model.particles;
   const std::size_t n = P.size();
   std::vector<TouchingPair> out;
@@ -88,14 +88,14 @@ std::vector<TouchingPair> touching_pairs(const Model& model) {
   if (!(rmax > 0.0)) return out;
 
   const std::vector<std::uint64_t> bonded = intact_bond_keys(model.bonds);
-  std::vector<std::uint64_t> joints = model.joint_pairs;
+  std::vector<std::uint64_t> joints(model.joint_pairs.begin(), model.joint_pairs.end());
   if (!std::is_sorted(joints.begin(), joints.end())) std::sort(joints.begin(), joints.end());
 
   CellGrid grid;
   grid.build(P.x, P.y, 2.0 * rmax);
   const auto& r = P.radius;
   // Candidates within r_a + r_b (an upper bound of the touch distance); a pair touches when
-  // its centre distance is below Model::touch_distance, the rule of the contact force law.
+  // its centre distance is below BondStore::touch_distance, the rule of the contact force law.
   grid.for_each_pair(
       P.x, P.y, [&](std::size_t a, std::size_t b) { return r[a] + r[b]; },
       [&](std::size_t a, std::size_t b) {
@@ -103,7 +103,8 @@ std::vector<TouchingPair> touching_pairs(const Model& model) {
         const std::uint64_t key = key_of(ia, ib);
         if (contains(bonded, key)) return;
         const double dx = P.x[b] - P.x[a], dy = P.y[b] - P.y[a];
-        const double touch = model.touch_distance(ia, ib, model.bond_between(ia, ib));
+        const double touch =
+            model.bonds.touch_distance(r[a] + r[b], model.bonds.bond_between(ia, ib));
         const double overlap = touch - std::sqrt(dx * dx + dy * dy);
         if (!(overlap > 0.0)) return;
         out.push_back(
@@ -112,7 +113,7 @@ std::vector<TouchingPair> touching_pairs(const Model& model) {
   return out;
 }
 
-std::vector<TouchingWall> touching_walls(const Model& model) {
+std::vector<TouchingWall> touching_walls(const StateView& model) {
   const ParticleStore& P = model.particles;
   std::vector<TouchingWall> out;
   for (std::size_t w = 0; w < model.walls.size(); ++w) {
@@ -128,7 +129,7 @@ std::vector<TouchingWall> touching_walls(const Model& model) {
   return out;
 }
 
-std::vector<std::int32_t> contact_counts(const Model& model, const CountRule& rule) {
+std::vector<std::int32_t> contact_counts(const StateView& model, const CountRule& rule) {
   const std::size_t n = model.particles.size();
   std::vector<std::int32_t> m(n, 0);
   if (rule.intact_bonds) {

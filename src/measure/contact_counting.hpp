@@ -10,7 +10,7 @@
 //                    (dx, dy from the lower to the higher index). A pair exactly at zero
 //                    overlap is not touching. This is the condition under which the linear
 //                    contact law gives a normal force fn > 0;
-//   joint contact    a touching pair listed in Model::joint_pairs (ContactKind::joint);
+//   joint contact    a touching pair listed in the model's joint pairs (ContactKind::joint);
 //                    every other touching pair is a regular contact;
 //   wall contact     a disk whose distance d from the wall segment is below its radius
 //                    (r - d > 0); each wall counts at most once per disk.
@@ -22,10 +22,9 @@
 #include <vector>
 
 #include "contact/contact_list.hpp"
+#include "contact/state_view.hpp"
 
 namespace demdfn {
-
-class Model;
 
 struct CountRule {
   bool intact_bonds = true;       // intact parallel bonds
@@ -64,11 +63,11 @@ struct TouchingWall {
 };
 
 // Unbonded touching disk pairs, sorted by (i, j).
-std::vector<TouchingPair> touching_pairs(const Model& model);
+std::vector<TouchingPair> touching_pairs(const StateView& model);
 // Disk-wall contacts, sorted by (wall, particle).
-std::vector<TouchingWall> touching_walls(const Model& model);
+std::vector<TouchingWall> touching_walls(const StateView& model);
 
 // M_i for every particle under the rule.
-std::vector<std::int32_t> contact_counts(const Model& model, const CountRule& rule = {});
+std::vector<std::int32_t> contact_counts(const StateView& model, const CountRule& rule = {});
 
 }  // namespace demdfn

@@ -49,7 +49,7 @@ CoordinationTally tally_counts(const std::vector<std::int32_t>& counts,
   return t;
 }
 
-CoordinationTally global_coordination(const Model& model, const CountRule& rule) {
+CoordinationTally global_coordination(const StateView& model, const CountRule& rule) {
   return tally_counts(contact_counts(model, rule));
 }
 

@@ -38,6 +38,6 @@ CoordinationTally tally_counts(const std::vector<std::int32_t>& counts);
 CoordinationTally tally_counts(const std::vector<std::int32_t>& counts,
                                const std::vector<std::uint32_t>& members);
 // The model's global tally under a counting rule.
-CoordinationTally global_coordination(const Model& model, const CountRule& rule = {});
+CoordinationTally global_coordination(const StateView& model, const CountRule& rule = {});
 
 }  // namespace demdfn

@@ -1,5 +1,5 @@
 // Coordination maps ("coordination cloud charts", SPEC section 5): every window of a layout
-// measured on one model state, and its outputs:
+// measured on one model state. Its outputs (output/map_outputs.hpp):
 //   CSV  x,y,value,members,flag,porosity,sxx,sxy,syy  (+ Mauldon columns when given:
 //        mauldon_n,mauldon_m,p21,p20,mauldon_mean_length, NaN for windows not inside the
 //        mapped area);
@@ -8,7 +8,6 @@
 //   VTI  ImageData with one point per window centre: coordination, members, flag, porosity.
 // flag is a bit set: 1 cut by the boundary, 2 undefined value (no member).
 #pragma once
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -28,7 +27,7 @@ struct CoordinationMap {
   std::vector<std::uint8_t> usable(bool include_cut = false) const;
 };
 
-CoordinationMap measure_map(const Model& model, const WindowLayout& layout,
+CoordinationMap measure_map(const StateView& model, const WindowLayout& layout,
                             const WindowOptions& options = {});
 CoordinationMap measure_map(const WindowMeasurer& measurer, const WindowLayout& layout);
 
@@ -36,11 +35,5 @@ CoordinationMap measure_map(const WindowMeasurer& measurer, const WindowLayout& 
 // `area` get n = m = 0 and NaN estimates.
 std::vector<MauldonEstimate> mauldon_on_windows(const FractureSet& truth,
                                                 const WindowLayout& layout, const Domain& area);
-
-void write_map_csv(const std::filesystem::path& path, const CoordinationMap& map,
-                   const std::vector<MauldonEstimate>* mauldon = nullptr);
-void write_map_png(const std::filesystem::path& path, const CoordinationMap& map,
-                   const FractureSet* truth = nullptr, const std::string& title = {});
-void write_map_vti(const std::filesystem::path& path, const CoordinationMap& map);
 
 }  // namespace demdfn

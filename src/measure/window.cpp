@@ -7,7 +7,6 @@
 #include <numbers>
 
 #include "core/error.hpp"
-#include "solver/model.hpp"
 
 namespace demdfn {
 
@@ -40,7 +39,7 @@ Vec2 closest_on_segment(Vec2 p, Vec2 a, Vec2 b) {
 
 }  // namespace
 
-WindowMeasurer::WindowMeasurer(const Model& model, const WindowOptions& options)
+WindowMeasurer::WindowMeasurer(const StateView& model, const WindowOptions& options)
     : model_(model), options_(options), counts_(contact_counts(model, options.rule)) {
   const ParticleStore& p = model.particles;
   const std::size_t n = p.size();

@@ -22,7 +22,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "contact/cell_grid.hpp"
+#include "core/cell_grid.hpp"
 #include "core/vec2.hpp"
 #include "measure/contact_counting.hpp"
 #include "measure/coordination.hpp"
@@ -59,14 +59,14 @@ double disk_circle_intersection_area(double r, double big_r, double d);
 // outlive the measurer and not move its particles while it is used.
 class WindowMeasurer {
  public:
-  WindowMeasurer(const Model& model, const WindowOptions& options = {});
+  WindowMeasurer(const StateView& model, const WindowOptions& options = {});
   WindowMeasurement measure(const WindowCircle& circle) const;
   // Indices of the member particles, increasing.
   std::vector<std::uint32_t> members(const WindowCircle& circle) const;
   const std::vector<std::int32_t>& counts() const { return counts_; }
 
  private:
-  const Model& model_;
+  StateView model_;  // a copy of the view (the stores it refers to must outlive the measurer)
   WindowOptions options_;
   std::vector<std::int32_t> counts_;
   std::vector<std::array<double, 4>> stress_;  // per particle: sum of f ⊗ branch shares, N m

@@ -6,7 +6,6 @@
 #include <limits>
 
 #include "core/error.hpp"
-#include "solver/model.hpp"
 
 namespace demdfn {
 
@@ -30,7 +29,7 @@ WindowLayout grid_layout(const Domain& sample, const WindowLayoutOptions& option
   return l;
 }
 
-Domain model_extent(const Model& model) {
+Domain model_extent(const StateView& model) {
   const ParticleStore& p = model.particles;
   if (p.size() == 0) throw Error("model extent: the model has no particles");
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
@@ -43,7 +42,7 @@ Domain model_extent(const Model& model) {
   return Domain::rectangle(x0, y0, x1, y1);
 }
 
-Domain packed_domain(const Model& model, const Domain& nominal) {
+Domain packed_domain(const StateView& model, const Domain& nominal) {
   if (nominal.shape == Domain::Shape::rectangle) return model_extent(model);
   const ParticleStore& p = model.particles;
   if (p.size() == 0) throw Error("model extent: the model has no particles");

@@ -46,12 +46,12 @@ WindowLayout grid_layout(const Domain& sample, const WindowLayoutOptions& option
 
 // The bounding rectangle of the disks (centre +- radius): the sample of a model built from a
 // rectangular config.
-Domain model_extent(const Model& model);
+Domain model_extent(const StateView& model);
 
 // The part of a nominal sample the disks fill: for a rectangle, model_extent; for a circle,
 // the circle about the same centre through the farthest disk edge. Window margins are kept
 // from this boundary, so that the outermost row of disks (fewer contacts) stays out of the
 // windows even when the packing leaves a gap below the nominal edge.
-Domain packed_domain(const Model& model, const Domain& nominal);
+Domain packed_domain(const StateView& model, const Domain& nominal);
 
 }  // namespace demdfn

@@ -2,48 +2,45 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "core/error.hpp"
-#include "core/rng.hpp"
-#include "solver/model.hpp"
 
 namespace demdfn {
 
-namespace {
-
-double sample_width(const SampleConfig& s) {
-  return s.shape == SampleConfig::Shape::disc ? s.diameter : s.width;
+double sample_width(const SampleParams& s) {
+  return s.shape == SampleParams::Shape::disc ? s.diameter : s.width;
 }
-double sample_height(const SampleConfig& s) {
-  return s.shape == SampleConfig::Shape::disc ? s.diameter : s.height;
+double sample_height(const SampleParams& s) {
+  return s.shape == SampleParams::Shape::disc ? s.diameter : s.height;
 }
 
 // True when a disk of radius r at (x, y) lies inside the sample (with a relative slack so
 // that lattice points exactly on the inset boundary are kept).
-bool inside(const SampleConfig& s, double x, double y, double r) {
+bool inside(const SampleParams& s, double x, double y, double r) {
   const double eps = 1e-9 * r;
-  if (s.shape == SampleConfig::Shape::disc) {
+  if (s.shape == SampleParams::Shape::disc) {
     const double c = 0.5 * s.diameter;
     return std::hypot(x - c, y - c) <= c - r + eps;
   }
   return x >= r - eps && x <= s.width - r + eps && y >= r - eps && y <= s.height - r + eps;
 }
 
-void require_room(const SampleConfig& s, double r) {
+void require_room(const SampleParams& s, double r) {
   if (!(r > 0.0)) throw Error("packing: radius must be positive");
   if (sample_width(s) < 2.0 * r || sample_height(s) < 2.0 * r)
     throw Error("packing: the sample is smaller than one particle");
 }
 
+namespace {
+
 // Lattice points origin + k*row_step (+ row_shift on odd rows) + m*col_step, kept when the
 // disk lies inside the sample. Rectangles start at the lower-left corner; discs are centred
 // on a lattice point so that the packing is symmetric about the loaded diameter.
-Packing lattice_packing(const SampleConfig& s, double r, double row_step, double row_shift) {
+Packing lattice_packing(const SampleParams& s, double r, double row_step, double row_shift) {
   require_room(s, r);
   Packing p;
   const double col_step = 2.0 * r;
-  const bool disc = s.shape == SampleConfig::Shape::disc;
+  const bool disc = s.shape == SampleParams::Shape::disc;
   const double w = sample_width(s), h = sample_height(s);
   const double ox = disc ? 0.5 * w : r, oy = disc ? 0.5 * h : r;
   const long k_lo = disc ? -static_cast<long>(std::ceil(0.5 * h / row_step)) : 0;
@@ -66,111 +63,12 @@ Packing lattice_packing(const SampleConfig& s, double r, double row_step, double
 
 }  // namespace
 
-Packing hexagonal_packing(const SampleConfig& s, double r) {
+Packing hexagonal_packing(const SampleParams& s, double r) {
   return lattice_packing(s, r, std::sqrt(3.0) * r, r);
 }
 
-Packing square_packing(const SampleConfig& s, double r) {
+Packing square_packing(const SampleParams& s, double r) {
   return lattice_packing(s, r, 2.0 * r, 0.0);
-}
-
-Packing polydisperse_packing(const SampleConfig& s, double mean_radius, double ratio,
-                             std::uint64_t seed) {
-  if (!(ratio >= 1.0)) throw Error("packing: radius_ratio must be >= 1");
-  const double r_min = 2.0 * mean_radius / (1.0 + ratio);
-  const double r_max = ratio * r_min;
-  require_room(s, r_max);
-  const double w = sample_width(s), h = sample_height(s);
-  const bool disc = s.shape == SampleConfig::Shape::disc;
-  const double area = disc ? std::numbers::pi * 0.25 * s.diameter * s.diameter : w * h;
-  // Target solid fraction of a dense random 2D packing of moderately polydisperse disks.
-  constexpr double solid_fraction = 0.83;
-  const double mean_r2 = (r_min * r_min + r_min * r_max + r_max * r_max) / 3.0;
-  const auto count = static_cast<std::size_t>(
-      std::max(1.0, std::floor(solid_fraction * area / (std::numbers::pi * mean_r2))));
-
-  Rng rng(seed);
-  Model m;
-  m.thickness = 1.0;
-  m.damping = 0.7;
-  m.contact_friction = 0.0;
-  m.contact_stiffness.by_modulus = false;
-  m.contact_stiffness.normal = 1e8;
-  m.contact_stiffness.shear = 1e8;
-  std::vector<double> final_r(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    final_r[k] = rng.uniform(r_min, r_max);
-    double x, y;
-    do {
-      x = rng.uniform(r_max, w - r_max);
-      y = rng.uniform(r_max, h - r_max);
-    } while (disc && std::hypot(x - 0.5 * w, y - 0.5 * h) > 0.5 * w - r_max);
-    m.particles.add(x, y, final_r[k], 1000.0, 1.0);
-  }
-  // Confining walls: the rectangle's sides, or a 96-gon circumscribing the disc.
-  auto add_wall = [&](Vec2 a, Vec2 b) {
-    Wall wall;
-    wall.p1 = a;
-    wall.p2 = b;
-    m.walls.push_back(wall);
-  };
-  if (disc) {
-    const int sides = 96;
-    const double c = 0.5 * w, rw = c / std::cos(std::numbers::pi / sides);
-    for (int k = 0; k < sides; ++k) {
-      const double a0 = 2.0 * std::numbers::pi * k / sides,
-                   a1 = 2.0 * std::numbers::pi * (k + 1) / sides;
-      add_wall({c + rw * std::cos(a0), c + rw * std::sin(a0)},
-               {c + rw * std::cos(a1), c + rw * std::sin(a1)});
-    }
-  } else {
-    add_wall({0, 0}, {w, 0});
-    add_wall({w, 0}, {w, h});
-    add_wall({w, h}, {0, h});
-    add_wall({0, h}, {0, 0});
-  }
-  // Grow radii from half size to full size while relaxing, then settle.
-  const double kn = m.contact_stiffness.normal;
-  double min_mass = 1e300;
-  auto set_radii = [&](double scale) {
-    for (std::size_t k = 0; k < count; ++k) {
-      const double r = final_r[k] * scale;
-      m.particles.radius[k] = r;
-      m.particles.mass[k] = 1000.0 * std::numbers::pi * r * r;
-      m.particles.inertia[k] = 0.5 * m.particles.mass[k] * r * r;
-      m.particles.inv_mass[k] = 1.0 / m.particles.mass[k];
-      m.particles.inv_inertia[k] = 1.0 / m.particles.inertia[k];
-    }
-  };
-  set_radii(1.0);
-  for (double mass : m.particles.mass) min_mass = std::min(min_mass, mass);
-  m.time_step = 0.2 * std::sqrt(min_mass / (6.0 * kn));
-  m.skin = 0.2 * r_min;
-  const int stages = 40;
-  for (int stage = 0; stage <= stages; ++stage) {
-    set_radii(0.5 + 0.5 * stage / stages);
-    m.request_rebuild();
-    m.run(stage == stages ? 2000 : 150);
-    for (std::size_t k = 0; k < count; ++k)
-      m.particles.vx[k] = m.particles.vy[k] = m.particles.omega[k] = 0.0;
-  }
-  Packing p;
-  p.x.assign(m.particles.x.begin(), m.particles.x.end());
-  p.y.assign(m.particles.y.begin(), m.particles.y.end());
-  p.r = final_r;
-  return p;
-}
-
-Packing make_packing(const SampleConfig& sample, const PackingConfig& packing) {
-  switch (packing.kind) {
-    case PackingConfig::Kind::hexagonal:
-      return hexagonal_packing(sample, packing.radius);
-    case PackingConfig::Kind::square:
-      return square_packing(sample, packing.radius);
-    case PackingConfig::Kind::polydisperse:
-      return polydisperse_packing(sample, packing.radius, packing.radius_ratio, packing.seed);
-  }
-  throw Error("packing: unknown packing type");
 }
 
 }  // namespace demdfn

@@ -1,11 +1,11 @@
-// Packings of disks in a rectangle W x H (lower-left corner at the origin) or in a disc of
-// diameter D (centred at (D/2, D/2)): regular hexagonal, regular square, and polydisperse
-// random dense (seeded radius expansion with frictionless relaxation).
+// Regular packings of disks in a rectangle W x H (lower-left corner at the origin) or in a disc
+// of diameter D (centred at (D/2, D/2)): hexagonal and square lattices. The polydisperse
+// packing needs the solver to relax it: solver/relaxed_packing.hpp.
 #pragma once
 #include <cstdint>
 #include <vector>
 
-#include "io/config.hpp"
+#include "particles/packing_params.hpp"
 
 namespace demdfn {
 
@@ -15,13 +15,11 @@ struct Packing {
 };
 
 // Regular lattices: every disk of radius `radius` lies wholly inside the sample.
-Packing hexagonal_packing(const SampleConfig& sample, double radius);
-Packing square_packing(const SampleConfig& sample, double radius);
-// Random dense packing with radii uniform in [r_min, r_max], r_max/r_min = ratio and mean
-// radius `mean_radius`; reproducible for a given seed (and any thread count).
-Packing polydisperse_packing(const SampleConfig& sample, double mean_radius, double ratio,
-                             std::uint64_t seed);
-
-Packing make_packing(const SampleConfig& sample, const PackingConfig& packing);
+Packing hexagonal_packing(const SampleParams& sample, double radius);
+Packing square_packing(const SampleParams& sample, double radius);
+// Sample extent (the disc's diameter for both) and the check that one disk of radius r fits.
+double sample_width(const SampleParams& sample);
+double sample_height(const SampleParams& sample);
+void require_room(const SampleParams& sample, double r);
 
 }  // namespace demdfn

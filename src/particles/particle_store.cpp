@@ -40,4 +40,11 @@ double ParticleStore::total_mass() const {
   return sum;
 }
 
+double mean_radius(const ParticleStore& particles) {
+  if (particles.size() == 0) return 0.0;
+  double s = 0.0;
+  for (double r : particles.radius) s += r;
+  return s / static_cast<double>(particles.size());
+}
+
 }  // namespace demdfn

@@ -38,4 +38,7 @@ struct ParticleStore {
   double total_mass() const;
 };
 
+// Mean disk radius, summed in index order (0 for no disk).
+double mean_radius(const ParticleStore& particles);
+
 }  // namespace demdfn

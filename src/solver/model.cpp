@@ -5,29 +5,20 @@
 #include <limits>
 
 #include "bonds/parallel_bond_law.hpp"
-#include "contact/cell_grid.hpp"
 #include "contact/linear_contact_law.hpp"
 #include "core/balanced_ranges.hpp"
+#include "core/cell_grid.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
+#include "core/pair_key.hpp"
 #include "core/parallel.hpp"
 #include "core/uniform_array.hpp"
 #include "solver/step_kernels.hpp"
 
 namespace demdfn {
 
-double ContactStiffness::kn(double ri, double rj, double t) const {
-  return by_modulus ? modulus * 2.0 * std::min(ri, rj) * t / (ri + rj) : normal;
-}
-
-double ContactStiffness::kn_wall(double /*r*/, double t) const {
-  return by_modulus ? modulus * 2.0 * t : normal;
-}
-
 std::uint64_t Model::pair_key(std::int32_t a, std::int32_t b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (lo << 32) | hi;
+  return demdfn::pair_key(a, b);
 }
 
 bool Model::is_joint_pair(std::int32_t a, std::int32_t b) const {
@@ -81,24 +72,15 @@ void carry_history(const List& old, List& fresh, Key key, double& retired) {
 }  // namespace
 
 std::int64_t Model::bond_between(std::int32_t a, std::int32_t b) const {
-  const auto& inc = bonds.incidence;
-  for (std::uint32_t e = inc.offsets[a]; e < inc.offsets[a + 1]; ++e) {
-    const std::uint32_t k = inc.entries[e] >> 1;
-    if (bonds.i[k] == b || bonds.j[k] == b) return k;
-  }
-  return -1;
+  return bonds.bond_between(a, b);
 }
 
 double Model::touch_distance(std::int32_t a, std::int32_t b, std::int64_t bond) const {
-  const double sum = particles.radius[a] + particles.radius[b];
-  return bond >= 0 ? std::min(sum, bonds.rest_length[bond]) : sum;
+  return bonds.touch_distance(particles.radius[a] + particles.radius[b], bond);
 }
 
 double Model::mean_radius() const {
-  if (particles.size() == 0) return 0.0;
-  double s = 0.0;
-  for (double r : particles.radius) s += r;
-  return s / static_cast<double>(particles.size());
+  return demdfn::mean_radius(particles);
 }
 
 void Model::rebuild_contacts() {

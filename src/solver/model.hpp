@@ -9,6 +9,8 @@
 
 #include "bonds/bond_store.hpp"
 #include "contact/contact_list.hpp"
+#include "contact/contact_params.hpp"
+#include "contact/state_view.hpp"
 #include "contact/wall.hpp"
 #include "particles/particle_store.hpp"
 
@@ -27,28 +29,6 @@ struct CrackEvent {
   double x = 0.0, y = 0.0;  // bond mid-point
   std::uint32_t bond = 0;
   BondState mode = BondState::broken_tension;
-};
-
-// Contact stiffness either from an effective modulus (kn = E* 2 rmin t / L) or constant.
-struct ContactStiffness {
-  bool by_modulus = true;
-  double modulus = 20e9;                                    // Pa
-  double ratio = 2.5;                                       // kn/ks
-  double normal = 0.0;                                      // N/m, when !by_modulus
-  double shear = 0.0;                                       // N/m, when !by_modulus
-  double kn(double ri, double rj, double thickness) const;  // disk-disk
-  double kn_wall(double r, double thickness) const;         // disk-wall (L = r)
-  double ks_from(double kn_value) const { return by_modulus ? kn_value / ratio : shear; }
-};
-
-// The law of the contacts of joint pairs (ContactKind::joint); the friction coefficient is
-// Model::joint_friction.
-struct JointLaw {
-  enum class Kind : std::uint8_t { frictional = 0, smooth = 1 };
-  Kind kind = Kind::frictional;   // frictional: the linear contact law along the centre line
-  double normal_stiffness = 0.0;  // N/m; 0 (with shear 0): the pair's contact stiffness
-  double shear_stiffness = 0.0;   // N/m
-  double tan_dilation = 0.0;      // smooth joint: tan(psi)
 };
 
 struct Grip {
@@ -95,7 +75,6 @@ class Model {
   JointLaw joint_law;
   double wall_friction_default = 0.0;
   ContactStiffness contact_stiffness;
-  double bond_tan_friction = 0.0;
 
   // clock
   std::uint64_t step_count = 0;
@@ -144,6 +123,12 @@ class Model {
   // losing a bond releases no energy that the bond did not hold.
   double touch_distance(std::int32_t a, std::int32_t b, std::int64_t bond) const;
   static std::uint64_t pair_key(std::int32_t a, std::int32_t b);
+
+  // The stores as the measurements read them (measure/ and inversion/ take a StateView).
+  StateView view() const {
+    return {particles, bonds, contacts, wall_contacts, walls, joint_pairs, thickness};
+  }
+  operator StateView() const { return view(); }
 
   // Fingerprint of the dynamic state (positions, velocities, bond and contact forces).
   std::uint64_t state_hash() const;

@@ -7,42 +7,15 @@
 
 #include "bonds/bond_builder.hpp"
 #include "core/error.hpp"
-#include "particles/packing.hpp"
+#include "solver/relaxed_packing.hpp"
 #include "solver/time_step.hpp"
 
 namespace demdfn {
 
-ContactStiffness contact_stiffness_from(const StiffnessInput& input) {
-  ContactStiffness s;
-  if (input.modulus) {
-    s.by_modulus = true;
-    s.modulus = *input.modulus;
-    s.ratio = input.stiffness_ratio.value_or(2.5);
-  } else if (input.normal && input.shear) {
-    s.by_modulus = false;
-    s.normal = *input.normal;
-    s.shear = *input.shear;
-  }
-  return s;
-}
-
-JointLaw joint_law_from(const JointConfig& joint) {
-  JointLaw law;
-  law.kind =
-      joint.law == JointConfig::Law::smooth ? JointLaw::Kind::smooth : JointLaw::Kind::frictional;
-  if (joint.normal_stiffness && joint.shear_stiffness) {
-    law.normal_stiffness = *joint.normal_stiffness;
-    law.shear_stiffness = *joint.shear_stiffness;
-  }
-  law.tan_dilation =
-      joint.dilation_deg == 0.0 ? 0.0 : std::tan(joint.dilation_deg * std::numbers::pi / 180.0);
-  return law;
-}
-
-void apply_grips(Model& model, const std::vector<GripConfig>& grips) {
+void apply_grips(Model& model, const std::vector<GripParams>& grips) {
   auto& P = model.particles;
   for (std::size_t g = 0; g < grips.size(); ++g) {
-    const GripConfig& c = grips[g];
+    const GripParams& c = grips[g];
     Grip grip;
     grip.name = c.name;
     grip.vx = c.velocity.x;
@@ -67,7 +40,7 @@ void apply_grips(Model& model, const std::vector<GripConfig>& grips) {
   }
 }
 
-Model build_model(const Config& config, BuildReport* report) {
+Model build_model(const ModelParams& config, BuildReport* report) {
   const Packing packing = make_packing(config.sample, config.packing);
   if (packing.size() == 0) throw Error("build: the packing holds no particle");
   Model m;
@@ -79,10 +52,11 @@ Model build_model(const Config& config, BuildReport* report) {
   m.skin = config.solver.skin * mean_r;
   m.contact_stiffness = contact_stiffness_from(config.material.contact.stiffness);
   m.contact_friction = config.material.contact.friction;
-  m.joint_friction = config.material.contact.friction;
+  m.joint_friction = config.material.joint.friction;
   m.joint_law = joint_law_from(config.material.joint);
-  create_bonds(m, config.material.bond, config.packing.bond_gap_tolerance * mean_r);
-  for (const WallConfig& wc : config.walls) {
+  m.bonds = create_bonds(m.particles, config.material.bond,
+                         config.packing.bond_gap_tolerance * mean_r, m.thickness);
+  for (const WallParams& wc : config.walls) {
     Wall w;
     w.name = wc.name;
     w.p1 = wc.p1;

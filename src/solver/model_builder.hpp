@@ -1,10 +1,10 @@
-// Builds a ready-to-run Model from a validated Config: packing, disks, bonds, walls, grips,
+// Builds a ready-to-run Model from validated parameters: packing, disks, bonds, walls, grips,
 // contact lists and the time step.
 #pragma once
 #include <cstddef>
 
-#include "io/config.hpp"
 #include "solver/model.hpp"
+#include "solver/model_params.hpp"
 
 namespace demdfn {
 
@@ -16,15 +16,9 @@ struct BuildReport {
   double density_scaling_factor = 1.0;  // largest mass factor applied (1: none)
 };
 
-Model build_model(const Config& config, BuildReport* report = nullptr);
-
-// Contact stiffness of the model from the config's input form.
-ContactStiffness contact_stiffness_from(const StiffnessInput& input);
-
-// Law of the joint contacts from [material.joint] (its friction is set apart, joint_friction).
-JointLaw joint_law_from(const JointConfig& joint);
+Model build_model(const ModelParams& params, BuildReport* report = nullptr);
 
 // Marks the disks whose centres lie in each grip band as fixed, moving at the grip velocity.
-void apply_grips(Model& model, const std::vector<GripConfig>& grips);
+void apply_grips(Model& model, const std::vector<GripParams>& grips);
 
 }  // namespace demdfn

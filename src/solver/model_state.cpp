@@ -73,7 +73,9 @@ void Model::save(BinaryWriter& out) const {
   out.value(thickness), out.value(damping), out.value(skin), out.value(time_step);
   out.value(contact_friction), out.value(joint_friction), out.value(joint_law),
       out.value(wall_friction_default);
-  out.value(contact_stiffness), out.value(bond_tan_friction);
+  // The bond friction a second time: the slot of a former copy in Model, kept so that
+  // checkpoints keep their layout.
+  out.value(contact_stiffness), out.value(bonds.tan_friction);
   out.value(step_count), out.value(time);
   out.vector(damping_work), out.value(friction_work_retired), out.value(bond_break_energy);
   out.value(rebuild_needed_), out.value(rebuild_count_);
@@ -97,7 +99,7 @@ void Model::load(BinaryReader& in) {
   in.value(thickness), in.value(damping), in.value(skin), in.value(time_step);
   in.value(contact_friction), in.value(joint_friction), in.value(joint_law),
       in.value(wall_friction_default);
-  in.value(contact_stiffness), in.value(bond_tan_friction);
+  in.value(contact_stiffness), in.value(bonds.tan_friction);
   in.value(step_count), in.value(time);
   in.vector(damping_work), in.value(friction_work_retired), in.value(bond_break_energy);
   in.value(rebuild_needed_), in.value(rebuild_count_);

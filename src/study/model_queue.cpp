@@ -8,8 +8,8 @@
 #include <mutex>
 #include <thread>
 
+#include "config/config_parser.hpp"
 #include "core/error.hpp"
-#include "io/config_parser.hpp"
 #include "job/run_job.hpp"
 
 namespace demdfn {
@@ -67,11 +67,11 @@ ModelStatus run_one(const QueuedModel& m, int threads, const QueueOptions& optio
 
 // Work estimate: particles times the test's expected steps (compression runs longest).
 double cost_of(const Config& c) {
-  const double area = c.sample.shape == SampleConfig::Shape::disc
+  const double area = c.sample.shape == SampleParams::Shape::disc
                           ? 0.785 * c.sample.diameter * c.sample.diameter
                           : c.sample.width * c.sample.height;
   const double particles = area / (c.packing.radius * c.packing.radius);
-  return particles * (c.test.kind == TestConfig::Kind::compression ? 10.0 : 1.0);
+  return particles * (c.test.kind == TestParams::Kind::compression ? 10.0 : 1.0);
 }
 
 }  // namespace

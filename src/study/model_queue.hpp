@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace demdfn {
 

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "config/config_parser.hpp"
 #include "core/error.hpp"
-#include "io/config_parser.hpp"
 #include "io/csv_writer.hpp"
 
 namespace demdfn {
@@ -90,12 +90,12 @@ void plan_case_model(StudyPlan& plan, const StudySettings& s, const std::string&
   m.folder = plan.dir / "models" / m.name;
   std::string extra;
   if (plan.kind == StudyKind::case_1) {
-    if (plan.base.sample.shape != SampleConfig::Shape::rectangle)
+    if (plan.base.sample.shape != SampleParams::Shape::rectangle)
       throw Error("study case-1: the sample must be a rectangle (sample.shape = \"rectangle\")");
     plan.case_input = prepare_case_1(s.case_1, plan.base.sample.width, plan.dir);
     extra = fmt::format("\n[sample]\nheight = {}\n", plan.case_input.sample_height);
   } else {
-    if (plan.base.sample.shape != SampleConfig::Shape::disc)
+    if (plan.base.sample.shape != SampleParams::Shape::disc)
       throw Error("study case-2: the sample must be a disc (sample.shape = \"disc\")");
     plan.case_input = prepare_case_2(s.case_2, plan.base.sample.diameter, plan.dir);
   }
@@ -138,7 +138,7 @@ StudyPlan plan_study(StudyKind kind, const StudySettings& settings, const fs::pa
   if (plan.base.stages.empty())
     throw Error(
         fmt::format("{}: a study measures at its [[stage]]s; none is given", base_path.string()));
-  for (const StageConfig& st : plan.base.stages) plan.stage_names.push_back(st.name);
+  for (const StageParams& st : plan.base.stages) plan.stage_names.push_back(st.name);
   if (kind == StudyKind::single_crack || kind == StudyKind::double_crack) {
     plan_crack_models(plan, settings, base_text);
   } else {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "config/config.hpp"
+#include "config/config_overlay.hpp"
 #include "dfn/placements.hpp"
-#include "io/config.hpp"
-#include "io/config_overlay.hpp"
 #include "study/case_inputs.hpp"
 #include "study/study_kind.hpp"
 

@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "io/csv_writer.hpp"
-#include "io/summary.hpp"
+#include "output/model_summary.hpp"
 #include "study/paper_reference.hpp"
 
 namespace demdfn {
@@ -54,14 +54,14 @@ std::string count_outcomes(const std::vector<ModelResult>& results, ModelOutcome
 }
 
 std::string material_lines(const Config& c) {
-  const BondConfig& b = c.material.bond;
+  const BondParams& b = c.material.bond;
   std::string lines = fmt::format(
       "- Sample: {}; {} packing, R = {:g} mm; thickness {:g} m.\n",
-      c.sample.shape == SampleConfig::Shape::disc
+      c.sample.shape == SampleParams::Shape::disc
           ? fmt::format("disc of diameter {:g} mm", 1e3 * c.sample.diameter)
           : fmt::format("{:g} mm x {:g} mm rectangle", 1e3 * c.sample.width, 1e3 * c.sample.height),
-      c.packing.kind == PackingConfig::Kind::hexagonal ? "hexagonal"
-      : c.packing.kind == PackingConfig::Kind::square  ? "square"
+      c.packing.kind == PackingParams::Kind::hexagonal ? "hexagonal"
+      : c.packing.kind == PackingParams::Kind::square  ? "square"
                                                        : "polydisperse",
       1e3 * c.packing.radius, c.sample.thickness);
   lines += fmt::format(
@@ -73,10 +73,10 @@ std::string material_lines(const Config& c) {
       c.material.density, b.stiffness.modulus.value_or(0.0) * 1e-9,
       b.stiffness.stiffness_ratio.value_or(0.0), b.tensile_strength * 1e-6, b.cohesion * 1e-6,
       c.material.contact.friction, c.material.joint.friction, c.solver.damping);
-  const char* test = c.test.kind == TestConfig::Kind::tension ? "uniaxial tension (grips)"
-                     : c.test.kind == TestConfig::Kind::compression
+  const char* test = c.test.kind == TestParams::Kind::tension ? "uniaxial tension (grips)"
+                     : c.test.kind == TestParams::Kind::compression
                          ? "uniaxial compression (platens)"
-                     : c.test.kind == TestConfig::Kind::brazilian ? "Brazilian test (platens)"
+                     : c.test.kind == TestParams::Kind::brazilian ? "Brazilian test (platens)"
                                                                   : "none";
   lines += fmt::format(
       "- Test: {} at an axial strain rate of {:g}/s, until the stress falls to {:g} of the peak.\n",
@@ -85,7 +85,7 @@ std::string material_lines(const Config& c) {
   for (double r : c.measure.window_ratios)
     ratios += fmt::format("{}{:.1f}", ratios.empty() ? "" : ", ", r);
   std::string stages;
-  for (const StageConfig& s : c.stages)
+  for (const StageParams& s : c.stages)
     stages += fmt::format("{}'{}'", stages.empty() ? "" : ", ", s.name);
   lines += fmt::format(
       "- Windows: R_w/2R = {} on tangent grids (counting rule '{}'), at the stages {}.\n", ratios,
@@ -93,7 +93,7 @@ std::string material_lines(const Config& c) {
   return lines;
 }
 
-std::string macro_line(const std::vector<ModelResult>& results, TestConfig::Kind test) {
+std::string macro_line(const std::vector<ModelResult>& results, TestParams::Kind test) {
   std::vector<double> e, nu, peak, sigma_t;
   for (const ModelResult& r : results)
     if (r.available) {
@@ -107,7 +107,7 @@ std::string macro_line(const std::vector<ModelResult>& results, TestConfig::Kind
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
-  if (test == TestConfig::Kind::brazilian)
+  if (test == TestParams::Kind::brazilian)
     return fmt::format("- Macro response: Brazilian tensile strength 2F/(pi D t) = {:.2f} MPa.\n",
                        median(sigma_t) * 1e-6);
   return fmt::format(

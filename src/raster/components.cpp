@@ -1,5 +1,5 @@
 // 8-connected component labelling by breadth-first flood fill.
-#include "inversion/components.hpp"
+#include "raster/components.hpp"
 
 #include <algorithm>
 

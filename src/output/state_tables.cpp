@@ -1,4 +1,4 @@
-#include "io/state_tables.hpp"
+#include "output/state_tables.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,5 @@
-// Step 5 of the image pipeline: thinning a fracture mask to a one-pixel-wide skeleton.
+// Thinning a binary raster to a one-pixel-wide skeleton (step 5 of the image pipeline, and the
+// skeleton extraction of the crack inversion).
 //   zhang_suen  Zhang & Suen (1984), "A fast parallel algorithm for thinning digital
 //               patterns", CACM 27(3): two sub-iterations removing south-east then north-west
 //               boundary pixels that are not end points and whose removal keeps connectivity;
@@ -16,7 +17,7 @@
 #include <cstdint>
 #include <string>
 
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 
@@ -25,6 +26,10 @@ const char* to_string(ThinningMethod method);
 ThinningMethod parse_thinning_method(const std::string& name);  // "zhang-suen" | "guo-hall"
 
 Image8 thin(const Image8& mask, ThinningMethod method = ThinningMethod::zhang_suen);
+
+// The sub-iterations only, without the final pass (the crack inversion's skeleton, whose
+// junction test counts a staircase corner as a neighbour).
+Image8 thin_subiterations(const Image8& mask, ThinningMethod method = ThinningMethod::zhang_suen);
 
 // Only the final pass: removes simple staircase corners until none is left.
 void make_minimal_8_connected(Image8& skeleton);

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "core/vec2.hpp"
-#include "imaging/raster.hpp"
+#include "raster/image.hpp"
 
 namespace demdfn {
 

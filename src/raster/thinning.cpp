@@ -1,5 +1,5 @@
 // Zhang-Suen and Guo-Hall thinning and the minimal-skeleton pass (see thinning.hpp).
-#include "imaging/thinning.hpp"
+#include "raster/thinning.hpp"
 
 #include <fmt/core.h>
 
@@ -114,8 +114,11 @@ void minimal_pass(Padded& p) {
 
 }  // namespace
 
-Image8 thin(const Image8& mask, ThinningMethod method) {
-  Padded p(mask);
+namespace {
+
+// The two sub-iterations, repeated until nothing changes; each deletes in parallel (every
+// test sees the image of before the sub-iteration).
+void subiterations(Padded& p, ThinningMethod method) {
   std::vector<std::size_t> fg;
   for (std::size_t i = 0; i < p.px.size(); ++i)
     if (p.px[i]) fg.push_back(i);
@@ -142,7 +145,20 @@ Image8 thin(const Image8& mask, ThinningMethod method) {
       }
     }
   }
+}
+
+}  // namespace
+
+Image8 thin(const Image8& mask, ThinningMethod method) {
+  Padded p(mask);
+  subiterations(p, method);
   minimal_pass(p);
+  return p.unpadded();
+}
+
+Image8 thin_subiterations(const Image8& mask, ThinningMethod method) {
+  Padded p(mask);
+  subiterations(p, method);
   return p.unpadded();
 }
 

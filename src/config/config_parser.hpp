@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-#include "io/config.hpp"
+#include "config/config.hpp"
 
 namespace demdfn {
 

@@ -1,5 +1,5 @@
 // Tracing a skeleton into nodes and edges (see skeleton_graph.hpp).
-#include "imaging/skeleton_graph.hpp"
+#include "raster/skeleton_graph.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
 // The resolved configuration as TOML. Written by hand rather than through toml++ so that the
 // file keeps the schema's order and carries each key's unit as a comment. Floats are written
 // in their shortest form that reads back to the same double, so the round trip is exact.
-#include "io/config_writer.hpp"
+#include "config/config_writer.hpp"
 
 #include <fmt/format.h>
 
@@ -9,84 +9,6 @@
 #include <string_view>
 
 namespace demdfn {
-
-std::string_view name_of(SampleConfig::Shape shape) {
-  switch (shape) {
-    case SampleConfig::Shape::rectangle:
-      return "rectangle";
-    case SampleConfig::Shape::disc:
-      return "disc";
-  }
-  return "?";
-}
-
-std::string_view name_of(PackingConfig::Kind kind) {
-  switch (kind) {
-    case PackingConfig::Kind::hexagonal:
-      return "hexagonal";
-    case PackingConfig::Kind::square:
-      return "square";
-    case PackingConfig::Kind::polydisperse:
-      return "polydisperse";
-  }
-  return "?";
-}
-
-std::string_view name_of(BondConfig::Scatter scatter) {
-  switch (scatter) {
-    case BondConfig::Scatter::none:
-      return "none";
-    case BondConfig::Scatter::weibull:
-      return "weibull";
-    case BondConfig::Scatter::normal:
-      return "normal";
-  }
-  return "?";
-}
-
-std::string_view name_of(JointConfig::Law law) {
-  return law == JointConfig::Law::smooth ? "smooth" : "frictional";
-}
-
-std::string_view name_of(TestConfig::Kind kind) {
-  switch (kind) {
-    case TestConfig::Kind::none:
-      return "none";
-    case TestConfig::Kind::tension:
-      return "tension";
-    case TestConfig::Kind::compression:
-      return "compression";
-    case TestConfig::Kind::brazilian:
-      return "brazilian";
-  }
-  return "?";
-}
-
-std::string_view name_of(MeasureConfig::Form form) {
-  return form == MeasureConfig::Form::thornton ? "thornton" : "itasca";
-}
-
-std::string_view name_of(MeasureConfig::Extraction extraction) {
-  return extraction == MeasureConfig::Extraction::skeleton ? "skeleton" : "components";
-}
-
-std::string_view name_of(StageConfig::Kind kind) {
-  switch (kind) {
-    case StageConfig::Kind::initial:
-      return "initial";
-    case StageConfig::Kind::strain:
-      return "strain";
-    case StageConfig::Kind::pre_peak:
-      return "pre_peak";
-    case StageConfig::Kind::peak:
-      return "peak";
-    case StageConfig::Kind::post_peak:
-      return "post_peak";
-    case StageConfig::Kind::end:
-      return "end";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -206,7 +128,7 @@ std::string to_toml(const Config& c) {
   write_stiffness(w, c.material.contact.stiffness, "E*, Pa", "N/m");
   w.number("friction", c.material.contact.friction, "Coulomb coefficient");
 
-  const BondConfig& b = c.material.bond;
+  const BondParams& b = c.material.bond;
   w.header("[material.bond]");
   w.boolean("enabled", b.enabled);
   write_stiffness(w, b.stiffness, "E_c, Pa", "Pa/m (per unit area)");
@@ -220,7 +142,7 @@ std::string to_toml(const Config& c) {
   w.integer("scatter_seed", b.scatter_seed);
 
   w.header("[material.joint]");
-  const JointConfig& joint = c.material.joint;
+  const JointParams& joint = c.material.joint;
   w.name("model", name_of(joint.law),
          "\"frictional\" | \"smooth\" (smooth joint along the fracture plane)");
   w.number("friction", joint.friction, "Coulomb coefficient of joint contacts");
@@ -230,7 +152,7 @@ std::string to_toml(const Config& c) {
     w.comment("normal_stiffness, shear_stiffness absent: the contact stiffness of each pair");
   w.number("dilation_deg", joint.dilation_deg, "degrees (smooth joint)");
 
-  for (const WallConfig& wall : c.walls) {
+  for (const WallParams& wall : c.walls) {
     w.header("[[wall]]");
     w.name("name", wall.name);
     w.key("p1", toml_point(wall.p1), "m");
@@ -239,7 +161,7 @@ std::string to_toml(const Config& c) {
     w.number("friction", wall.friction, "Coulomb coefficient");
   }
 
-  for (const GripConfig& grip : c.grips) {
+  for (const GripParams& grip : c.grips) {
     w.header("[[grip]]");
     w.name("name", grip.name);
     w.number("x_min", grip.x_min, "m");
@@ -250,7 +172,7 @@ std::string to_toml(const Config& c) {
     w.boolean("lateral_free", grip.lateral_free);
   }
 
-  const SolverConfig& s = c.solver;
+  const SolverParams& s = c.solver;
   w.header("[solver]");
   w.integer("steps", s.steps);
   w.number("damping", s.damping, "local damping alpha");
@@ -272,7 +194,7 @@ std::string to_toml(const Config& c) {
   w.integer("aperture_interval", c.output.aperture_interval,
             "steps between fracture_apertures.csv rows; 0: test.record_interval");
 
-  const TestConfig& t = c.test;
+  const TestParams& t = c.test;
   w.header("[test]");
   w.name("type", name_of(t.kind), "\"none\" | \"tension\" | \"compression\" | \"brazilian\"");
   w.number("strain_rate", t.strain_rate, "1/s");
@@ -292,7 +214,7 @@ std::string to_toml(const Config& c) {
   w.number("fit_from", t.fit_from, "fraction of the peak stress");
   w.number("fit_to", t.fit_to, "fraction of the peak stress");
 
-  for (const StageConfig& stage : c.stages) {
+  for (const StageParams& stage : c.stages) {
     w.header("[[stage]]");
     w.name("name", stage.name);
     w.name("at", name_of(stage.kind),
@@ -300,7 +222,7 @@ std::string to_toml(const Config& c) {
     w.number("value", stage.value, "strain, or fraction of the peak");
   }
 
-  const MeasureConfig& m = c.measure;
+  const MeasureParams& m = c.measure;
   w.header("[measure]");
   const auto list = [](const std::vector<double>& values) {
     std::string text;

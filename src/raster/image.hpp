@@ -1,8 +1,9 @@
-// Plain image containers of the imaging module (no OpenCV types, so that any part of demdfn
-// can use them). A Raster is an image as read from a file (8 or 16 bit, grey or colour, with
-// or without alpha); an Image8 is one 8-bit channel: a grey picture or a 0/1 mask.
-// Pixel (c, r) is column c (x to the right) and row r (y downwards) and covers the square
-// [c, c + 1] x [r, r + 1] of pixel coordinates; its centre is (c + 0.5, r + 0.5).
+// Plain image containers of the raster module (no OpenCV types, so that any part of demdfn
+// can use them: imaging/ for pictures, inversion/ for binarised maps). A Raster is an image as read
+// from a file (8 or 16 bit, grey or colour, with or without alpha); an Image8 is one 8-bit channel:
+// a grey picture or a 0/1 mask. Pixel (c, r) is column c (x to the right) and row r (y downwards)
+// and covers the square [c, c + 1] x [r, r + 1] of pixel coordinates; its centre is (c + 0.5, r +
+// 0.5).
 #pragma once
 #include <cstddef>
 #include <cstdint>

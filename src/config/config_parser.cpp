@@ -9,7 +9,7 @@
 // Adding a section: write one parse_<section>(Reader, Struct&) that reads its keys and ends
 // with reader.reject_unknown(), call it from parse_config, add its value rules to
 // validate(), its keys to config_writer.cpp and docs/config.md.
-#include "io/config_parser.hpp"
+#include "config/config_parser.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -28,11 +28,11 @@
 #include <sstream>
 #include <vector>
 
+#include "config/config_writer.hpp"
 #include "core/error.hpp"
 #include "dfn/dfn_spec_toml.hpp"
 #include "dfn/toml_table_reader.hpp"
 #include "imaging/image_settings.hpp"
-#include "io/config_writer.hpp"
 #include "measure/contact_counting.hpp"
 
 namespace demdfn {
@@ -323,8 +323,8 @@ class Reader {
 // ---------------------------------------------------------------------------------------
 // Sections: one function each.
 
-void parse_sample(Reader r, SampleConfig& s) {
-  r.read("shape", s.shape, {SampleConfig::Shape::rectangle, SampleConfig::Shape::disc});
+void parse_sample(Reader r, SampleParams& s) {
+  r.read("shape", s.shape, {SampleParams::Shape::rectangle, SampleParams::Shape::disc});
   r.read("width", s.width);
   r.read("height", s.height);
   r.read("diameter", s.diameter);
@@ -332,8 +332,8 @@ void parse_sample(Reader r, SampleConfig& s) {
   r.reject_unknown();
 }
 
-void parse_packing(Reader r, PackingConfig& p) {
-  using Kind = PackingConfig::Kind;
+void parse_packing(Reader r, PackingParams& p) {
+  using Kind = PackingParams::Kind;
   r.read("type", p.kind, {Kind::hexagonal, Kind::square, Kind::polydisperse});
   r.read("radius", p.radius);
   r.read("radius_ratio", p.radius_ratio);
@@ -346,7 +346,7 @@ void parse_packing(Reader r, PackingConfig& p) {
 // modulus form keeps whichever default half was not given; the direct form replaces it
 // entirely. Mixing forms, or half a direct form, is left for the validator to reject.
 void parse_stiffness(Reader& r, StiffnessInput& s) {
-  StiffnessInput given;
+  StiffnessInput given = StiffnessInput::none();
   r.read("modulus", given.modulus);
   r.read("stiffness_ratio", given.stiffness_ratio);
   r.read("normal_stiffness", given.normal);
@@ -359,14 +359,14 @@ void parse_stiffness(Reader& r, StiffnessInput& s) {
   }
 }
 
-void parse_contact(Reader r, ContactConfig& c) {
+void parse_contact(Reader r, ContactParams& c) {
   parse_stiffness(r, c.stiffness);
   r.read("friction", c.friction);
   r.reject_unknown();
 }
 
-void parse_bond(Reader r, BondConfig& b) {
-  using Scatter = BondConfig::Scatter;
+void parse_bond(Reader r, BondParams& b) {
+  using Scatter = BondParams::Scatter;
   r.read("enabled", b.enabled);
   parse_stiffness(r, b.stiffness);
   r.read("tensile_strength", b.tensile_strength);
@@ -381,8 +381,8 @@ void parse_bond(Reader r, BondConfig& b) {
   r.reject_unknown();
 }
 
-void parse_joint(Reader r, JointConfig& j) {
-  r.read("model", j.law, {JointConfig::Law::frictional, JointConfig::Law::smooth});
+void parse_joint(Reader r, JointParams& j) {
+  r.read("model", j.law, {JointParams::Law::frictional, JointParams::Law::smooth});
   r.read("friction", j.friction);
   r.read("normal_stiffness", j.normal_stiffness);
   r.read("shear_stiffness", j.shear_stiffness);
@@ -390,7 +390,7 @@ void parse_joint(Reader r, JointConfig& j) {
   r.reject_unknown();
 }
 
-void parse_material(Reader r, MaterialConfig& m) {
+void parse_material(Reader r, MaterialParams& m) {
   r.read("density", m.density);
   parse_contact(r.table("contact"), m.contact);
   parse_bond(r.table("bond"), m.bond);
@@ -398,8 +398,8 @@ void parse_material(Reader r, MaterialConfig& m) {
   r.reject_unknown();
 }
 
-WallConfig parse_wall(Reader r, std::size_t index) {
-  WallConfig w;
+WallParams parse_wall(Reader r, std::size_t index) {
+  WallParams w;
   w.name = fmt::format("wall{}", index);
   r.read("name", w.name);
   if (!r.has("p1")) r.missing("p1", "first end point [x, y], m");
@@ -412,8 +412,8 @@ WallConfig parse_wall(Reader r, std::size_t index) {
   return w;
 }
 
-GripConfig parse_grip(Reader r, std::size_t index) {
-  GripConfig g;
+GripParams parse_grip(Reader r, std::size_t index) {
+  GripParams g;
   g.name = fmt::format("grip{}", index);
   r.read("name", g.name);
   if (!r.has("y_min")) r.missing("y_min", "lower edge of the band, m");
@@ -428,8 +428,8 @@ GripConfig parse_grip(Reader r, std::size_t index) {
   return g;
 }
 
-void parse_test(Reader r, TestConfig& t) {
-  using Kind = TestConfig::Kind;
+void parse_test(Reader r, TestParams& t) {
+  using Kind = TestParams::Kind;
   r.read("type", t.kind, {Kind::none, Kind::tension, Kind::compression, Kind::brazilian});
   r.read("strain_rate", t.strain_rate);
   r.read("platen_velocity", t.platen_velocity);
@@ -446,8 +446,8 @@ void parse_test(Reader r, TestConfig& t) {
   r.reject_unknown();
 }
 
-void parse_measure(Reader r, MeasureConfig& m) {
-  using Form = MeasureConfig::Form;
+void parse_measure(Reader r, MeasureParams& m) {
+  using Form = MeasureParams::Form;
   r.read("window_ratios", m.window_ratios);
   r.read("map_ratios", m.map_ratios);
   r.read("rule", m.rule);
@@ -456,14 +456,14 @@ void parse_measure(Reader r, MeasureConfig& m) {
   r.read("margin", m.margin);
   r.read("invert", m.invert);
   r.read("extraction", m.extraction,
-         {MeasureConfig::Extraction::components, MeasureConfig::Extraction::skeleton});
+         {MeasureParams::Extraction::components, MeasureParams::Extraction::skeleton});
   r.read("tolerance", m.tolerance);
   r.reject_unknown();
 }
 
-StageConfig parse_stage(Reader r, std::size_t index) {
-  using Kind = StageConfig::Kind;
-  StageConfig st;
+StageParams parse_stage(Reader r, std::size_t index) {
+  using Kind = StageParams::Kind;
+  StageParams st;
   st.name = fmt::format("stage{}", index);
   r.read("name", st.name);
   if (!r.has("at"))
@@ -475,7 +475,7 @@ StageConfig parse_stage(Reader r, std::size_t index) {
   return st;
 }
 
-void parse_solver(Reader r, SolverConfig& s) {
+void parse_solver(Reader r, SolverParams& s) {
   r.read("steps", s.steps);
   r.read("damping", s.damping);
   r.read("safety", s.safety);
@@ -487,7 +487,7 @@ void parse_solver(Reader r, SolverConfig& s) {
   r.reject_unknown();
 }
 
-void parse_output(Reader r, OutputConfig& o) {
+void parse_output(Reader r, OutputParams& o) {
   r.read("vtk_interval", o.vtk_interval);
   r.read("progress_interval", o.progress_interval);
   r.read("state_files", o.state_files);
@@ -605,7 +605,7 @@ void check_stiffness(const Checker& c, const StiffnessInput& s, const std::strin
   c.positive(*s.stiffness_ratio, ratio, "kn/ks");
 }
 
-void validate_joint(const Checker& c, const JointConfig& j) {
+void validate_joint(const Checker& c, const JointParams& j) {
   c.non_negative(j.friction, "material.joint.friction", "Coulomb coefficient");
   const std::string normal = "material.joint.normal_stiffness";
   const std::string shear = "material.joint.shear_stiffness";
@@ -620,7 +620,7 @@ void validate_joint(const Checker& c, const JointConfig& j) {
   if (j.shear_stiffness) c.positive(*j.shear_stiffness, shear, "N/m");
   c.in_range(j.dilation_deg, 0.0, 90.0, false, false, "material.joint.dilation_deg", "degrees");
   c.require(
-      j.dilation_deg == 0.0 || j.law == JointConfig::Law::smooth, "material.joint.dilation_deg",
+      j.dilation_deg == 0.0 || j.law == JointParams::Law::smooth, "material.joint.dilation_deg",
       [] {
         return std::string(
             "a dilation angle needs the smooth-joint law: set material.joint.model = \"smooth\"");
@@ -641,8 +641,8 @@ void check_names(const Checker& c, const std::vector<std::string>& names, std::s
 }
 
 void validate_test(const Checker& c, const Config& config) {
-  using Kind = TestConfig::Kind;
-  const TestConfig& t = config.test;
+  using Kind = TestParams::Kind;
+  const TestParams& t = config.test;
   c.positive(t.strain_rate, "test.strain_rate", "1/s");
   if (t.platen_velocity) c.positive(*t.platen_velocity, "test.platen_velocity", "m/s");
   c.non_negative(t.platen_friction, "test.platen_friction", "Coulomb coefficient");
@@ -661,7 +661,7 @@ void validate_test(const Checker& c, const Config& config) {
   c.toml_integer(t.equilibration_steps, "test.equilibration_steps");
   c.toml_integer(t.ramp_steps, "test.ramp_steps");
   c.toml_integer(t.record_interval, "test.record_interval");
-  const bool disc = config.sample.shape == SampleConfig::Shape::disc;
+  const bool disc = config.sample.shape == SampleParams::Shape::disc;
   if (t.kind == Kind::brazilian)
     c.require(disc, "test.type", [] {
       return std::string("a Brazilian test needs a disc sample: set sample.shape = \"disc\"");
@@ -678,12 +678,12 @@ void validate_test(const Checker& c, const Config& config) {
     });
   std::vector<std::string> names;
   for (std::size_t i = 0; i < config.stages.size(); ++i) {
-    const StageConfig& st = config.stages[i];
+    const StageParams& st = config.stages[i];
     const std::string key = fmt::format("stage[{}]", i);
     c.require(t.kind != Kind::none, key + ".at",
               [] { return std::string("measurement stages need a test: set test.type"); });
-    if (st.kind == StageConfig::Kind::strain) c.positive(st.value, key + ".value", "axial strain");
-    if (st.kind == StageConfig::Kind::pre_peak || st.kind == StageConfig::Kind::post_peak)
+    if (st.kind == StageParams::Kind::strain) c.positive(st.value, key + ".value", "axial strain");
+    if (st.kind == StageParams::Kind::pre_peak || st.kind == StageParams::Kind::post_peak)
       c.in_range(st.value, 0.0, 1.0, true, false, key + ".value", "fraction of the peak stress");
     names.push_back(st.name);
   }
@@ -691,13 +691,13 @@ void validate_test(const Checker& c, const Config& config) {
 }
 
 void validate(const Config& config, const Checker& c) {
-  const SampleConfig& sample = config.sample;
+  const SampleParams& sample = config.sample;
   c.positive(sample.width, "sample.width", "m");
   c.positive(sample.height, "sample.height", "m");
   c.positive(sample.diameter, "sample.diameter", "m");
   c.positive(sample.thickness, "sample.thickness", "m");
 
-  const PackingConfig& packing = config.packing;
+  const PackingParams& packing = config.packing;
   c.positive(packing.radius, "packing.radius", "m");
   c.require(std::isfinite(packing.radius_ratio) && packing.radius_ratio >= 1.0,
             "packing.radius_ratio", [&] {
@@ -710,7 +710,7 @@ void validate(const Config& config, const Checker& c) {
 
   // The sample must hold at least one particle. Polydisperse radii are uniform in
   // [r_min, r_max] with mean `radius`, so r_max = 2 q r / (1 + q) for q = r_max/r_min.
-  const bool poly = packing.kind == PackingConfig::Kind::polydisperse;
+  const bool poly = packing.kind == PackingParams::Kind::polydisperse;
   const double r_max =
       poly ? 2.0 * packing.radius_ratio * packing.radius / (1.0 + packing.radius_ratio)
            : packing.radius;
@@ -727,19 +727,19 @@ void validate(const Config& config, const Checker& c) {
               },
               {"packing.radius", "packing.radius_ratio"});
   };
-  if (sample.shape == SampleConfig::Shape::rectangle) {
+  if (sample.shape == SampleParams::Shape::rectangle) {
     holds_a_particle(sample.width, "sample.width");
     holds_a_particle(sample.height, "sample.height");
   } else {
     holds_a_particle(sample.diameter, "sample.diameter");
   }
 
-  const MaterialConfig& material = config.material;
+  const MaterialParams& material = config.material;
   c.positive(material.density, "material.density", "kg/m^3");
   check_stiffness(c, material.contact.stiffness, "material.contact", "Pa", "N/m");
   c.non_negative(material.contact.friction, "material.contact.friction", "Coulomb coefficient");
 
-  const BondConfig& bond = material.bond;
+  const BondParams& bond = material.bond;
   check_stiffness(c, bond.stiffness, "material.bond", "Pa", "Pa/m");
   c.positive(bond.tensile_strength, "material.bond.tensile_strength", "Pa");
   c.positive(bond.cohesion, "material.bond.cohesion", "Pa");
@@ -754,7 +754,7 @@ void validate(const Config& config, const Checker& c) {
 
   std::vector<std::string> names;
   for (std::size_t i = 0; i < config.walls.size(); ++i) {
-    const WallConfig& w = config.walls[i];
+    const WallParams& w = config.walls[i];
     const std::string key = fmt::format("wall[{}]", i);
     c.finite(w.p1.x, key + ".p1", "m");
     c.finite(w.p1.y, key + ".p1", "m");
@@ -773,7 +773,7 @@ void validate(const Config& config, const Checker& c) {
 
   names.clear();
   for (std::size_t i = 0; i < config.grips.size(); ++i) {
-    const GripConfig& g = config.grips[i];
+    const GripParams& g = config.grips[i];
     const std::string key = fmt::format("grip[{}]", i);
     c.finite(g.y_min, key + ".y_min", "m");
     c.finite(g.y_max, key + ".y_max", "m");
@@ -794,7 +794,7 @@ void validate(const Config& config, const Checker& c) {
   }
   check_names(c, names, "grip");
 
-  const SolverConfig& solver = config.solver;
+  const SolverParams& solver = config.solver;
   c.toml_integer(solver.steps, "solver.steps");
   c.in_range(solver.damping, 0.0, 1.0, false, false, "solver.damping", "local damping alpha");
   c.in_range(solver.safety, 0.0, 1.0, true, true, "solver.safety",
@@ -818,7 +818,7 @@ void validate(const Config& config, const Checker& c) {
   c.toml_integer(config.output.aperture_interval, "output.aperture_interval");
   validate_test(c, config);
   validate_joint(c, config.material.joint);
-  const MeasureConfig& m = config.measure;
+  const MeasureParams& m = config.measure;
   for (double ratio : m.window_ratios) c.positive(ratio, "measure.window_ratios", "R_w / 2R");
   for (double ratio : m.map_ratios) c.positive(ratio, "measure.map_ratios", "R_w / 2R");
   c.require(count_rule_from_name(m.rule).has_value(), "measure.rule", [&] {
@@ -829,7 +829,7 @@ void validate(const Config& config, const Checker& c) {
   c.positive(m.spacing_factor, "measure.spacing_factor", "window spacing / R_w");
   c.non_negative(m.margin, "measure.margin", "mean particle diameters");
   c.non_negative(m.tolerance, "measure.tolerance", "relative length error");
-  c.require(m.window_ratios.empty() || config.test.kind != TestConfig::Kind::none,
+  c.require(m.window_ratios.empty() || config.test.kind != TestParams::Kind::none,
             "measure.window_ratios", [] {
               return std::string(
                   "measurements are made at the measurement stages of a test: set test.type and "

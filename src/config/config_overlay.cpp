@@ -1,4 +1,4 @@
-#include "io/config_overlay.hpp"
+#include "config/config_overlay.hpp"
 
 #include <fmt/core.h>
 #include <toml++/toml.h>

@@ -1,8 +1,7 @@
-#include "lab/lab_outputs.hpp"
+#include "output/lab_outputs.hpp"
 
 #include <fmt/core.h>
 
-#include "io/config_writer.hpp"
 #include "io/csv_writer.hpp"
 #include "plot/line_plot.hpp"
 #include "plot/scene.hpp"
@@ -41,7 +40,7 @@ nlohmann::json test_summary(const LabTest& lab) {
 void write_curve_png(const std::filesystem::path& path, const LabTest& lab) {
   const auto& rows = lab.curve();
   if (rows.size() < 2) return;
-  const bool brazilian = lab.config().kind == TestConfig::Kind::brazilian;
+  const bool brazilian = lab.config().kind == TestParams::Kind::brazilian;
   plot::LinePlot p;
   p.title = fmt::format("{} test: stress-strain curve", name_of(lab.config().kind));
   p.x_axis = {"axial strain (%)", 100.0};

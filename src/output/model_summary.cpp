@@ -1,11 +1,10 @@
-#include "io/summary.hpp"
+#include "output/model_summary.hpp"
 
 #include <fmt/format.h>
 
 #include <cstdint>
 
 #include "core/error.hpp"
-#include "io/csv_writer.hpp"
 #include "measure/contact_counting.hpp"
 #include "solver/model.hpp"
 
@@ -92,17 +91,6 @@ nlohmann::json model_summary(const Model& model) {
   s["cracks"] = {
       {"total", model.cracks.size()}, {"tension", cracks_tension}, {"shear", cracks_shear}};
   return s;
-}
-
-void write_json(const std::filesystem::path& path, const nlohmann::json& value) {
-  std::string text;
-  try {
-    text = value.dump(2);
-  } catch (const nlohmann::json::exception& ex) {
-    throw Error(fmt::format("cannot write '{}': {}", path.string(), ex.what()));
-  }
-  text += '\n';
-  write_text_file(path, text);
 }
 
 }  // namespace demdfn

@@ -1,0 +1,34 @@
+// Parameters of the coordination-number measurements made at every measurement stage of a run
+// (measure/, inversion/): a coordination map per window size and, when the run has fractures,
+// the crack inversion and window sweep against them.
+#pragma once
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace demdfn {
+
+struct MeasureParams {
+  std::vector<double> window_ratios;  // R_w / 2R; empty: no measurement
+  std::vector<double> map_ratios;     // maps written for these R_w / 2R; empty: window_ratios
+  std::string rule = "paper";         // contact counting rule (measure/contact_counting.hpp)
+  enum class Form { itasca, thornton };
+  Form form = Form::itasca;
+  double spacing_factor = 2.0;  // window spacing / R_w (2: tangent circles)
+  // Windows closer than this to the sample boundary (in mean particle diameters) are flagged
+  // as cut and kept out of crack detection: boundary disks have fewer contacts.
+  double margin = 1.0;
+  bool invert = true;  // with fractures: invert each map and sweep the window sizes
+  // Crack extraction from the binarised map: 8-connected components, or skeleton branches
+  // joined through junctions (for crossed and bent cracks; inversion/skeleton.hpp).
+  enum class Extraction { components, skeleton };
+  Extraction extraction = Extraction::components;
+  double tolerance = 0.05;  // optimal-window criterion (docs/coordination.md)
+
+  bool operator==(const MeasureParams&) const = default;
+};
+
+std::string_view name_of(MeasureParams::Form form);
+std::string_view name_of(MeasureParams::Extraction extraction);
+
+}  // namespace demdfn
