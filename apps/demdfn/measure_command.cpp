@@ -13,6 +13,7 @@
 #include "commands.hpp"
 #include "core/error.hpp"
 #include "dfn/fracture_io.hpp"
+#include "inversion/stage_measurement.hpp"
 #include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
@@ -102,16 +103,19 @@ void run_measure(const MeasureArgs& a) {
   const double mean_r = m.mean_radius();
   const double rw = a.window ? *a.window : window_radius_from_ratio(*a.ratio, mean_r);
   const Domain sample = sample_of(a, m);
-  const WindowLayout layout =
-      grid_layout(sample, {rw, a.spacing.value_or(0.0), a.margin_ratio * 2.0 * mean_r});
-  const CoordinationMap map = measure_map(m, layout, w);
-  fs::create_directories(a.out);
-  const fs::path out = a.out;
   std::optional<FractureSet> truth;
   if (!a.fractures.empty()) truth = read_fractures(a.fractures);
-  std::vector<MauldonEstimate> mauldon;
-  if (truth) mauldon = mauldon_on_windows(*truth, layout, sample);
-  write_map_csv(out / "coordination_map.csv", map, truth ? &mauldon : nullptr);
+  InversionOptions io;
+  io.skeleton = a.skeleton;
+  const WindowMeasurer measurer(m, w);
+  const StageMeasurement stage =
+      measure_stage(measurer, sample, {rw, a.spacing.value_or(0.0), a.margin_ratio * 2.0 * mean_r},
+                    truth ? &*truth : nullptr, &io);
+  const CoordinationMap& map = stage.map;
+  const WindowLayout& layout = map.layout;
+  fs::create_directories(a.out);
+  const fs::path out = a.out;
+  write_map_csv(out / "coordination_map.csv", map, truth ? &stage.mauldon : nullptr);
   write_map_png(out / "coordination_map.png", map, truth ? &*truth : nullptr);
   write_map_vti(out / "coordination_map.vti", map);
   nlohmann::json j{{"rule", to_string(w.rule)},
@@ -123,10 +127,8 @@ void run_measure(const MeasureArgs& a) {
                    {"nx", layout.nx},
                    {"ny", layout.ny},
                    {"global", tally_json(global_coordination(m, w.rule))}};
-  if (truth) {
-    InversionOptions io;
-    io.skeleton = a.skeleton;
-    const MapInversion inv = invert_map(map, *truth, io);
+  if (stage.inversion) {
+    const MapInversion& inv = *stage.inversion;
     j["inversion"] = inversion_json(inv.result);
     j["inversion"]["matrix_value"] = inv.binary.matrix_value;
     j["inversion"]["threshold"] = inv.binary.threshold;

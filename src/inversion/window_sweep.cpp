@@ -22,24 +22,6 @@ std::vector<double> default_window_ratios() {
   return r;
 }
 
-MapInversion invert_map(const CoordinationMap& map, const FractureSet& truth,
-                        const InversionOptions& options) {
-  MapInversion inv;
-  const WindowLayout& l = map.layout;
-  inv.raster = {l.nx, l.ny, l.x0, l.y0, l.spacing};
-  inv.binary = binarise(map.values(), map.usable(options.include_cut_windows), options.threshold);
-  std::vector<ExtractedCrack> cracks;
-  if (options.skeleton) {
-    SkeletonOptions so = options.skeleton_options;
-    so.length = options.length;
-    cracks = skeleton_cracks(inv.binary.cracked, inv.raster, so);
-  } else {
-    cracks = extract_cracks(inv.binary.cracked, inv.raster, options.min_cells, options.length);
-  }
-  inv.result = match_cracks(std::move(cracks), inv.raster, truth, options.match);
-  return inv;
-}
-
 std::vector<double> SweepResult::ratios() const {
   std::vector<double> v;
   for (const SweepPoint& p : points) v.push_back(p.ratio);
@@ -62,14 +44,14 @@ SweepResult run_window_sweep(const StateView& model, const Domain& sample, const
     SweepPoint p;
     p.ratio = ratio;
     p.radius = window_radius_from_ratio(ratio, s.mean_radius);
-    const WindowLayout layout =
-        grid_layout(sample, {p.radius, options.spacing_factor * p.radius, options.margin});
-    const CoordinationMap map = measure_map(measurer, layout);
-    p.inversion = invert_map(map, truth, options.inversion);
-    p.windows = layout.size();
+    StageMeasurement m = measure_stage(
+        measurer, sample, {p.radius, options.spacing_factor * p.radius, options.margin}, &truth,
+        &options.inversion);
+    p.inversion = std::move(*m.inversion);
+    p.windows = m.map.layout.size();
     p.cracked = p.inversion.binary.cracked_count;
     p.error = p.inversion.result.dfn_error;
-    for (const MauldonEstimate& e : mauldon_on_windows(truth, layout, sample)) {
+    for (const MauldonEstimate& e : m.mauldon) {
       if (!std::isfinite(e.p21)) continue;
       ++p.mauldon_windows;
       p.mauldon_n += e.ends_inside;

@@ -1,42 +1,21 @@
 // Window sweep (SPEC section 6): one model state measured with a list of window sizes
 // R_w/2R (default 0.5, 0.6, ..., 1.6; R the mean particle radius), each map binarised,
 // its cracks extracted and matched to the true DFN. The error curve is the DFN relative
-// length error per window size; the optimal window follows both criteria of
+// length error per window size; each size is one measure_stage() (stage_measurement.hpp).
+// The optimal window follows both criteria of
 // optimal_window.hpp. Its files (a CSV with one row per size, a PNG of the curve with the
 // chosen points, JSON): output/sweep_outputs.hpp.
 #pragma once
 #include <string>
 #include <vector>
 
-#include "inversion/binarise.hpp"
-#include "inversion/crack_matching.hpp"
+#include "inversion/map_inversion.hpp"
 #include "inversion/optimal_window.hpp"
-#include "inversion/skeleton.hpp"
-#include "measure/coordination_map.hpp"
+#include "inversion/stage_measurement.hpp"
 
 namespace demdfn {
 
 std::vector<double> default_window_ratios();  // 0.5, 0.6, ..., 1.6
-
-struct InversionOptions {
-  ThresholdOptions threshold;
-  MatchOptions match;
-  bool include_cut_windows = false;  // cut windows take part in detection
-  std::size_t min_cells = 1;
-  LengthEstimator length = LengthEstimator::centres_plus_spacing;
-  bool skeleton = false;  // skeleton-based extraction (skeleton.hpp) instead of components
-  SkeletonOptions skeleton_options;
-};
-
-struct MapInversion {
-  Binarisation binary;
-  InversionResult result;
-  RasterGeometry raster;
-};
-
-// Binarises, extracts and matches one map.
-MapInversion invert_map(const CoordinationMap& map, const FractureSet& truth,
-                        const InversionOptions& options = {});
 
 struct SweepOptions {
   std::vector<double> ratios = default_window_ratios();

@@ -17,7 +17,6 @@
 #include "coupling/fracture_coupling.hpp"
 #include "dfn/dfn_spec.hpp"
 #include "dfn/fracture_io.hpp"
-#include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
@@ -25,15 +24,13 @@
 #include "job/image_entries.hpp"
 #include "lab/lab_test.hpp"
 #include "measure/contact_counting.hpp"
-#include "measure/coordination_map.hpp"
 #include "measure/window_layout.hpp"
 #include "output/aperture_outputs.hpp"
 #include "output/lab_outputs.hpp"
-#include "output/map_outputs.hpp"
 #include "output/model_summary.hpp"
 #include "output/model_vtk.hpp"
+#include "output/stage_outputs.hpp"
 #include "output/state_tables.hpp"
-#include "output/sweep_outputs.hpp"
 #include "solver/model_builder.hpp"
 #include "solver/runner.hpp"
 #include "solver/time_step.hpp"
@@ -211,47 +208,11 @@ struct Job {
     write_checkpoint((dir / "state.bin").string(), h, w.bytes());
   }
 
-  // The configured coordination-number measurements of one stage's state (docs/coordination.md):
-  // a map per window size and, with fractures, the inversion sweep against them.
+  // The configured coordination-number measurements of one stage's state
+  // (docs/coordination.md): a map per window size and, with fractures, the inversion sweep.
   void measure_stage(const fs::path& dir, const Model& state, const std::string& name) const {
-    const MeasureParams& mc = config.measure;
-    if (mc.window_ratios.empty()) return;
-    WindowOptions window;
-    window.rule = *count_rule_from_name(mc.rule);
-    window.form = mc.form == MeasureParams::Form::thornton ? CoordinationForm::thornton
-                                                           : CoordinationForm::itasca;
-    const Domain sample = packed_domain(state, sample_domain());
-    const double mean_r = state.mean_radius();
-    const fs::path maps = dir / "maps";
-    fs::create_directories(maps);
-    for (double ratio : mc.map_ratios.empty() ? mc.window_ratios : mc.map_ratios) {
-      WindowLayoutOptions layout_options;
-      layout_options.radius = window_radius_from_ratio(ratio, mean_r);
-      layout_options.spacing = mc.spacing_factor * layout_options.radius;
-      layout_options.margin = mc.margin * 2.0 * mean_r;
-      const WindowLayout layout = grid_layout(sample, layout_options);
-      const CoordinationMap map = measure_map(state, layout, window);
-      const std::string stem = fmt::format("coordination_rw{:.2f}", ratio);
-      std::vector<MauldonEstimate> mauldon;
-      if (!fractures.fractures.empty()) mauldon = mauldon_on_windows(fractures, layout, sample);
-      write_map_csv(maps / (stem + ".csv"), map, mauldon.empty() ? nullptr : &mauldon);
-      write_map_png(maps / (stem + ".png"), map, fractures.fractures.empty() ? nullptr : &fractures,
-                    fmt::format("stage '{}': coordination number, R_w/2R = {:.2f}", name, ratio));
-      write_map_vti(maps / (stem + ".vti"), map);
-    }
-    if (!mc.invert || fractures.fractures.empty()) return;
-    SweepOptions sweep_options;
-    sweep_options.ratios = mc.window_ratios;
-    sweep_options.spacing_factor = mc.spacing_factor;
-    sweep_options.margin = mc.margin * 2.0 * mean_r;
-    sweep_options.window = window;
-    sweep_options.tolerance = mc.tolerance;
-    sweep_options.inversion.skeleton = mc.extraction == MeasureParams::Extraction::skeleton;
-    const SweepResult sweep = run_window_sweep(state, sample, fractures, sweep_options);
-    write_sweep_csv(dir / "window_sweep.csv", sweep);
-    write_sweep_png(dir / "window_sweep.png", sweep,
-                    fmt::format("stage '{}': crack length error", name));
-    write_json(dir / "window_sweep.json", sweep_json(sweep));
+    write_stage_measurements(dir, state, packed_domain(state, sample_domain()), fractures,
+                             config.measure, name);
   }
 
   void save_checkpoint() const {

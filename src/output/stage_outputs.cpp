@@ -1,0 +1,53 @@
+#include "output/stage_outputs.hpp"
+
+#include <fmt/format.h>
+
+#include "inversion/stage_measurement.hpp"
+#include "inversion/window_sweep.hpp"
+#include "io/json_file.hpp"
+#include "measure/contact_counting.hpp"
+#include "output/map_outputs.hpp"
+#include "output/sweep_outputs.hpp"
+
+namespace demdfn {
+
+void write_stage_measurements(const std::filesystem::path& dir, const StateView& state,
+                              const Domain& sample, const FractureSet& fractures,
+                              const MeasureParams& mc, const std::string& name) {
+  if (mc.window_ratios.empty()) return;
+  WindowOptions window;
+  window.rule = *count_rule_from_name(mc.rule);
+  window.form = mc.form == MeasureParams::Form::thornton ? CoordinationForm::thornton
+                                                         : CoordinationForm::itasca;
+  const double mean_r = state.mean_radius();
+  const bool truth = !fractures.fractures.empty();
+  const std::filesystem::path maps = dir / "maps";
+  std::filesystem::create_directories(maps);
+  const WindowMeasurer measurer(state, window);
+  for (double ratio : mc.map_ratios.empty() ? mc.window_ratios : mc.map_ratios) {
+    const double radius = window_radius_from_ratio(ratio, mean_r);
+    const StageMeasurement m = measure_stage(
+        measurer, sample, {radius, mc.spacing_factor * radius, mc.margin * 2.0 * mean_r},
+        truth ? &fractures : nullptr);
+    const std::string stem = fmt::format("coordination_rw{:.2f}", ratio);
+    write_map_csv(maps / (stem + ".csv"), m.map, truth ? &m.mauldon : nullptr);
+    write_map_png(maps / (stem + ".png"), m.map, truth ? &fractures : nullptr,
+                  fmt::format("stage '{}': coordination number, R_w/2R = {:.2f}", name, ratio));
+    write_map_vti(maps / (stem + ".vti"), m.map);
+  }
+  if (!mc.invert || !truth) return;
+  SweepOptions sweep_options;
+  sweep_options.ratios = mc.window_ratios;
+  sweep_options.spacing_factor = mc.spacing_factor;
+  sweep_options.margin = mc.margin * 2.0 * mean_r;
+  sweep_options.window = window;
+  sweep_options.tolerance = mc.tolerance;
+  sweep_options.inversion.skeleton = mc.extraction == MeasureParams::Extraction::skeleton;
+  const SweepResult sweep = run_window_sweep(state, sample, fractures, sweep_options);
+  write_sweep_csv(dir / "window_sweep.csv", sweep);
+  write_sweep_png(dir / "window_sweep.png", sweep,
+                  fmt::format("stage '{}': crack length error", name));
+  write_json(dir / "window_sweep.json", sweep_json(sweep));
+}
+
+}  // namespace demdfn
