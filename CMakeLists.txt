@@ -42,6 +42,10 @@ add_library(demdfn_opencv INTERFACE)
 target_include_directories(demdfn_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 target_link_libraries(demdfn_opencv INTERFACE ${OPENCV_LIBRARIES})
 
+# GDAL/OGR (Debian's libgdal-dev ships GDAL's CMake package): GIS trace maps and target
+# areas (Shapefile, GeoPackage, ...), their CRS, and GIS exports of networks.
+find_package(GDAL CONFIG REQUIRED)
+
 add_library(demdfn_warnings INTERFACE)
 target_compile_options(demdfn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion)
@@ -63,7 +67,7 @@ add_library(demdfn::lib ALIAS demdfn_lib)
 target_include_directories(demdfn_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(demdfn_lib
   PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus demdfn_opencv demdfn_warnings)
+  PRIVATE tomlplusplus::tomlplusplus demdfn_opencv GDAL::GDAL demdfn_warnings)
 target_compile_definitions(demdfn_lib PUBLIC DEMDFN_VERSION="${PROJECT_VERSION}")
 
 # The command-line program: one file per subcommand group, each registering itself in main.cpp.

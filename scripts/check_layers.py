@@ -20,7 +20,7 @@ LAYERS = [
     ["core"],                       # vectors, errors, rng, hashing, CSR, columns, threads, grid
     ["io", "plot", "raster"],       # formats, figures and rasters that know nothing of the model
     ["dfn", "particles"],           # fracture networks; disks and regular packings
-    ["bonds"],                      # bond store and law, bond creation from a particle store
+    ["bonds", "dfn_figures"],       # bond store, law and creation; figures of fracture networks
     ["contact"],                    # contact lists, laws, walls, joint set, contact parameters
     ["measure"],                    # coordination numbers and windows on a model's stores
     ["solver", "inversion", "imaging"],  # the model and its step; map inversion; image -> DFN

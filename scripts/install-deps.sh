@@ -10,4 +10,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libomp-dev \
   libgtest-dev libgmock-dev libbenchmark-dev \
   libopencv-imgproc-dev libopencv-imgcodecs-dev \
+  libgdal-dev gdal-bin \
   python3 python3-vtk9 >/dev/null

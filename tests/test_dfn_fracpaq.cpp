@@ -62,14 +62,14 @@ TEST(DfnFracPaq, IyxTestFileHasFiveCrossingsAndNoAbutments) {
   // (16..85 at y = 48.5) crosses it too; three stop 0.5 short of it (no contact) and four
   // are isolated: X = 5, Y = 0, I = 2 x 13.
   const FractureSet set = read_fractures(fracpaq_dir() + "/IYXtest1_converted.txt");
-  const Topology t = classify_nodes(set);
+  const Topology t = build_topology(set, {0.0, std::nullopt, false});
   EXPECT_EQ(t.x_nodes, 5u);
   EXPECT_EQ(t.y_nodes, 0u);
   EXPECT_EQ(t.i_nodes, 26u);
   // With a tolerance of 0.6, the trace stopping 0.5 short of the vertical one (y = 60.5) and
   // the one overshooting it by 0.5 (y = 53.5) both abut it: Y = 2, that crossing is no
   // longer an X, and two ends are no longer free.
-  const Topology loose = classify_nodes(set, 0.6);
+  const Topology loose = build_topology(set, {0.6, std::nullopt, false});
   EXPECT_EQ(loose.y_nodes, 2u);
   EXPECT_EQ(loose.x_nodes, 4u);
   EXPECT_EQ(loose.i_nodes, 24u);

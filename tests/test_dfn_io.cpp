@@ -206,9 +206,16 @@ TEST(DfnIo, GeoJsonMultiLineStringsAndPolygonAreas) {
     "geometry": {"type": "Point", "coordinates": [0, 0]}}]})",
                FractureFormat::geojson,
                "features[0].geometry.type: unsupported geometry type 'Point'");
+  // Any other outline is a polygon area.
+  const FractureSet tri = parse(R"({"type": "FeatureCollection", "features": [{"type": "Feature",
+    "properties": {}, "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [3, 8], [0, 0]]]}}]})",
+                                FractureFormat::geojson);
+  ASSERT_TRUE(tri.domain.has_value());
+  EXPECT_EQ(tri.domain->shape, Domain::Shape::polygon);
+  EXPECT_DOUBLE_EQ(tri.domain->area(), 40.0);
   expect_error(R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
-    "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [3, 8], [0, 0]]]}}]})",
-               FractureFormat::geojson, "axis-aligned rectangle");
+    "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [10, 0], [20, 0], [0, 0]]]}}]})",
+               FractureFormat::geojson, "has no area");
 }
 
 TEST(DfnIo, FracPaqLineEndingsSeparatorsAndTrailingSeparators) {

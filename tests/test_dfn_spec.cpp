@@ -149,6 +149,42 @@ TEST(DfnSpec, FileEntriesResolvePathsAndTransform) {
   EXPECT_EQ(s.fractures[2].id, 2);  // ids continue across entries
 }
 
+// flip_y: auto (the default) mirrors a FracPaQ file (image coordinates, y down) and keeps a
+// GeoJSON map (y up); yes and no force it; true and false as before.
+TEST(DfnSpec, FileEntriesFlipImageLikeFilesByDefault) {
+  const std::string dir = test::output_dir() + "/spec_flip";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/t.txt") << "0 0 10 0\n0 0 0 5\n";
+  std::ofstream(dir + "/t.geojson")
+      << R"({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
+        "geometry": {"type": "LineString", "coordinates": [[0, 0], [10, 0]]}},
+        {"type": "Feature", "properties": {},
+        "geometry": {"type": "LineString", "coordinates": [[0, 0], [0, 5]]}}]})";
+  auto first_point = [&](const std::string& file, const std::string& flip) {
+    const std::string toml = "kind = \"file\"\npath = \"" + file + "\"\n" +
+                             (flip.empty() ? "" : "flip_y = " + flip + "\n");
+    return build_fractures(parse_dfn_spec_string(toml, dir + "/cfg.toml"), kSample)
+        .fractures[0]
+        .points[0];
+  };
+  EXPECT_EQ(first_point("t.txt", ""), (Vec2{0, 5}));  // mirrored within its box [0, 5]
+  EXPECT_EQ(first_point("t.txt", "\"auto\""), (Vec2{0, 5}));
+  EXPECT_EQ(first_point("t.txt", "\"no\""), (Vec2{0, 0}));
+  EXPECT_EQ(first_point("t.txt", "false"), (Vec2{0, 0}));
+  EXPECT_EQ(first_point("t.geojson", ""), (Vec2{0, 0}));
+  EXPECT_EQ(first_point("t.geojson", "\"yes\""), (Vec2{0, 5}));
+  EXPECT_EQ(first_point("t.geojson", "true"), (Vec2{0, 5}));
+  try {
+    parse_dfn_spec_string("kind = \"file\"\npath = \"t.txt\"\nflip_y = \"up\"\n",
+                          dir + "/cfg.toml");
+    ADD_FAILURE() << "flip_y = \"up\" accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("line 3, column 10: [[dfn]] flip_y: flip-y 'up'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 void expect_error(const std::string& toml, const std::string& fragment) {
   try {
     parse_dfn_spec_string(toml, "cfg.toml");

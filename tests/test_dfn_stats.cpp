@@ -1,4 +1,4 @@
-// Fracture-set statistics and topology on hand-made networks.
+// Fracture-set statistics on hand-made networks (topology: test_dfn_topology.cpp).
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
@@ -9,52 +9,6 @@
 
 namespace demdfn {
 namespace {
-
-TEST(DfnTopology, CrossingAbuttingAndIsolatedTraces) {
-  // A: horizontal 0..10 at y = 5; B crosses A (X); C ends on A from above (Y, T junction);
-  // D and E meet end to end at (20, 20) (one Y node); F isolated (two I nodes).
-  const FractureSet s = explicit_segments({{0, 5, 10, 5},
-                                           {3, 0, 3, 10},
-                                           {7, 5, 7, 9},
-                                           {15, 20, 20, 20},
-                                           {20, 20, 22, 25},
-                                           {30, 30, 31, 31}});
-  const Topology t = classify_nodes(s);
-  EXPECT_EQ(t.x_nodes, 1u);
-  EXPECT_EQ(t.y_nodes, 2u);
-  // Free ends: A (2), B (2), C top (1), D left (1), E top (1), F (2).
-  EXPECT_EQ(t.i_nodes, 9u);
-  EXPECT_DOUBLE_EQ(t.connections_per_line, 4.0 * 3.0 / 11.0);
-  EXPECT_DOUBLE_EQ(t.branches, 0.5 * (9 + 6 + 4));
-  bool found_x = false;
-  for (const auto& n : t.nodes)
-    if (n.type == NodeType::X) {
-      found_x = true;
-      EXPECT_DOUBLE_EQ(n.position.x, 3.0);
-      EXPECT_DOUBLE_EQ(n.position.y, 5.0);
-    }
-  EXPECT_TRUE(found_x);
-}
-
-TEST(DfnTopology, CrossingAtAPolylineVertexCountsOnce) {
-  FractureSet s = explicit_segments({{0, 5, 10, 5}});
-  Fracture p;
-  p.id = 1;
-  p.points = {Vec2{4, 0}, Vec2{5, 5}, Vec2{6, 10}};  // passes through A at its vertex (5, 5)
-  s.fractures.push_back(p);
-  const Topology t = classify_nodes(s);
-  EXPECT_EQ(t.x_nodes, 1u);
-  EXPECT_EQ(t.y_nodes, 0u);
-  EXPECT_EQ(t.i_nodes, 4u);
-}
-
-TEST(DfnTopology, AreaRestrictsTheNodesCounted) {
-  const FractureSet s = explicit_segments({{0, 5, 10, 5}, {3, 0, 3, 10}, {8, 0, 8, 10}});
-  const Domain left = Domain::rectangle(0, 0, 5, 10);
-  const Topology t = classify_nodes(s, 0.0, &left);
-  EXPECT_EQ(t.x_nodes, 1u);
-  EXPECT_EQ(t.i_nodes, 3u);  // (0,5), (3,0), (3,10)
-}
 
 TEST(DfnStatistics, CountsIntensitiesAndDistributions) {
   // Inside [0, 10]^2: a 4-long horizontal trace, a 2-long vertical one, one at 45 degrees of

@@ -82,7 +82,7 @@ void expect_junctions(const RoundTrip& rt, double tol) {
     f.points = p;
     truth.fractures.push_back(f);
   }
-  const Topology topo = classify_nodes(truth, 1e-6);
+  const Topology topo = build_topology(truth, {1e-6, std::nullopt, false});
   std::size_t x = 0, y = 0;
   for (const TopologyNode& n : topo.nodes) {
     if (n.type == NodeType::I) continue;
@@ -122,7 +122,7 @@ TEST(ImagingRoundTrip, CrossedFracturesKeepXAndYJunctions) {
   expect_junctions(rt, 2.0);
   // The DFN's own topology (dfn/topology.hpp) sees the same X and Y nodes: crossing traces
   // share the X node as a vertex, abutting ones end on the through-going trace's vertex.
-  const Topology topo = classify_nodes(rt.result.dfn, 1e-9);
+  const Topology topo = build_topology(rt.result.dfn, {1e-9, std::nullopt, false});
   EXPECT_EQ(topo.x_nodes, 3u);
   EXPECT_EQ(topo.y_nodes, 2u);
   EXPECT_EQ(topo.i_nodes, 12u);

@@ -133,6 +133,39 @@ TEST(StudyPlan, CaseInputsAreWrittenWithTheirSample) {
     for (const Vec2& p : f.points) EXPECT_TRUE(disc.contains(p));
 }
 
+// A trace near the top of its map stays near the top of the disc when the map is a GIS map
+// (y up), and goes to the bottom when the file is image-like (FracPaQ, y down), unless
+// --flip-y says otherwise; the report shows the map as given beside the model.
+TEST(StudyPlan, TraceMapsKeepTheirOrientation) {
+  const auto dir = test_dir("study_plan_orientation");
+  const std::string geojson =
+      testing::write_file(dir / "map.geojson", R"({"type": "FeatureCollection",
+    "features": [{"type": "Feature", "properties": {}, "geometry": {"type": "LineString",
+      "coordinates": [[10, 90], [90, 90]]}},
+    {"type": "Feature", "properties": {}, "geometry": {"type": "LineString",
+      "coordinates": [[50, 0], [50, 100]]}}]})")
+          .string();
+  const std::string txt =
+      testing::write_file(dir / "map.txt", "10 90 90 90\n50 0 50 100\n").string();
+  auto top_trace_y = [&](const std::string& file, FlipY flip, const std::string& name) {
+    StudySettings s;
+    s.case_2.traces = file;
+    s.case_2.flip_y = flip;
+    const StudyPlan p = plan_study(StudyKind::case_2, s, dir / name);
+    EXPECT_EQ(p.case_input.report_pictures.size(), 1u);
+    EXPECT_TRUE(std::filesystem::exists(dir / name / "input" / "map_and_model.png"));
+    for (const Fracture& f : p.case_input.dfn.fractures)
+      if (std::abs(f.points.front().y - f.points.back().y) < 1e-12) return f.points.front().y;
+    ADD_FAILURE() << "no horizontal trace";
+    return 0.0;
+  };
+  const double d = 0.1;  // the preset's disc diameter
+  EXPECT_NEAR(top_trace_y(geojson, FlipY::automatic, "gis"), 0.9 * d, 1e-12);
+  EXPECT_NEAR(top_trace_y(txt, FlipY::automatic, "fracpaq"), 0.1 * d, 1e-12);
+  EXPECT_NEAR(top_trace_y(txt, FlipY::no, "fracpaq_no"), 0.9 * d, 1e-12);
+  EXPECT_NEAR(top_trace_y(geojson, FlipY::yes, "gis_yes"), 0.1 * d, 1e-12);
+}
+
 // A table with two dips: interpolation by hand.
 const char* kTable =
     "model,arrangement,length_m,dip_deg,radius_m,L_over_2R,stage,optimal_ratio,optimal_ratio_knee,"

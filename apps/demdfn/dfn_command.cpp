@@ -3,6 +3,7 @@
 // demdfn::Error (printed by main, exit code 1).
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -14,11 +15,14 @@
 #include "dfn/baecher.hpp"
 #include "dfn/dfn_spec.hpp"
 #include "dfn/fracture_io.hpp"
+#include "dfn/map_crs.hpp"
 #include "dfn/mauldon.hpp"
+#include "dfn/network_export.hpp"
 #include "dfn/placements.hpp"
 #include "dfn/statistics.hpp"
 #include "dfn/statistics_report.hpp"
 #include "dfn/transform.hpp"
+#include "dfn_figures/network_figures.hpp"
 #include "imaging/image_dfn_source.hpp"
 
 namespace demdfn::cli {
@@ -208,36 +212,62 @@ void run_generate(const GenerateArgs& a) {
 
 // ------------------------------------------------------------------------------------ import
 struct ImportArgs {
-  std::string in, out, format;
+  std::string in, out, format, layer, skip_report;
+  std::string flip_y = "auto";
   std::optional<double> scale;
   std::vector<double> offset, fit;
-  bool flip_y = false, skip_invalid = false;
+  bool skip_invalid = false;
 };
 
 void print_import_report(const ImportReport& r) {
   fmt::print("read {} ({}): {} records -> {} fractures, {} segments", r.source, to_string(r.format),
              r.records, r.fractures, r.segments);
   if (r.skipped) fmt::print(", {} skipped", r.skipped);
+  if (r.null_geometries) fmt::print(", {} features without a geometry skipped", r.null_geometries);
   if (r.duplicate_points_removed)
     fmt::print(", {} repeated vertices removed", r.duplicate_points_removed);
   fmt::print("\n");
+  if (r.crs) fmt::print("CRS: {}\n", r.crs->describe());
   for (std::size_t k = 0; k < r.skipped_reasons.size() && k < 5; ++k)
     fmt::print("  skipped: {}\n", r.skipped_reasons[k]);
   if (r.skipped > 5) fmt::print("  ... and {} more\n", r.skipped - 5);
+  if (r.skipped == 0)
+    for (const std::string& why : r.outliers)
+      fmt::print("  warning: {} (give --skip-invalid to skip it)\n", why);
+}
+
+// Every skipped record with its reason, beside the output unless a file is named.
+void write_skip_report(const ImportReport& r, const std::string& named, const std::string& out) {
+  if (r.skipped == 0 && r.outliers.empty() && named.empty()) return;
+  const std::string path = named.empty() ? out + ".skipped.txt" : named;
+  write_text(path, r.skipped_text());
+  fmt::print("wrote the {} skipped records{} with their reasons to {}\n", r.skipped,
+             r.skipped ? "" : " and the flagged ones", path);
+}
+
+ImportOptions import_options(bool skip_invalid, const std::string& layer) {
+  ImportOptions opt;
+  opt.skip_invalid = skip_invalid;
+  opt.layer = layer;
+  return opt;
 }
 
 void run_import(const ImportArgs& a) {
-  ImportOptions opt;
-  opt.skip_invalid = a.skip_invalid;
+  const FlipY flip = parse_flip_y(a.flip_y);
   ImportReport rep;
-  FractureSet set = read_fractures(a.in, format_option(a.format), opt, &rep);
+  FractureSet set =
+      read_fractures(a.in, format_option(a.format), import_options(a.skip_invalid, a.layer), &rep);
   print_import_report(rep);
+  write_skip_report(rep, a.skip_report, a.out);
   CoordinateTransform t;
-  t.flip_y = a.flip_y;
+  t.flip_y = flips(flip, set);
   t.scale = a.scale;
   if (!a.offset.empty()) t.offset = {a.offset[0], a.offset[1]};
   if (!a.fit.empty()) t.fit = std::array<double, 2>{a.fit[0], a.fit[1]};
   if (a.scale && !a.fit.empty()) throw Error("give either --scale or --fit, not both");
+  fmt::print("y axis: {} in the file ({}); --flip-y {}: {}\n", to_string(set.y_axis),
+             set.y_axis == YAxis::down ? "image pixel coordinates" : "map coordinates",
+             to_string(flip), t.flip_y ? "mirrored, y now points up" : "kept as it is");
   TransformReport tr;
   set = transform_fractures(set, t, &tr);
   if (!t.identity())
@@ -249,21 +279,49 @@ void run_import(const ImportArgs& a) {
 
 // ------------------------------------------------------------------------------------- stats
 struct StatsArgs {
-  std::string in, format, json;
+  std::string in, format, json, area_file, layer, network, figures;
   std::vector<double> area, circle_area, circles;
   std::size_t bins = 20, orientation_bins = 18;
-  double tolerance = 0.0;
+  std::optional<double> tolerance;
+  bool chain = false;
 };
+
+// The target area of an area file: its polygons (any format with an area).
+Domain area_from_file(const std::string& path, const FractureSet& traces) {
+  const FractureSet a = read_fractures(path);
+  if (!a.domain)
+    throw Error(
+        fmt::format("--area-file {}: no Polygon or MultiPolygon feature (the target "
+                    "area) in it",
+                    path));
+  if (traces.crs && a.crs && !same_crs(*traces.crs, *a.crs))
+    throw Error(
+        fmt::format("--area-file {}: the area is in {} but the traces are in {}; "
+                    "reproject one of them",
+                    path, a.crs->describe(), traces.crs->describe()));
+  if (traces.crs.has_value() != a.crs.has_value())
+    fmt::print("note: only the {} name a CRS; the other file is taken to be in the same one\n",
+               traces.crs ? "traces" : "area");
+  return *a.domain;
+}
 
 void run_stats(const StatsArgs& a) {
   if (a.circles.size() % 3 != 0) throw Error("--circle takes three numbers each time: cx cy r");
-  const FractureSet set = read_fractures(a.in, format_option(a.format));
+  ImportReport rep;
+  const FractureSet set =
+      read_fractures(a.in, format_option(a.format), import_options(false, a.layer), &rep);
+  if (rep.crs) fmt::print("CRS: {}\n", rep.crs->describe());
   StatisticsOptions opt;
   opt.area = domain_option(a.area, a.circle_area, "--area", "--circle-area");
+  if (!a.area_file.empty()) {
+    if (opt.area) throw Error("give one of --area, --circle-area and --area-file");
+    opt.area = area_from_file(a.area_file, set);
+  }
   opt.length_bins = a.bins;
   opt.orientation_bins = a.orientation_bins;
-  if (!(a.tolerance >= 0.0)) throw Error("--tolerance must be >= 0");
-  opt.node_tolerance = a.tolerance;
+  if (a.tolerance && !(*a.tolerance >= 0.0)) throw Error("--tolerance must be >= 0");
+  opt.node_tolerance = a.tolerance.value_or(-1.0);
+  opt.chain = a.chain;
   const DfnStatistics st = compute_statistics(set, opt);
   std::vector<MauldonCircle> circles;
   for (std::size_t k = 0; k + 2 < a.circles.size(); k += 3)
@@ -273,6 +331,18 @@ void run_stats(const StatsArgs& a) {
   if (!a.json.empty()) {
     write_text(a.json, statistics_json(st, est));
     fmt::print("wrote {}\n", a.json);
+  }
+  if (!a.figures.empty()) {
+    NetworkFigureOptions fo;
+    fo.name = std::filesystem::path(a.in).stem().string();
+    fo.unit = set.crs ? "m" : "map units";
+    const auto files = write_network_figures(set, st, a.figures, fo);
+    fmt::print("wrote {} figures to {}\n", files.size(), a.figures);
+  }
+  if (!a.network.empty()) {
+    const auto files = write_network(st.topology, a.network);
+    fmt::print("wrote the network (traces, branches, nodes{}) to {}\n",
+               st.topology.area ? ", area" : "", files.size() == 1 ? files[0] : a.network);
   }
 }
 
@@ -294,7 +364,8 @@ void add_dfn_commands(CLI::App& app) {
       "dfn", "discrete fracture networks: generate, import, statistics, export, from-image");
   dfn->require_subcommand(1);
   add_dfn_from_image_command(*dfn);
-  const std::string formats = "csv|fracpaq|geojson|json (default: from the extension)";
+  const std::string formats =
+      "csv|fracpaq|geojson|json|shapefile|geopackage|ogr (default: from the extension)";
 
   auto g = std::make_shared<GenerateArgs>();
   CLI::App* gen = dfn->add_subcommand(
@@ -344,8 +415,15 @@ void add_dfn_commands(CLI::App& app) {
   imp->add_option("--scale", im->scale, "multiply coordinates by S");
   imp->add_option("--offset", im->offset, "add X Y after scaling")->expected(2);
   imp->add_option("--fit", im->fit, "fit the bounding box into a W x H sample")->expected(2);
-  imp->add_flag("--flip-y", im->flip_y, "mirror y (image-like coordinates)");
-  imp->add_flag("--skip-invalid", im->skip_invalid, "skip and count malformed records");
+  imp->add_option("--flip-y", im->flip_y,
+                  "auto: mirror y for image-like files whose y points down (FracPaQ), keep GIS "
+                  "maps; yes; no")
+      ->capture_default_str();
+  imp->add_flag("--skip-invalid", im->skip_invalid,
+                "skip malformed records and list each with its reason (--skip-report)");
+  imp->add_option("--skip-report", im->skip_report,
+                  "file listing the skipped records (default: OUT.skipped.txt when any)");
+  imp->add_option("--layer", im->layer, "GIS sources: read only this layer");
   imp->callback([im] { run_import(*im); });
 
   auto st = std::make_shared<StatsArgs>();
@@ -360,8 +438,19 @@ void add_dfn_commands(CLI::App& app) {
       ->take_all();
   sta->add_option("--bins", st->bins, "length histogram bins");
   sta->add_option("--orientation-bins", st->orientation_bins, "orientation bins over [0, 180)");
-  sta->add_option("--tolerance", st->tolerance, "node tolerance for I/Y/X classification");
+  sta->add_option("--area-file", st->area_file,
+                  "target area: the Polygon/MultiPolygon features of a file (GeoJSON, .shp, "
+                  ".gpkg, ...)");
+  sta->add_option("--layer", st->layer, "GIS sources: read the traces of this layer only");
+  sta->add_option("--tolerance", st->tolerance,
+                  "snapping tolerance of the topology (default 1e-6 of the map's diagonal)");
+  sta->add_flag("--chain", st->chain, "join traces meeting end to end (degree-2 points)");
   sta->add_option("--json", st->json, "write the statistics as JSON");
+  sta->add_option("--figures", st->figures,
+                  "write the figures (rose diagrams, I-Y-X and branch triangles, length "
+                  "distributions with fits, P21 map, the network) to this folder");
+  sta->add_option("--network", st->network,
+                  "write traces, branches and nodes for QGIS: FILE.gpkg, or a folder of GeoJSON");
   sta->callback([st] { run_stats(*st); });
 
   auto ex = std::make_shared<ExportArgs>();

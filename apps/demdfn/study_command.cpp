@@ -37,6 +37,7 @@ std::string toml_list(const std::vector<double>& v) {
 
 struct StudyArgs {
   std::string name = "paper", out, config, packing, image, traces;
+  std::string flip_y = "auto";
   std::vector<std::string> set, arrangements;
   std::vector<double> lengths, angles, windows, maps, crop;
   std::optional<double> radius, strain_rate;
@@ -73,6 +74,7 @@ StudySettings settings_from(const StudyArgs& a, const std::vector<StudyKind>& ki
   s.case_1.image = a.image;
   s.case_1.binary_image = a.binary_image;
   traces_case.traces = a.traces;
+  traces_case.flip_y = parse_flip_y(a.flip_y);
   if (a.crop.size() == 4)
     traces_case.crop = std::array<double, 4>{a.crop[0], a.crop[1], a.crop[2], a.crop[3]};
   return s;
@@ -115,6 +117,10 @@ void add_study(CLI::App& app) {
       "--traces", a->traces,
       "case 2 (or case 1 when run alone): a fracture-trace file, e.g. FracPaQ's SD11A.txt");
   c->add_option("--crop", a->crop, "trace map: x0,y0,x1,y1 in the file's units")->delimiter(',');
+  c->add_option("--flip-y", a->flip_y,
+                "trace map: auto (mirror image-like maps whose y points down, e.g. FracPaQ; keep "
+                "GIS maps), yes or no")
+      ->capture_default_str();
   c->add_flag("--keep-states", a->keep_states,
               "keep every model's state files (CSV/VTK, stage states)");
   c->add_flag("--quiet,-q", a->quiet, "no progress lines");

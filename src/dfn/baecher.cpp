@@ -65,6 +65,10 @@ void BaecherParams::validate(const std::string& context) const {
 FractureSet generate_baecher(const BaecherParams& params, const Domain& domain,
                              BaecherReport* report) {
   params.validate("fracture generator");
+  if (domain.shape == Domain::Shape::polygon)
+    throw Error(
+        "fracture generator: baecher: networks are generated in a rectangle or a circle, not "
+        "in a polygon area");
   const Domain region = params.margin > 0.0 ? domain.grown(params.margin) : domain;
   std::vector<OrientationSet> sets = params.sets;
   if (sets.empty()) sets.push_back(OrientationSet{});

@@ -1,15 +1,71 @@
-// Truncation of fractures at a rectangle (Liang-Barsky) or a circle (quadratic roots).
+// Truncation of fractures at a rectangle (Liang-Barsky), a circle (quadratic roots) or a
+// polygon (the segment split where it crosses the rings, each part tested at its middle).
 #include "dfn/clip.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include "dfn/segment_geometry.hpp"
+
 namespace demdfn {
+
+namespace {
+
+std::vector<std::array<double, 2>> polygon_intervals(Vec2 a, Vec2 b, const Domain& domain) {
+  std::vector<double> cuts{0.0, 1.0};
+  for (const auto& ring : domain.rings)
+    for (std::size_t k = 0, j = ring.size() - 1; k < ring.size(); j = k++) {
+      const SegmentIntersection s = intersect_segments(a, b, ring[j], ring[k]);
+      if (s.kind == IntersectionKind::crossing || s.kind == IntersectionKind::touching)
+        cuts.push_back(std::clamp(s.t, 0.0, 1.0));
+      else if (s.kind == IntersectionKind::overlap) {
+        // Along an edge: the overlap's ends, as parameters of ab.
+        const Vec2 d = b - a;
+        const double dd = dot(d, d);
+        if (dd > 0.0) {
+          cuts.push_back(std::clamp(dot(s.point - a, d) / dd, 0.0, 1.0));
+          cuts.push_back(std::clamp(dot(s.point2 - a, d) / dd, 0.0, 1.0));
+        }
+      }
+    }
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<std::array<double, 2>> out;
+  if (a == b) {
+    if (domain.contains(a)) out.push_back({0.0, 1.0});
+    return out;
+  }
+  for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+    const double t0 = cuts[k], t1 = cuts[k + 1];
+    if (!(t1 > t0)) continue;
+    if (!domain.contains(a + (0.5 * (t0 + t1)) * (b - a))) continue;
+    if (!out.empty() && out.back()[1] == t0)
+      out.back()[1] = t1;
+    else
+      out.push_back({t0, t1});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::array<double, 2>> segment_intervals(Vec2 a, Vec2 b, const Domain& domain) {
+  if (domain.shape == Domain::Shape::polygon) return polygon_intervals(a, b, domain);
+  double t0, t1;
+  if (!clip_segment(a, b, domain, t0, t1)) return {};
+  return {{t0, t1}};
+}
 
 bool clip_segment(Vec2 a, Vec2 b, const Domain& domain, double& t0, double& t1) {
   t0 = 0.0;
   t1 = 1.0;
   const Vec2 d = b - a;
+  if (domain.shape == Domain::Shape::polygon) {
+    const auto parts = polygon_intervals(a, b, domain);
+    if (parts.empty()) return false;
+    t0 = parts.front()[0];
+    t1 = parts.back()[1];
+    return true;
+  }
   if (domain.shape == Domain::Shape::rectangle) {
     const double p[4] = {-d.x, d.x, -d.y, d.y};
     const double q[4] = {a.x - domain.x0, domain.x1 - a.x, a.y - domain.y0, domain.y1 - a.y};
@@ -58,24 +114,23 @@ std::vector<Fracture> clip_fracture(const Fracture& f, const Domain& domain,
   };
   for (std::size_t k = 0; k + 1 < f.points.size(); ++k) {
     const Vec2 a = f.points[k], b = f.points[k + 1];
-    double t0, t1;
-    if (!clip_segment(a, b, domain, t0, t1)) {
-      close();
-      continue;
+    const auto parts = segment_intervals(a, b, domain);
+    if (parts.empty()) close();
+    for (const auto& [t0, t1] : parts) {
+      const Vec2 pa = (t0 <= 0.0) ? a : a + t0 * (b - a);
+      const Vec2 pb = (t1 >= 1.0) ? b : a + t1 * (b - a);
+      if (!open || t0 > 0.0) {
+        close();
+        current = Fracture{};
+        current.set = f.set;
+        current.aperture = f.aperture;
+        current.name = f.name;
+        current.points = {pa};
+        open = true;
+      }
+      current.points.push_back(pb);
+      if (t1 < 1.0) close();
     }
-    const Vec2 pa = (t0 <= 0.0) ? a : a + t0 * (b - a);
-    const Vec2 pb = (t1 >= 1.0) ? b : a + t1 * (b - a);
-    if (!open || t0 > 0.0) {
-      close();
-      current = Fracture{};
-      current.set = f.set;
-      current.aperture = f.aperture;
-      current.name = f.name;
-      current.points = {pa};
-      open = true;
-    }
-    current.points.push_back(pb);
-    if (t1 < 1.0) close();
   }
   close();
   return pieces;
@@ -83,11 +138,9 @@ std::vector<Fracture> clip_fracture(const Fracture& f, const Domain& domain,
 
 double length_inside(const Fracture& f, const Domain& domain) {
   double s = 0.0;
-  for (std::size_t k = 0; k + 1 < f.points.size(); ++k) {
-    double t0, t1;
-    if (clip_segment(f.points[k], f.points[k + 1], domain, t0, t1))
+  for (std::size_t k = 0; k + 1 < f.points.size(); ++k)
+    for (const auto& [t0, t1] : segment_intervals(f.points[k], f.points[k + 1], domain))
       s += (t1 - t0) * norm(f.points[k + 1] - f.points[k]);
-  }
   return s;
 }
 

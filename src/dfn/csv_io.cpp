@@ -168,6 +168,7 @@ FractureSet parse_csv(std::string_view text, const std::string& source,
       f.points = {Vec2{xy[0], xy[1]}, Vec2{xy[2], xy[3]}};
       if (has_id) id_line.emplace(id, line.number);
       out.fractures.push_back(std::move(f));
+      report.fracture_sources.push_back(fmt::format("line {}", line.number));
     }
     last_open = true;
   }

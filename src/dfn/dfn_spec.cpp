@@ -411,7 +411,19 @@ DfnSpec parse_dfn_spec(const toml::table& entry, const std::string& source) {
         if (!((*f)[0] > 0.0) || !((*f)[1] > 0.0)) r.fail("fit", "W and H must be > 0");
         spec.file.transform.fit = std::array<double, 2>{(*f)[0], (*f)[1]};
       }
-      spec.file.transform.flip_y = r.boolean("flip_y").value_or(false);
+      if (const toml::node* n = r.node("flip_y")) {
+        if (const auto b = n->as_boolean()) {
+          spec.file.flip = b->get() ? FlipY::yes : FlipY::no;
+        } else if (const auto v = n->as_string()) {
+          try {
+            spec.file.flip = parse_flip_y(v->get());
+          } catch (const Error& e) {
+            r.fail("flip_y", e.what());
+          }
+        } else {
+          r.fail_node(*n, "flip_y", "expected \"auto\", \"yes\", \"no\" (or true / false)");
+        }
+      }
       spec.file.skip_invalid = r.boolean("skip_invalid").value_or(false);
       break;
     }
@@ -529,7 +541,9 @@ FractureSet build_fractures(const DfnSpec& spec, const Domain& domain, std::int6
         ImportOptions opt;
         opt.skip_invalid = spec.file.skip_invalid;
         set = read_fractures(spec.file.path, spec.file.format, opt);
-        set = transform_fractures(set, spec.file.transform);
+        CoordinateTransform t = spec.file.transform;
+        t.flip_y = flips(spec.file.flip, set);
+        set = transform_fractures(set, t);
         std::int64_t k = first_id;
         for (auto& f : set.fractures) f.id = k++;
         if (!set.domain) set.domain = domain;

@@ -14,7 +14,8 @@
 //            min, max, mean, kappa} or [[dfn.sets]] {weight, id, orientation, length};
 //            truncate = true, margin = 0, max_fractures
 //   file:    path (relative to the spec file), format, scale, offset = [x, y],
-//            fit = [W, H], flip_y, skip_invalid, clip = false
+//            fit = [W, H], flip_y = "auto" | "yes" | "no" (or true / false; auto mirrors
+//            files whose y points down, FracPaQ), skip_invalid, clip = false
 //   list:    segments = [[x1, y1, x2, y2], ...], clip = false
 //   image:   path (relative to the spec file), the image pipeline's settings named as the
 //            options of `demdfn dfn from-image` (dfn_image_source.hpp), fit = true |
@@ -44,7 +45,8 @@ namespace demdfn {
 struct DfnFileSource {
   std::string path;  // resolved against the spec file's folder
   std::optional<FractureFormat> format;
-  CoordinateTransform transform;
+  CoordinateTransform transform;  // flip_y there is resolved from `flip` when the file is read
+  FlipY flip = FlipY::automatic;  // auto: mirror files whose y points down (FracPaQ)
   bool skip_invalid = false;
 };
 

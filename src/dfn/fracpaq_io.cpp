@@ -1,6 +1,9 @@
 // FracPaQ node files: one trace (polyline) per line, "x1 y1 x2 y2 ... xn yn". Values are
 // separated by any run of tabs, spaces or commas; trailing separators are allowed; lines end
 // in LF, CRLF or a lone CR; blank lines are ignored. Trace ids are 0, 1, ... in file order.
+// FracPaQ traces maps on images, so its coordinates are pixel-like with y pointing down: the
+// reader says so (YAxis::down), and the writer mirrors y within the traces' bounding box, so
+// that FracPaQ shows a demdfn map the right way up and reading it back restores it.
 #include <fmt/core.h>
 
 #include "core/error.hpp"
@@ -75,16 +78,21 @@ FractureSet parse_fracpaq(std::string_view text, const std::string& source,
     }
     f.id = static_cast<std::int64_t>(out.fractures.size());
     out.fractures.push_back(std::move(f));
+    report.fracture_sources.push_back(fmt::format("line {}", line.number));
   }
+  out.y_axis = YAxis::down;
   return out;
 }
 
 std::string format_fracpaq(const FractureSet& set) {
   std::string out;
+  const Box b = set.bounds();
+  const double mirror = set.y_axis == YAxis::up && !b.empty() ? b.y0 + b.y1 : 0.0;
   for (const auto& f : set.fractures) {
     for (std::size_t k = 0; k < f.points.size(); ++k) {
       if (k) out += '\t';
-      out += fmt::format("{}\t{}", f.points[k].x, f.points[k].y);
+      const double y = set.y_axis == YAxis::up ? mirror - f.points[k].y : f.points[k].y;
+      out += fmt::format("{}\t{}", f.points[k].x, y);
     }
     out += '\n';
   }

@@ -8,8 +8,41 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "dfn/segment_geometry.hpp"
 
 namespace demdfn {
+
+namespace {
+
+double ring_signed_area(const std::vector<Vec2>& ring) {
+  double s = 0.0;
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    const Vec2 a = ring[k] - ring[0], b = ring[(k + 1) % ring.size()] - ring[0];
+    s += cross(a, b);
+  }
+  return 0.5 * s;
+}
+
+// Even-odd ray crossing; points on an edge count as inside (the region is closed).
+bool rings_contain(const std::vector<std::vector<Vec2>>& rings, Vec2 p) {
+  bool inside = false;
+  for (const auto& ring : rings) {
+    for (std::size_t k = 0, j = ring.size() - 1; k < ring.size(); j = k++) {
+      const Vec2 a = ring[j], b = ring[k];
+      if (orient2d(a, b, p) == 0 && p.x >= std::min(a.x, b.x) && p.x <= std::max(a.x, b.x) &&
+          p.y >= std::min(a.y, b.y) && p.y <= std::max(a.y, b.y))
+        return true;
+      if ((a.y > p.y) != (b.y > p.y)) {
+        // The edge straddles the horizontal line through p: is the crossing right of p?
+        const int o = orient2d(a, b, p);
+        if ((b.y > a.y) ? o > 0 : o < 0) inside = !inside;
+      }
+    }
+  }
+  return inside;
+}
+
+}  // namespace
 
 void Box::add(Vec2 p) {
   x0 = std::min(x0, p.x);
@@ -53,45 +86,146 @@ Domain Domain::circle(Vec2 centre, double radius) {
   return d;
 }
 
+Domain Domain::polygon(std::vector<std::vector<Vec2>> rings) {
+  Domain d;
+  d.shape = Shape::polygon;
+  Box b;
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    auto& ring = rings[r];
+    for (Vec2 p : ring)
+      if (!std::isfinite(p.x) || !std::isfinite(p.y))
+        throw Error(fmt::format("domain: polygon ring {} has a non-finite coordinate", r + 1));
+    if (ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+    std::vector<Vec2> distinct;
+    for (Vec2 p : ring)
+      if (distinct.empty() || !(p == distinct.back())) distinct.push_back(p);
+    if (distinct.size() > 1 && distinct.front() == distinct.back()) distinct.pop_back();
+    if (distinct.size() < 3 || ring_signed_area(distinct) == 0.0)
+      throw Error(fmt::format(
+          "domain: polygon ring {} has no area ({} distinct points); a ring needs at least "
+          "three points not on one line",
+          r + 1, distinct.size()));
+    ring = std::move(distinct);
+    for (Vec2 p : ring) b.add(p);
+  }
+  if (rings.empty()) throw Error("domain: a polygon needs at least one ring");
+  d.rings = std::move(rings);
+  d.x0 = b.x0;
+  d.y0 = b.y0;
+  d.x1 = b.x1;
+  d.y1 = b.y1;
+  if (!(d.area() > 0.0)) throw Error("domain: the polygon's holes cover all of it (no area)");
+  return d;
+}
+
 double Domain::area() const {
-  return shape == Shape::rectangle ? (x1 - x0) * (y1 - y0) : std::numbers::pi * radius * radius;
+  switch (shape) {
+    case Shape::rectangle:
+      return (x1 - x0) * (y1 - y0);
+    case Shape::circle:
+      return std::numbers::pi * radius * radius;
+    case Shape::polygon:
+      break;
+  }
+  // Even-odd rule: a ring inside an odd number of other rings is a hole.
+  double a = 0.0;
+  for (std::size_t r = 0; r < rings.size(); ++r) {
+    int depth = 0;
+    for (std::size_t o = 0; o < rings.size(); ++o)
+      if (o != r && rings_contain({rings[o]}, rings[r][0])) ++depth;
+    a += (depth % 2 ? -1.0 : 1.0) * std::abs(ring_signed_area(rings[r]));
+  }
+  return a;
 }
 
 Box Domain::bounds() const {
-  if (shape == Shape::rectangle) return Box{x0, y0, x1, y1};
-  return Box{centre.x - radius, centre.y - radius, centre.x + radius, centre.y + radius};
+  if (shape == Shape::circle)
+    return Box{centre.x - radius, centre.y - radius, centre.x + radius, centre.y + radius};
+  return Box{x0, y0, x1, y1};
 }
 
 double Domain::size() const {
-  return shape == Shape::rectangle ? std::min(x1 - x0, y1 - y0) : 2.0 * radius;
+  return shape == Shape::circle ? 2.0 * radius : std::min(x1 - x0, y1 - y0);
 }
 
 Vec2 Domain::middle() const {
-  return shape == Shape::rectangle ? Vec2{0.5 * (x0 + x1), 0.5 * (y0 + y1)} : centre;
+  return shape == Shape::circle ? centre : Vec2{0.5 * (x0 + x1), 0.5 * (y0 + y1)};
 }
 
 bool Domain::contains(Vec2 p) const {
-  if (shape == Shape::rectangle) return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1;
-  const double dx = p.x - centre.x, dy = p.y - centre.y;
-  return dx * dx + dy * dy <= radius * radius;
+  switch (shape) {
+    case Shape::rectangle:
+      return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1;
+    case Shape::circle: {
+      const double dx = p.x - centre.x, dy = p.y - centre.y;
+      return dx * dx + dy * dy <= radius * radius;
+    }
+    case Shape::polygon:
+      break;
+  }
+  if (p.x < x0 || p.x > x1 || p.y < y0 || p.y > y1) return false;
+  return rings_contain(rings, p);
+}
+
+double Domain::boundary_distance(Vec2 p) const {
+  switch (shape) {
+    case Shape::rectangle: {
+      if (contains(p)) return std::min(std::min(p.x - x0, x1 - p.x), std::min(p.y - y0, y1 - p.y));
+      const double dx = std::max({x0 - p.x, 0.0, p.x - x1}),
+                   dy = std::max({y0 - p.y, 0.0, p.y - y1});
+      return std::hypot(dx, dy);
+    }
+    case Shape::circle:
+      return std::abs(norm(p - centre) - radius);
+    case Shape::polygon:
+      break;
+  }
+  double d = 1e300;
+  for (const auto& ring : rings)
+    for (std::size_t k = 0, j = ring.size() - 1; k < ring.size(); j = k++)
+      d = std::min(d, point_segment_distance(p, ring[j], ring[k]));
+  return d;
 }
 
 bool Domain::contains_disc(Vec2 c, double r) const {
-  if (shape == Shape::rectangle)
-    return c.x - r >= x0 && c.x + r <= x1 && c.y - r >= y0 && c.y + r <= y1;
-  return std::hypot(c.x - centre.x, c.y - centre.y) + r <= radius;
+  switch (shape) {
+    case Shape::rectangle:
+      return c.x - r >= x0 && c.x + r <= x1 && c.y - r >= y0 && c.y + r <= y1;
+    case Shape::circle:
+      return std::hypot(c.x - centre.x, c.y - centre.y) + r <= radius;
+    case Shape::polygon:
+      break;
+  }
+  return contains(c) && boundary_distance(c) >= r;
 }
 
 Domain Domain::grown(double margin) const {
-  if (shape == Shape::rectangle)
-    return rectangle(x0 - margin, y0 - margin, x1 + margin, y1 + margin);
-  return circle(centre, radius + margin);
+  switch (shape) {
+    case Shape::rectangle:
+      return rectangle(x0 - margin, y0 - margin, x1 + margin, y1 + margin);
+    case Shape::circle:
+      return circle(centre, radius + margin);
+    case Shape::polygon:
+      break;
+  }
+  throw Error(
+      "domain: a polygon area cannot be grown by a margin; generate in a rectangle or a "
+      "circle");
 }
 
 std::string Domain::describe() const {
-  if (shape == Shape::rectangle)
-    return fmt::format("rectangle [{}, {}] x [{}, {}]", x0, x1, y0, y1);
-  return fmt::format("circle centre ({}, {}) radius {}", centre.x, centre.y, radius);
+  switch (shape) {
+    case Shape::rectangle:
+      return fmt::format("rectangle [{}, {}] x [{}, {}]", x0, x1, y0, y1);
+    case Shape::circle:
+      return fmt::format("circle centre ({}, {}) radius {}", centre.x, centre.y, radius);
+    case Shape::polygon:
+      break;
+  }
+  std::size_t vertices = 0;
+  for (const auto& r : rings) vertices += r.size();
+  return fmt::format("polygon of {} ring{} ({} vertices) in [{}, {}] x [{}, {}]", rings.size(),
+                     rings.size() == 1 ? "" : "s", vertices, x0, x1, y0, y1);
 }
 
 double Fracture::length() const {
@@ -104,6 +238,10 @@ Box Fracture::bounds() const {
   Box b;
   for (Vec2 p : points) b.add(p);
   return b;
+}
+
+const char* to_string(YAxis axis) {
+  return axis == YAxis::up ? "up" : "down";
 }
 
 double axial_deg(double angle_deg) {

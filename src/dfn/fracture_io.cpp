@@ -1,12 +1,15 @@
-// Format selection and file access for fracture sets; the formats live in csv_io.cpp,
-// fracpaq_io.cpp, json_io.cpp (GeoJSON and demdfn JSON) and vtk_io.cpp.
+// Format selection and file access for fracture sets, and the checks every reader shares
+// (records far outside the map); the formats live in csv_io.cpp, fracpaq_io.cpp, json_io.cpp
+// (GeoJSON and demdfn JSON), ogr_io.cpp (GDAL/OGR sources) and vtk_io.cpp.
 #include "dfn/fracture_io.hpp"
 
 #include <fmt/core.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
+#include <utility>
 
 #include "core/error.hpp"
 #include "dfn/text_input.hpp"
@@ -15,8 +18,83 @@ namespace demdfn {
 
 void ImportReport::note_skip(const std::string& why) {
   ++skipped;
-  if (skipped_reasons.size() < 20) skipped_reasons.push_back(why);
+  skipped_reasons.push_back(why);
 }
+
+std::string ImportReport::skipped_text() const {
+  std::string out = fmt::format(
+      "# {} ({}): {} records read, {} fractures kept, {} records skipped, {} features without "
+      "a geometry\n",
+      source, to_string(format), records, fractures, skipped, null_geometries);
+  for (const std::string& why : skipped_reasons) out += why + "\n";
+  if (skipped == 0)
+    for (const std::string& why : outliers) out += "flagged (kept): " + why + "\n";
+  return out;
+}
+
+namespace {
+
+// The central 98 % of the vertices along one axis, for the outlier check.
+std::pair<double, double> central_range(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) {
+    return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
+  };
+  return {at(0.01), at(0.99)};
+}
+
+// A record whose coordinates lie far outside where nearly all the map is: a typo (a lost
+// decimal point, a swapped column) that would otherwise stretch the extent and the fit. It
+// is flagged, and skipped with skip_invalid.
+void check_outliers(FractureSet& set, const std::string& source, const ImportOptions& options,
+                    ImportReport& report) {
+  std::vector<double> xs, ys;
+  for (const Fracture& f : set.fractures)
+    for (Vec2 p : f.points) {
+      xs.push_back(p.x);
+      ys.push_back(p.y);
+    }
+  if (xs.size() < 100) return;
+  const auto [x0, x1] = central_range(xs);
+  const auto [y0, y1] = central_range(ys);
+  const double wx = std::max(x1 - x0, 1e-9 * std::max(std::abs(x0), std::abs(x1)));
+  const double wy = std::max(y1 - y0, 1e-9 * std::max(std::abs(y0), std::abs(y1)));
+  std::vector<Fracture> kept;
+  std::vector<std::string> kept_sources;
+  for (std::size_t k = 0; k < set.fractures.size(); ++k) {
+    const Fracture& f = set.fractures[k];
+    std::string why;
+    for (Vec2 p : f.points) {
+      if (p.x < x0 - kOutlierSpans * wx || p.x > x1 + kOutlierSpans * wx)
+        why = fmt::format("x = {} while 98 % of the map's vertices lie in x [{}, {}]", p.x, x0, x1);
+      else if (p.y < y0 - kOutlierSpans * wy || p.y > y1 + kOutlierSpans * wy)
+        why = fmt::format("y = {} while 98 % of the map's vertices lie in y [{}, {}]", p.y, y0, y1);
+      if (!why.empty()) break;
+    }
+    const std::string where = k < report.fracture_sources.size() ? report.fracture_sources[k]
+                                                                 : fmt::format("trace {}", k);
+    if (why.empty()) {
+      kept.push_back(f);
+      kept_sources.push_back(where);
+      continue;
+    }
+    const std::string msg = fmt::format(
+        "{}: {}: coordinates far outside the map's extent (more than {} widths beyond it): {}; a "
+        "typo in the row?",
+        source, where, kOutlierSpans, why);
+    report.outliers.push_back(msg);
+    if (options.skip_invalid) {
+      report.note_skip(msg);
+    } else {
+      kept.push_back(f);
+      kept_sources.push_back(where);
+    }
+  }
+  set.fractures = std::move(kept);
+  report.fracture_sources = std::move(kept_sources);
+}
+
+}  // namespace
 
 const char* to_string(FractureFormat format) {
   switch (format) {
@@ -30,17 +108,24 @@ const char* to_string(FractureFormat format) {
       return "json";
     case FractureFormat::vtp:
       return "vtp";
+    case FractureFormat::shapefile:
+      return "shapefile";
+    case FractureFormat::geopackage:
+      return "geopackage";
+    case FractureFormat::ogr:
+      return "ogr";
   }
   return "unknown";
 }
 
 FractureFormat parse_fracture_format(const std::string& name) {
   for (FractureFormat f : {FractureFormat::csv, FractureFormat::fracpaq, FractureFormat::geojson,
-                           FractureFormat::json, FractureFormat::vtp})
+                           FractureFormat::json, FractureFormat::vtp, FractureFormat::shapefile,
+                           FractureFormat::geopackage, FractureFormat::ogr})
     if (name == to_string(f)) return f;
   throw Error(
       fmt::format("unknown fracture format '{}': expected one of csv, fracpaq, geojson, "
-                  "json, vtp",
+                  "json, vtp, shapefile, geopackage, ogr (any vector format GDAL reads)",
                   name));
 }
 
@@ -57,9 +142,12 @@ FractureFormat format_from_path(const std::string& path) {
   if (ext == "geojson") return FractureFormat::geojson;
   if (ext == "json") return FractureFormat::json;
   if (ext == "vtp") return FractureFormat::vtp;
+  if (ext == "shp") return FractureFormat::shapefile;
+  if (ext == "gpkg") return FractureFormat::geopackage;
   throw Error(
       fmt::format("{}: cannot tell the fracture format from the extension '{}': use .csv, "
-                  ".txt (FracPaQ), .geojson, .json or .vtp, or name the format",
+                  ".txt (FracPaQ), .geojson, .json, .shp, .gpkg or .vtp, or name the format "
+                  "(ogr for anything else GDAL reads)",
                   path, ext.empty() ? "(none)" : "." + ext));
 }
 
@@ -87,11 +175,18 @@ FractureSet parse_fractures(std::string_view text, FractureFormat format, const 
     case FractureFormat::vtp:
       throw Error(
           fmt::format("{}: the vtp format is write-only (for ParaView); import csv, "
-                      "fracpaq, geojson or json",
+                      "fracpaq, geojson, json or a GIS file",
                       source));
+    case FractureFormat::shapefile:
+    case FractureFormat::geopackage:
+    case FractureFormat::ogr:
+      throw Error(fmt::format("{}: {} is a file format read by GDAL: read it with read_fractures",
+                              source, to_string(format)));
   }
+  check_outliers(set, source, options, rep);
   rep.fractures = set.size();
   rep.segments = set.segment_count();
+  rep.crs = set.crs;
   return set;
 }
 
@@ -99,6 +194,20 @@ FractureSet read_fractures(const std::string& path, std::optional<FractureFormat
                            const ImportOptions& options, ImportReport* report) {
   const FractureFormat f = format ? *format : format_from_path(path);
   if (f == FractureFormat::vtp) return parse_fractures("", f, path, options, report);
+  if (f == FractureFormat::shapefile || f == FractureFormat::geopackage ||
+      f == FractureFormat::ogr) {
+    ImportReport local;
+    ImportReport& rep = report ? *report : local;
+    rep = ImportReport{};
+    rep.source = path;
+    rep.format = f;
+    FractureSet set = read_ogr(path, f, options, rep);
+    check_outliers(set, path, options, rep);
+    rep.fractures = set.size();
+    rep.segments = set.segment_count();
+    rep.crs = set.crs;
+    return set;
+  }
   const std::string text = read_text_file(path);
   return parse_fractures(text, f, path, options, report);
 }
@@ -115,6 +224,11 @@ std::string format_fractures(const FractureSet& set, FractureFormat format) {
       return format_json(set);
     case FractureFormat::vtp:
       return format_vtp(set);
+    case FractureFormat::shapefile:
+    case FractureFormat::geopackage:
+    case FractureFormat::ogr:
+      throw Error(fmt::format("the {} format is a binary GIS file: write it with write_fractures",
+                              to_string(format)));
   }
   return {};
 }
@@ -122,6 +236,11 @@ std::string format_fractures(const FractureSet& set, FractureFormat format) {
 void write_fractures(const FractureSet& set, const std::string& path,
                      std::optional<FractureFormat> format) {
   const FractureFormat f = format ? *format : format_from_path(path);
+  if (f == FractureFormat::shapefile || f == FractureFormat::geopackage ||
+      f == FractureFormat::ogr) {
+    write_ogr(set, path, f);
+    return;
+  }
   const std::string text = format_fractures(set, f);
   std::ofstream out(path, std::ios::binary);
   if (!out) throw Error(fmt::format("{}: cannot open the file for writing", path));

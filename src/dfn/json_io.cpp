@@ -1,8 +1,10 @@
-// JSON fracture formats: GeoJSON (LineString / MultiLineString features, optional Polygon area)
-// and demdfn's own lossless format:
+// JSON fracture formats: GeoJSON (LineString / MultiLineString features, Polygon /
+// MultiPolygon target area, features without a geometry skipped and counted, the legacy "crs"
+// member QGIS and fractopo write) and demdfn's own lossless format:
 //   {"format": "demdfn-fractures", "version": 1,
 //    "domain": {"shape": "rectangle", "x0":..,"y0":..,"x1":..,"y1":..}
-//            | {"shape": "circle", "centre": [cx, cy], "radius": r},      (optional)
+//            | {"shape": "circle", "centre": [cx, cy], "radius": r}
+//            | {"shape": "polygon", "rings": [[[x, y], ...], ...]},   (optional)
 //    "fractures": [{"id": 0, "set": 0, "points": [[x, y], ...],
 //                   "aperture": a, "name": "..."}, ...]}                  (last two optional)
 // Numbers are written in their shortest round-trip form, so a write/read cycle is exact.
@@ -15,7 +17,10 @@
 #include <set>
 
 #include "core/error.hpp"
+#include "dfn/area_rings.hpp"
+#include "dfn/domain_json.hpp"
 #include "dfn/fracture_io.hpp"
+#include "dfn/map_crs.hpp"
 
 namespace demdfn {
 namespace {
@@ -89,57 +94,20 @@ std::vector<Vec2> line_at(const json& v, const std::string& source, const std::s
   return pts;
 }
 
-// Domain from an area polygon: an axis-aligned rectangle, or a circle given exactly by the
-// "circle": [cx, cy, r] property or approximated by a regular polygon (>= 16 vertices, all
-// within 1 % of their mean distance from the centroid).
-Domain domain_from_polygon(const json& ring, const json* props, const std::string& source,
-                           const std::string& path, ImportReport& report) {
-  if (props && props->is_object() && props->contains("circle")) {
-    const json& c = (*props)["circle"];
-    if (!c.is_array() || c.size() != 3)
-      fail_at(source, path, "property \"circle\" must be [cx, cy, r]");
-    const std::string cp = path + ".properties.circle";
-    return Domain::circle({number_at(c[0], source, cp), number_at(c[1], source, cp)},
-                          number_at(c[2], source, cp));
+// The rings of a Polygon's coordinates (outer boundary, then holes).
+void polygon_rings(const json& coords, const std::string& source, const std::string& path,
+                   ImportReport& report, std::vector<std::vector<Vec2>>& rings) {
+  if (!coords.is_array() || coords.empty())
+    fail_at(source, path, "expected the rings of the polygon [[[x, y], ...], ...]");
+  for (std::size_t k = 0; k < coords.size(); ++k) {
+    const std::string rp = fmt::format("{}[{}]", path, k);
+    std::vector<Vec2> ring = line_at(coords[k], source, rp, report);
+    if (ring.size() > 2 && ring.front() == ring.back()) ring.pop_back();
+    if (ring.size() < 3)
+      fail_at(source, rp,
+              fmt::format("a ring needs at least three distinct positions, found {}", ring.size()));
+    rings.push_back(std::move(ring));
   }
-  std::vector<Vec2> pts = line_at(ring, source, path, report);
-  if (pts.size() > 2 && pts.front().x == pts.back().x && pts.front().y == pts.back().y)
-    pts.pop_back();
-  if (pts.size() == 4) {
-    bool axis = true;
-    for (std::size_t k = 0; k < 4; ++k) {
-      const Vec2 a = pts[k], b = pts[(k + 1) % 4];
-      axis &= (a.x == b.x) != (a.y == b.y);
-    }
-    if (axis) {
-      Box b;
-      for (Vec2 p : pts) b.add(p);
-      return Domain::rectangle(b.x0, b.y0, b.x1, b.y1);
-    }
-  }
-  if (pts.size() >= 16) {
-    Vec2 c;
-    for (Vec2 p : pts) c = c + p;
-    c = (1.0 / static_cast<double>(pts.size())) * c;
-    double mean = 0.0, lo = 1e300, hi = 0.0;
-    for (Vec2 p : pts) {
-      const double r = norm(p - c);
-      mean += r;
-      lo = std::min(lo, r);
-      hi = std::max(hi, r);
-    }
-    mean /= static_cast<double>(pts.size());
-    if (mean > 0.0 && hi - lo <= 0.01 * mean) return Domain::circle(c, mean);
-  }
-  fail_at(source, path,
-          "the area polygon must be an axis-aligned rectangle or a regular polygon of at least 16 "
-          "vertices approximating a circle (or carry the property \"circle\": [cx, cy, r])");
-}
-
-json domain_to_json(const Domain& d) {
-  if (d.shape == Domain::Shape::rectangle)
-    return json{{"shape", "rectangle"}, {"x0", d.x0}, {"y0", d.y0}, {"x1", d.x1}, {"y1", d.y1}};
-  return json{{"shape", "circle"}, {"centre", {d.centre.x, d.centre.y}}, {"radius", d.radius}};
 }
 
 void check_keys(const json& obj, std::initializer_list<const char*> allowed,
@@ -162,6 +130,34 @@ void assign_missing_ids(FractureSet& set, const std::vector<bool>& has_id) {
     if (!has_id[k]) set.fractures[k].id = next++;
 }
 
+// Coordinates in metres: every point of the set and of its area times the CRS's factor.
+void scale_to_metres(FractureSet& set, std::vector<std::vector<Vec2>>& rings, double to_metre) {
+  if (to_metre == 1.0) return;
+  for (auto& f : set.fractures)
+    for (auto& p : f.points) p = to_metre * p;
+  for (auto& ring : rings)
+    for (auto& p : ring) p = to_metre * p;
+}
+
+// The legacy "crs" member ({"type": "name", "properties": {"name": "urn:ogc:def:crs:..."}}).
+std::optional<MapCrs> geojson_crs(const json& root, const std::string& source) {
+  if (!root.contains("crs") || root["crs"].is_null()) return std::nullopt;
+  const json& c = root["crs"];
+  if (!c.is_object() || !c.contains("properties") || !c["properties"].is_object() ||
+      !c["properties"].contains("name") || !c["properties"]["name"].is_string())
+    fail_at(source, "crs",
+            "expected {\"type\": \"name\", \"properties\": {\"name\": \"EPSG:...\"}}");
+  return map_crs(c["properties"]["name"].get<std::string>(), source + ": crs");
+}
+
+// True for a geometry that RFC 7946 allows but that holds nothing: null, or no coordinates.
+bool empty_geometry(const json& feat) {
+  if (!feat.contains("geometry") || feat["geometry"].is_null()) return true;
+  const json& g = feat["geometry"];
+  return g.is_object() && g.contains("coordinates") && g["coordinates"].is_array() &&
+         g["coordinates"].empty();
+}
+
 FractureSet parse_geojson_value(const json& root, const std::string& source,
                                 const ImportOptions& options, ImportReport& report) {
   FractureSet out;
@@ -169,6 +165,7 @@ FractureSet parse_geojson_value(const json& root, const std::string& source,
   std::vector<std::pair<const json*, std::string>> features;  // feature, path
   if (!root.is_object() || !root.contains("type") || !root["type"].is_string())
     fail_at(source, "(root)", "expected a GeoJSON object with a \"type\"");
+  out.crs = geojson_crs(root, source);
   const std::string type = root["type"];
   json wrapped;
   if (type == "FeatureCollection") {
@@ -182,30 +179,40 @@ FractureSet parse_geojson_value(const json& root, const std::string& source,
     wrapped = json{{"type", "Feature"}, {"geometry", root}, {"properties", json::object()}};
     features.emplace_back(&wrapped, "(root)");
   }
-  bool have_area = false;
+  std::vector<std::vector<Vec2>> rings;
+  const json* circle = nullptr;  // the area's "circle": [cx, cy, r] property
+  std::size_t area_features = 0;
   for (const auto& [fp, path] : features) {
     const json& feat = *fp;
     ++report.records;
     try {
       if (!feat.is_object() || feat.value("type", "") != "Feature")
         fail_at(source, path, "expected a Feature object");
+      if (empty_geometry(feat)) {
+        ++report.null_geometries;
+        continue;
+      }
       const json* props = (feat.contains("properties") && feat["properties"].is_object())
                               ? &feat["properties"]
                               : nullptr;
-      if (!feat.contains("geometry") || !feat["geometry"].is_object())
-        fail_at(source, path + ".geometry", "expected a geometry object");
+      if (!feat["geometry"].is_object())
+        fail_at(source, path + ".geometry", "expected a geometry object (or null)");
       const json& geom = feat["geometry"];
       const std::string gtype = geom.value("type", "");
       const std::string gpath = path + ".geometry.coordinates";
       if (!geom.contains("coordinates"))
         fail_at(source, path + ".geometry", "the geometry has no coordinates");
       const json& coords = geom["coordinates"];
-      if (gtype == "Polygon") {
-        if (have_area) fail_at(source, path, "a second area polygon; give at most one");
-        if (!coords.is_array() || coords.empty())
-          fail_at(source, gpath, "expected the rings of the polygon");
-        out.domain = domain_from_polygon(coords[0], props, source, gpath + "[0]", report);
-        have_area = true;
+      if (gtype == "Polygon" || gtype == "MultiPolygon") {
+        if (gtype == "Polygon") {
+          polygon_rings(coords, source, gpath, report, rings);
+        } else {
+          if (!coords.is_array()) fail_at(source, gpath, "expected an array of polygons");
+          for (std::size_t k = 0; k < coords.size(); ++k)
+            polygon_rings(coords[k], source, fmt::format("{}[{}]", gpath, k), report, rings);
+        }
+        if (props && props->contains("circle")) circle = &(*props)["circle"];
+        ++area_features;
         continue;
       }
       std::vector<std::vector<Vec2>> lines;
@@ -218,7 +225,7 @@ FractureSet parse_geojson_value(const json& root, const std::string& source,
       } else {
         fail_at(source, path + ".geometry.type",
                 fmt::format("unsupported geometry type '{}': expected LineString, "
-                            "MultiLineString, or Polygon (the mapped area)",
+                            "MultiLineString, or Polygon / MultiPolygon (the target area)",
                             gtype));
       }
       Fracture proto;
@@ -248,6 +255,8 @@ FractureSet parse_geojson_value(const json& root, const std::string& source,
         f.points = std::move(lines[k]);
         out.fractures.push_back(std::move(f));
         has_id.push_back(id_given && k == 0);
+        report.fracture_sources.push_back(lines.size() == 1 ? path
+                                                            : fmt::format("{}, part {}", path, k));
       }
     } catch (const Error& e) {
       if (!options.skip_invalid) throw;
@@ -255,10 +264,44 @@ FractureSet parse_geojson_value(const json& root, const std::string& source,
     }
   }
   assign_missing_ids(out, has_id);
+  if (out.crs) scale_to_metres(out, rings, out.crs->to_metre);
+  if (circle && area_features == 1) {
+    const json& c = *circle;
+    if (!c.is_array() || c.size() != 3)
+      fail_at(source, "properties.circle", "property \"circle\" must be [cx, cy, r]");
+    const std::string cp = "properties.circle";
+    const double f = out.crs ? out.crs->to_metre : 1.0;
+    out.domain = Domain::circle({f * number_at(c[0], source, cp), f * number_at(c[1], source, cp)},
+                                f * number_at(c[2], source, cp));
+  } else if (!rings.empty()) {
+    try {
+      out.domain = domain_from_rings(std::move(rings));
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}: the target area: {}", source, e.what()));
+    }
+  }
   return out;
 }
 
 }  // namespace
+
+json domain_to_json(const Domain& d) {
+  switch (d.shape) {
+    case Domain::Shape::rectangle:
+      return json{{"shape", "rectangle"}, {"x0", d.x0}, {"y0", d.y0}, {"x1", d.x1}, {"y1", d.y1}};
+    case Domain::Shape::circle:
+      return json{{"shape", "circle"}, {"centre", {d.centre.x, d.centre.y}}, {"radius", d.radius}};
+    case Domain::Shape::polygon:
+      break;
+  }
+  json rings = json::array();
+  for (const auto& ring : d.rings) {
+    json r = json::array();
+    for (Vec2 p : ring) r.push_back({p.x, p.y});
+    rings.push_back(r);
+  }
+  return json{{"shape", "polygon"}, {"rings", rings}};
+}
 
 // Type errors of the JSON library (a string where an object was expected, ...) become
 // demdfn::Error naming the file.
@@ -282,21 +325,23 @@ std::string format_geojson(const FractureSet& set) {
   json features = json::array();
   if (set.domain) {
     const Domain& d = *set.domain;
-    json ring = json::array();
     json props = {{"role", "area"}};
-    if (d.shape == Domain::Shape::rectangle) {
-      ring = {{d.x0, d.y0}, {d.x1, d.y0}, {d.x1, d.y1}, {d.x0, d.y1}, {d.x0, d.y0}};
-    } else {
-      const int n = 128;
-      for (int k = 0; k <= n; ++k) {
-        const double a = 2.0 * std::numbers::pi * (k % n) / n;
-        ring.push_back({d.centre.x + d.radius * std::cos(a), d.centre.y + d.radius * std::sin(a)});
+    if (d.shape == Domain::Shape::circle) props["circle"] = {d.centre.x, d.centre.y, d.radius};
+    json polygons = json::array();
+    for (const auto& part : polygon_parts(d)) {
+      json poly = json::array();
+      for (const auto& ring : part) {
+        json r = json::array();
+        for (Vec2 p : ring) r.push_back({p.x, p.y});
+        r.push_back({ring.front().x, ring.front().y});
+        poly.push_back(r);
       }
-      props["circle"] = {d.centre.x, d.centre.y, d.radius};
+      polygons.push_back(poly);
     }
-    features.push_back({{"type", "Feature"},
-                        {"properties", props},
-                        {"geometry", {{"type", "Polygon"}, {"coordinates", {ring}}}}});
+    const json geometry = polygons.size() == 1
+                              ? json{{"type", "Polygon"}, {"coordinates", polygons[0]}}
+                              : json{{"type", "MultiPolygon"}, {"coordinates", polygons}};
+    features.push_back({{"type", "Feature"}, {"properties", props}, {"geometry", geometry}});
   }
   for (const auto& f : set.fractures) {
     json coords = json::array();
@@ -308,7 +353,17 @@ std::string format_geojson(const FractureSet& set) {
                         {"properties", props},
                         {"geometry", {{"type", "LineString"}, {"coordinates", coords}}}});
   }
-  return json{{"type", "FeatureCollection"}, {"features", features}}.dump(1) + "\n";
+  json root{{"type", "FeatureCollection"}};
+  // The map's CRS, as QGIS and fractopo write it, when the coordinates are still in its unit.
+  if (set.crs && set.crs->to_metre == 1.0 && !set.crs->authority.empty()) {
+    std::string urn = set.crs->authority;
+    const auto colon = urn.find(':');
+    if (colon != std::string::npos)
+      urn = "urn:ogc:def:crs:" + urn.substr(0, colon) + "::" + urn.substr(colon + 1);
+    root["crs"] = {{"type", "name"}, {"properties", {{"name", urn}}}};
+  }
+  root["features"] = features;
+  return root.dump(1) + "\n";
 }
 
 namespace {
@@ -344,8 +399,18 @@ FractureSet parse_json_value(const json& root, const std::string& source,
         fail_at(source, "domain", "a circle needs \"centre\" and \"radius\"");
       out.domain = Domain::circle(position_at(d["centre"], source, "domain.centre"),
                                   number_at(d["radius"], source, "domain.radius"));
+    } else if (shape == "polygon") {
+      check_keys(d, {"shape", "rings"}, source, "domain");
+      if (!d.contains("rings")) fail_at(source, "domain.rings", "missing");
+      std::vector<std::vector<Vec2>> rings;
+      polygon_rings(d["rings"], source, "domain.rings", report, rings);
+      try {
+        out.domain = Domain::polygon(std::move(rings));
+      } catch (const Error& e) {
+        fail_at(source, "domain.rings", e.what());
+      }
     } else {
-      fail_at(source, "domain.shape", "expected \"rectangle\" or \"circle\"");
+      fail_at(source, "domain.shape", "expected \"rectangle\", \"circle\" or \"polygon\"");
     }
   }
   if (!root.contains("fractures") || !root["fractures"].is_array())
@@ -375,6 +440,7 @@ FractureSet parse_json_value(const json& root, const std::string& source,
         fr.name = f["name"];
       }
       out.fractures.push_back(std::move(fr));
+      report.fracture_sources.push_back(path);
     } catch (const Error& e) {
       if (!options.skip_invalid) throw;
       report.note_skip(e.what());

@@ -104,7 +104,29 @@ DfnStatistics compute_statistics(const FractureSet& set, const StatisticsOptions
   st.length_histogram = histogram(lengths, {}, lengths.empty() ? 0.0 : st.length.min,
                                   lengths.empty() ? 1.0 : st.length.max, options.length_bins);
   st.orientation_histogram = histogram(angles, lengths, 0.0, 180.0, options.orientation_bins);
-  if (options.topology) st.topology = classify_nodes(set, options.node_tolerance, &st.area);
+  if (options.topology) {
+    TopologyOptions t;
+    t.tolerance = options.node_tolerance;
+    t.chain = options.chain;
+    // A bounding box is no mapped boundary: its traces are whole, and none end on it as E.
+    if (st.area_source != "bounding box") t.area = st.area;
+    st.topology = build_topology(set, t);
+    const Topology& topo = st.topology;
+    st.p20_nodes = topo.traces_from_nodes / area;
+    st.b20 = static_cast<double>(topo.branches.size()) / area;
+    std::vector<double> tl, bl;
+    for (const Fracture& f : topo.traces.fractures) tl.push_back(f.length());
+    double branch_sum = 0.0;
+    for (const TopologyBranch& b : topo.branches) {
+      bl.push_back(b.length);
+      branch_sum += b.length;
+    }
+    st.b21 = branch_sum / area;
+    st.trace_length = summarise(tl);
+    st.branch_length = summarise(bl);
+    st.trace_length_fit = fit_lengths(tl);
+    st.branch_length_fit = fit_lengths(bl);
+  }
   return st;
 }
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "dfn/domain_json.hpp"
+
 namespace demdfn {
 namespace {
 
@@ -25,13 +27,64 @@ json hist(const Histogram& h) {
 }
 
 json domain_json(const Domain& d) {
-  if (d.shape == Domain::Shape::rectangle)
-    return {{"shape", "rectangle"}, {"x0", d.x0}, {"y0", d.y0},
-            {"x1", d.x1},           {"y1", d.y1}, {"area", d.area()}};
-  return {{"shape", "circle"},
-          {"centre", {d.centre.x, d.centre.y}},
-          {"radius", d.radius},
-          {"area", d.area()}};
+  json j = domain_to_json(d);
+  j["area"] = d.area();
+  return j;
+}
+
+json fit_json(const std::optional<LengthFits>& f) {
+  if (!f) return nullptr;
+  auto comparison = [](const ModelComparison& c) {
+    return json{{"ratio", c.ratio}, {"p", c.p_value}};
+  };
+  return {{"count", f->count},
+          {"tail", f->tail},
+          {"x_min", f->x_min},
+          {"cut_fraction", f->cut_fraction},
+          {"power_law",
+           {{"alpha", f->power_law.alpha},
+            {"sigma", f->power_law.sigma},
+            {"loglikelihood", f->power_law.loglikelihood},
+            {"ks_distance", f->power_law.ks_distance}}},
+          {"lognormal",
+           {{"mu", f->lognormal.mu},
+            {"sigma", f->lognormal.sigma},
+            {"loglikelihood", f->lognormal.loglikelihood},
+            {"ks_distance", f->lognormal.ks_distance}}},
+          {"exponential",
+           {{"lambda", f->exponential.lambda},
+            {"loglikelihood", f->exponential.loglikelihood},
+            {"ks_distance", f->exponential.ks_distance}}},
+          {"power_law_vs_lognormal", comparison(f->power_law_vs_lognormal)},
+          {"power_law_vs_exponential", comparison(f->power_law_vs_exponential)},
+          {"lognormal_vs_exponential", comparison(f->lognormal_vs_exponential)}};
+}
+
+json topology_json(const Topology& t) {
+  json degrees = json::object();
+  for (const auto& [d, n] : t.nodes_by_degree) degrees[std::to_string(d)] = n;
+  json types = json::object();
+  for (std::size_t k = 0; k < kBranchTypes; ++k)
+    types[to_string(static_cast<BranchType>(k))] = t.branch_counts[k];
+  return {{"tolerance", t.tolerance},
+          {"traces", t.traces.size()},
+          {"traces_dropped", t.traces_dropped},
+          {"chained_joins", t.chained_joins},
+          {"i_nodes", t.i_nodes},
+          {"y_nodes", t.y_nodes},
+          {"x_nodes", t.x_nodes},
+          {"e_nodes", t.e_nodes},
+          {"v_nodes", t.v_nodes},
+          {"nodes_by_degree", degrees},
+          {"snapped_ends", t.snapped_ends},
+          {"trimmed_overshoots", t.trimmed_overshoots},
+          {"overlaps", t.overlaps},
+          {"branches", t.branches.size()},
+          {"branch_types", types},
+          {"traces_from_nodes", t.traces_from_nodes},
+          {"branches_from_nodes", t.branches_from_nodes},
+          {"connections_per_line", t.connections_per_line},
+          {"connections_per_branch", t.connections_per_branch}};
 }
 
 }  // namespace
@@ -54,14 +107,14 @@ std::string statistics_json(const DfnStatistics& st, const std::vector<MauldonEs
   j["orientation_resultant"] = st.orientation_resultant;
   j["length_histogram"] = hist(st.length_histogram);
   j["orientation_histogram"] = hist(st.orientation_histogram);
-  const Topology& t = st.topology;
-  j["topology"] = {{"i_nodes", t.i_nodes},
-                   {"y_nodes", t.y_nodes},
-                   {"x_nodes", t.x_nodes},
-                   {"overlaps", t.overlaps},
-                   {"branches", t.branches},
-                   {"connections_per_line", t.connections_per_line},
-                   {"connections_per_branch", t.connections_per_branch}};
+  j["p20_nodes"] = st.p20_nodes;
+  j["b20"] = st.b20;
+  j["b21"] = st.b21;
+  j["trace_length"] = summary(st.trace_length);
+  j["branch_length"] = summary(st.branch_length);
+  j["trace_length_fit"] = fit_json(st.trace_length_fit);
+  j["branch_length_fit"] = fit_json(st.branch_length_fit);
+  j["topology"] = topology_json(st.topology);
   json mc = json::array();
   for (const auto& e : circles)
     mc.push_back({{"centre", {e.circle.centre.x, e.circle.centre.y}},
@@ -93,9 +146,32 @@ std::string statistics_text(const DfnStatistics& st, const std::vector<MauldonEs
       st.orientation.mean, st.orientation.sd, st.orientation.min, st.orientation.max,
       st.orientation_circular_mean, st.orientation_circular_sd);
   const Topology& t = st.topology;
-  o += fmt::format("nodes: I {}  Y {}  X {}  (connections per line {:.4g}, per branch {:.4g})\n",
-                   t.i_nodes, t.y_nodes, t.x_nodes, t.connections_per_line,
-                   t.connections_per_branch);
+  o += fmt::format(
+      "nodes: I {}  Y {}  X {}  E {}  (connections per line {:.4g}, per branch {:.4g}; "
+      "tolerance {:.3g})\n",
+      t.i_nodes, t.y_nodes, t.x_nodes, t.e_nodes, t.connections_per_line, t.connections_per_branch,
+      t.tolerance);
+  std::string types;
+  for (std::size_t k = 0; k < kBranchTypes; ++k)
+    types += fmt::format("{}{} {}", k ? ", " : "", to_string(static_cast<BranchType>(k)),
+                         t.branch_counts[k]);
+  o += fmt::format("branches: {} ({}); P20 from nodes {:.6g}, B20 {:.6g}, B21 {:.6g}\n",
+                   t.branches.size(), types, st.p20_nodes, st.b20, st.b21);
+  for (const auto& [what, fit] :
+       {std::pair{"trace", &st.trace_length_fit}, std::pair{"branch", &st.branch_length_fit}})
+    if (*fit)
+      o += fmt::format(
+          "{} lengths above {:.4g} ({} of {}): power law alpha {:.3g} (D {:.2g}), lognormal mu "
+          "{:.3g} sigma {:.3g} (D {:.2g}), exponential lambda {:.3g} (D {:.2g})\n",
+          what, (*fit)->x_min, (*fit)->tail, (*fit)->count, (*fit)->power_law.alpha,
+          (*fit)->power_law.ks_distance, (*fit)->lognormal.mu, (*fit)->lognormal.sigma,
+          (*fit)->lognormal.ks_distance, (*fit)->exponential.lambda,
+          (*fit)->exponential.ks_distance);
+  if (t.v_nodes)
+    o += fmt::format(
+        "note: {} points where two traces meet end to end (degree 2, no I/Y/X class); give "
+        "--chain to join them into single traces\n",
+        t.v_nodes);
   for (const auto& e : circles)
     o += fmt::format(
         "Mauldon circle ({}, {}) r {}: n = {} ends, m = {} intersections -> P21 = "

@@ -10,6 +10,32 @@
 
 namespace demdfn {
 
+const char* to_string(FlipY flip) {
+  switch (flip) {
+    case FlipY::automatic:
+      return "auto";
+    case FlipY::yes:
+      return "yes";
+    case FlipY::no:
+      return "no";
+  }
+  return "?";
+}
+
+FlipY parse_flip_y(const std::string& value) {
+  if (value == "auto") return FlipY::automatic;
+  if (value == "yes" || value == "true") return FlipY::yes;
+  if (value == "no" || value == "false") return FlipY::no;
+  throw Error(fmt::format(
+      "flip-y '{}': expected auto (mirror y only for image-like maps whose y points down), yes "
+      "or no",
+      value));
+}
+
+bool flips(FlipY flip, const FractureSet& set) {
+  return flip == FlipY::yes || (flip == FlipY::automatic && set.y_axis == YAxis::down);
+}
+
 FractureSet transform_fractures(const FractureSet& set, const CoordinateTransform& t,
                                 TransformReport* report) {
   if (t.scale && t.fit)
@@ -45,6 +71,8 @@ FractureSet transform_fractures(const FractureSet& set, const CoordinateTransfor
     return Vec2{s * p.x + shift.x, s * p.y + shift.y};
   };
   FractureSet out = set;
+  if (!t.identity()) out.crs.reset();
+  if (t.flip_y) out.y_axis = set.y_axis == YAxis::up ? YAxis::down : YAxis::up;
   for (auto& f : out.fractures)
     for (auto& p : f.points) p = map(p);
   if (set.domain) {
@@ -53,8 +81,13 @@ FractureSet transform_fractures(const FractureSet& set, const CoordinateTransfor
       const Vec2 a = map({d.x0, d.y0}), c = map({d.x1, d.y1});
       out.domain = Domain::rectangle(std::min(a.x, c.x), std::min(a.y, c.y), std::max(a.x, c.x),
                                      std::max(a.y, c.y));
-    } else {
+    } else if (d.shape == Domain::Shape::circle) {
       out.domain = Domain::circle(map(d.centre), s * d.radius);
+    } else {
+      auto rings = d.rings;
+      for (auto& ring : rings)
+        for (auto& p : ring) p = map(p);
+      out.domain = Domain::polygon(std::move(rings));
     }
   } else if (t.fit) {
     out.domain = Domain::rectangle(0.0, 0.0, (*t.fit)[0], (*t.fit)[1]);

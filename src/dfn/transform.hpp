@@ -8,13 +8,25 @@
 //      (keeps the aspect ratio); a set without a domain gets [0, W] x [0, H] as its domain;
 //      or scale: x -> s x (about the origin);
 //   3. offset: x -> x + offset.
+// The result has no CRS (its coordinates are no longer the map's) and its y axis points the
+// other way when it was flipped.
 #pragma once
 #include <array>
 #include <optional>
+#include <string>
 
 #include "dfn/fracture.hpp"
 
 namespace demdfn {
+
+// `--flip-y auto|yes|no`: auto mirrors a set whose y axis points down (image pixels, FracPaQ
+// files) and leaves a y-up set (GIS maps, models) as it is.
+enum class FlipY : std::uint8_t { automatic, yes, no };
+const char* to_string(FlipY flip);
+// "auto" | "yes" | "no" (also "true" / "false"); throws demdfn::Error naming the rule.
+FlipY parse_flip_y(const std::string& value);
+// Whether `flip` mirrors `set`.
+bool flips(FlipY flip, const FractureSet& set);
 
 struct CoordinateTransform {
   bool flip_y = false;

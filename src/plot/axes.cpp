@@ -128,4 +128,40 @@ std::pair<double, double> axis_limits(const Axis& axis, double data_lo, double d
   return {lo, hi};
 }
 
+Ticks log_ticks(double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi))
+    throw Error(fmt::format("log axis range [{}, {}] is not finite", lo, hi));
+  if (hi < lo) std::swap(lo, hi);
+  Ticks t;
+  t.step = 1.0;
+  const int first = static_cast<int>(std::floor(lo - kEps)),
+            last = static_cast<int>(std::ceil(hi + kEps));
+  const bool fine = hi - lo < 2.0;
+  for (int d = first; d <= last; ++d)
+    for (double m : fine ? std::vector<double>{1, 2, 5} : std::vector<double>{1}) {
+      const double v = d + std::log10(m);
+      if (v >= lo - kEps && v <= hi + kEps) t.values.push_back(v);
+    }
+  if (t.values.empty()) t.values.push_back(lo);
+  return t;
+}
+
+std::pair<double, double> log_axis_limits(const Axis& axis, double data_lo, double data_hi) {
+  if (!(axis.scale > 0.0)) throw Error("axis scale must be positive");
+  if ((axis.min && !(*axis.min > 0.0)) || (axis.max && !(*axis.max > 0.0)))
+    throw Error(fmt::format("log axis '{}': fixed limits must be positive", axis.label));
+  double lo = 1.0, hi = 10.0;
+  if (std::isfinite(data_lo) && std::isfinite(data_hi) && data_lo > 0.0) {
+    const double l0 = std::log10(data_lo), l1 = std::log10(data_hi);
+    const double pad = l1 > l0 ? axis.padding * (l1 - l0) : 0.5;
+    lo = std::pow(10.0, l0 - pad);
+    hi = std::pow(10.0, l1 + pad);
+  }
+  if (axis.min) lo = *axis.min;
+  if (axis.max) hi = *axis.max;
+  if (!(hi > lo))
+    throw Error(fmt::format("log axis '{}': limits [{}, {}] are empty", axis.label, lo, hi));
+  return {lo, hi};
+}
+
 }  // namespace demdfn::plot

@@ -21,6 +21,8 @@ struct Axis {
   double scale = 1.0;                  // printed value = physical value * scale; must be > 0
   std::optional<double> min{}, max{};  // fixed limits (physical units); unset: from the data
   double padding = 0.05;               // auto limits: fraction of the data span added per side
+  bool log = false;       // logarithmic (line plots): ticks at decades; values <= 0 not drawn
+  bool reversed = false;  // y axis growing downwards (scenes of image-like maps)
 };
 
 // Where the legend goes. Inside positions are corners/edges of the plot area; `best` picks the
@@ -61,5 +63,13 @@ std::string format_number(double value, int significant = 4);
 // 10 % of its magnitude (or 1 when it is 0) on each side. Non-finite data (no data at all)
 // gives [0, 1]. Throws demdfn::Error if the result is empty or the scale is not positive.
 std::pair<double, double> axis_limits(const Axis& axis, double data_lo, double data_hi);
+
+// A logarithmic axis: ticks at the powers of ten inside [lo, hi] (given as log10 of the
+// printed values), with 2 and 5 times them when fewer than three decades show.
+Ticks log_ticks(double log_lo, double log_hi);
+// Limits of a logarithmic axis for positive data in [data_lo, data_hi]: fixed limits where set,
+// otherwise the range widened by `padding` of its span in decades (a single value: by half a
+// decade). Throws demdfn::Error when the data or a fixed limit is not positive.
+std::pair<double, double> log_axis_limits(const Axis& axis, double data_lo, double data_hi);
 
 }  // namespace demdfn::plot

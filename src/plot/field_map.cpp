@@ -54,6 +54,7 @@ Layout make_layout(const FieldMap& m, int width, int height) {
   std::tie(rq.y_lo, rq.y_hi) = axis_limits(ya, m.y0, m.y1);
   rq.x_scale = m.x_axis.scale;
   rq.y_scale = m.y_axis.scale;
+  rq.y_reversed = m.y_axis.reversed;
   rq.equal_aspect = true;
 
   const Style st = Style::for_size(width, height);
@@ -110,13 +111,14 @@ void FieldMap::save_png(const std::string& path, int width, int height) const {
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
       const double v = at(i, j);
+      // Rows go up the picture, or down it on a reversed y axis.
+      const int top = std::min(ey[j], ey[j + 1]), bottom = std::max(ey[j], ey[j + 1]);
       if (!std::isfinite(v)) {
-        fill_no_data(c, ex[i], ey[j + 1], ex[i + 1], ey[j], no_data == NoDataStyle::hatched,
+        fill_no_data(c, ex[i], top, ex[i + 1], bottom, no_data == NoDataStyle::hatched,
                      f.style.unit);
         continue;
       }
-      c.fill_pixels(ex[i], ey[j + 1], ex[i + 1], ey[j],
-                    map_color(color.map, (v - L.bar.lo) / span));
+      c.fill_pixels(ex[i], top, ex[i + 1], bottom, map_color(color.map, (v - L.bar.lo) / span));
     }
   }
   draw_overlays(c, f, overlays);

@@ -87,9 +87,14 @@ Layout make_layout(const LinePlot& plot, int width, int height) {
       throw Error(fmt::format("line plot series '{}': {} x values but {} y values", s.name,
                               s.x.size(), s.y.size()));
   Span xs, ys;
+  // On a log axis only positive values are drawn, so only they set the limits.
+  const auto drawn = [&](double x, double y) {
+    return std::isfinite(x) && std::isfinite(y) && (!plot.x_axis.log || x > 0.0) &&
+           (!plot.y_axis.log || y > 0.0);
+  };
   for (const Series& s : plot.series)
     for (std::size_t k = 0; k < s.x.size(); ++k)
-      if (std::isfinite(s.x[k]) && std::isfinite(s.y[k])) {
+      if (drawn(s.x[k], s.y[k])) {
         xs.add(s.x[k]);
         ys.add(s.y[k]);
       }
@@ -104,10 +109,15 @@ Layout make_layout(const LinePlot& plot, int width, int height) {
   rq.title = plot.title;
   rq.x_label = plot.x_axis.label;
   rq.y_label = plot.y_axis.label;
-  std::tie(rq.x_lo, rq.x_hi) = axis_limits(plot.x_axis, xs.lo, xs.hi);
-  std::tie(rq.y_lo, rq.y_hi) = axis_limits(plot.y_axis, ys.lo, ys.hi);
+  std::tie(rq.x_lo, rq.x_hi) = plot.x_axis.log ? log_axis_limits(plot.x_axis, xs.lo, xs.hi)
+                                               : axis_limits(plot.x_axis, xs.lo, xs.hi);
+  std::tie(rq.y_lo, rq.y_hi) = plot.y_axis.log ? log_axis_limits(plot.y_axis, ys.lo, ys.hi)
+                                               : axis_limits(plot.y_axis, ys.lo, ys.hi);
   rq.x_scale = plot.x_axis.scale;
   rq.y_scale = plot.y_axis.scale;
+  rq.x_log = plot.x_axis.log;
+  rq.y_log = plot.y_axis.log;
+  rq.y_reversed = plot.y_axis.reversed;
 
   const Style st = Style::for_size(width, height);
   for (std::size_t k = 0; k < plot.series.size(); ++k) {
@@ -180,7 +190,8 @@ void LinePlot::save_png(const std::string& path, int width, int height) const {
     if (has_line(s.style)) c.polyline(p, col, st.px(s.width), s.style == LineStyle::dashed);
     if (has_markers(s.style))
       for (const Pixel& q : p)
-        c.marker(s.marker, q, st.px(s.marker_size), col, colors::white, std::max(1.0, st.px(1)));
+        if (std::isfinite(q.x) && std::isfinite(q.y))
+          c.marker(s.marker, q, st.px(s.marker_size), col, colors::white, std::max(1.0, st.px(1)));
   }
   for (const auto& a : annotations)
     c.marker(a.marker, f.to_pixel(a.x, a.y), st.px(a.marker_size), a.color, colors::white,

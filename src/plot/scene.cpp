@@ -98,6 +98,7 @@ Layout make_layout(const SceneImage& s, int width, int height) {
   std::tie(rq.y_lo, rq.y_hi) = axis_limits(ya, b.y0 - pad, b.y1 + pad);
   rq.x_scale = s.x_axis.scale;
   rq.y_scale = s.y_axis.scale;
+  rq.y_reversed = s.y_axis.reversed;
   rq.equal_aspect = true;
 
   const Style st = Style::for_size(width, height);

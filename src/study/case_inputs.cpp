@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "dfn/area_rings.hpp"
 #include "dfn/clip.hpp"
 #include "dfn/fracture_io.hpp"
 #include "dfn/transform.hpp"
@@ -14,6 +15,8 @@
 #include "imaging/pipeline_presets.hpp"
 #include "imaging/stage_pictures.hpp"
 #include "imaging/synthetic_image.hpp"
+#include "plot/panels.hpp"
+#include "plot/scene.hpp"
 
 namespace demdfn {
 
@@ -34,9 +37,9 @@ nlohmann::json dfn_facts(const FractureSet& dfn) {
           {"longest_m", lengths.empty() ? 0.0 : lengths.back()}};
 }
 
-// Scales a trace map onto [0, W] x [0, H] (its extent, or the crop, onto the width), y up.
-FractureSet fit_trace_map(FractureSet map, const CaseSource& source, double width, double height,
-                          bool flip_y) {
+// Scales a trace map onto [0, W] x [0, H] (its extent, or the crop, onto the width), mirrored
+// when --flip-y says so (by default when its y points down).
+FractureSet fit_trace_map(FractureSet map, const CaseSource& source, double width, double height) {
   if (source.crop) {
     const auto& c = *source.crop;
     if (!(c[2] > c[0] && c[3] > c[1]))
@@ -51,9 +54,83 @@ FractureSet fit_trace_map(FractureSet map, const CaseSource& source, double widt
   if (map.fractures.empty())
     throw Error(fmt::format("'{}': no traces inside the crop", source.traces));
   CoordinateTransform t;
-  t.flip_y = flip_y;
+  t.flip_y = flips(source.flip_y, map);
   t.fit = std::array<double, 2>{width, height};
   return transform_fractures(map, t);
+}
+
+// How the map was turned, for the report's description.
+std::string orientation_note(const FractureSet& map, const CaseSource& source) {
+  const bool mirrored = flips(source.flip_y, map);
+  const std::string given = map.y_axis == YAxis::down ? "its y axis points down (image coordinates)"
+                                                      : "its y axis points up";
+  return fmt::format("{}; --flip-y {}: {}", given, to_string(source.flip_y),
+                     mirrored ? "mirrored" : "kept as drawn");
+}
+
+plot::Polyline outline(const std::vector<Vec2>& ring, const char* name) {
+  plot::Polyline p;
+  for (Vec2 q : ring) {
+    p.x.push_back(q.x);
+    p.y.push_back(q.y);
+  }
+  p.closed = true;
+  p.color = plot::colors::reference;
+  p.width = 2.0;
+  p.dashed = true;
+  p.name = name;
+  return p;
+}
+
+void add_traces(plot::SceneImage& s, const FractureSet& set) {
+  for (const Fracture& f : set.fractures) {
+    plot::Polyline p;
+    for (Vec2 q : f.points) {
+      p.x.push_back(q.x);
+      p.y.push_back(q.y);
+    }
+    p.color = plot::colors::black;
+    p.width = 1.5;
+    s.overlays.polylines.push_back(std::move(p));
+  }
+}
+
+// The trace map as the file gives it (its orientation: y down for image-like maps) beside the
+// DFN placed on the sample (y up), in one picture for the report.
+void map_pictures(const FractureSet& map, const CaseSource& source, const Domain& sample,
+                  const fs::path& study_dir, CaseInput& input) {
+  const fs::path dir = study_dir / kInput;
+  fs::create_directories(dir);
+  plot::SceneImage given;
+  given.title = fmt::format("{} as given (y {})", fs::path(source.traces).filename().string(),
+                            map.y_axis == YAxis::down ? "down" : "up");
+  given.x_axis.label = "x (file units)";
+  given.y_axis.label = "y (file units)";
+  given.y_axis.reversed = map.y_axis == YAxis::down;
+  add_traces(given, map);
+  if (source.crop) {
+    const auto& c = *source.crop;
+    given.overlays.polylines.push_back(
+        outline({{c[0], c[1]}, {c[2], c[1]}, {c[2], c[3]}, {c[0], c[3]}}, "crop"));
+  }
+  const bool mirrored = flips(source.flip_y, map);
+  plot::SceneImage model;
+  model.title = fmt::format("on the sample (y up{})", mirrored ? ", mirrored" : "");
+  model.x_axis = {"x (mm)", 1000.0, {}, {}, 0.02};
+  model.y_axis = {"y (mm)", 1000.0, {}, {}, 0.02};
+  add_traces(model, input.dfn);
+  model.overlays.polylines.push_back(outline(polygon_parts(sample)[0][0], "sample"));
+  const std::string a = (dir / "map_as_given.png").string(),
+                    b = (dir / "map_on_sample.png").string();
+  given.save_png(a, 900, 900);
+  model.save_png(b, 900, 900);
+  const std::string both = (fs::path(kInput) / "map_and_model.png").string();
+  plot::save_side_by_side({a, b}, (study_dir / both).string());
+  for (const fs::path& f :
+       {fs::path(kInput) / "map_as_given.png", fs::path(kInput) / "map_on_sample.png"})
+    input.pictures.push_back(f.string());
+  input.pictures.push_back(both);
+  input.report_pictures.push_back(both);
 }
 
 void write_dfn(CaseInput& input, const fs::path& study_dir) {
@@ -108,10 +185,12 @@ CaseInput prepare_case_1(const CaseSource& source, double sample_width, const fs
       throw Error(fmt::format("--traces '{}': the map has no extent", source.traces));
     input.sample_width = sample_width;
     input.sample_height = sample_width * b.height() / b.width();
-    input.dfn = fit_trace_map(map, source, input.sample_width, input.sample_height, true);
-    input.description =
-        fmt::format("the trace map '{}'{}, scaled to a {:.0f} mm wide sample", source.traces,
-                    source.crop ? " (cropped)" : "", 1e3 * sample_width);
+    input.dfn = fit_trace_map(map, source, input.sample_width, input.sample_height);
+    map_pictures(map, source, Domain::rectangle(0, 0, input.sample_width, input.sample_height),
+                 study_dir, input);
+    input.description = fmt::format("the trace map '{}'{}, scaled to a {:.0f} mm wide sample ({})",
+                                    source.traces, source.crop ? " (cropped)" : "",
+                                    1e3 * sample_width, orientation_note(map, source));
   } else if (!source.image.empty()) {
     if (!fs::exists(source.image))
       throw Error(fmt::format("--image '{}': no such file", source.image));
@@ -156,11 +235,14 @@ CaseInput prepare_case_2(const CaseSource& source, double diameter, const fs::pa
   input.sample_width = input.sample_height = diameter;
   if (!source.traces.empty()) {
     // A map of traces inside a circle: its extent (or the crop) becomes the disc's square.
-    input.dfn = clip_to_domain(
-        fit_trace_map(read_trace_file(source.traces), source, diameter, diameter, true), disc);
-    input.description =
-        fmt::format("the trace map '{}'{}, its extent fitted to the {:.0f} mm disc and cut to it",
-                    source.traces, source.crop ? " (cropped)" : "", 1e3 * diameter);
+    const FractureSet map = read_trace_file(source.traces);
+    input.dfn = clip_to_domain(fit_trace_map(map, source, diameter, diameter), disc);
+    if (input.dfn.fractures.empty()) throw Error("case-2: no fracture trace lies inside the disc");
+    map_pictures(map, source, disc, study_dir, input);
+    input.description = fmt::format(
+        "the trace map '{}'{}, its extent fitted to the {:.0f} mm disc and cut to it ({})",
+        source.traces, source.crop ? " (cropped)" : "", 1e3 * diameter,
+        orientation_note(map, source));
   } else {
     const ExampleImage example = example_disc_map();
     FractureSet map = example_truth_model(example);

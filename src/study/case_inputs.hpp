@@ -7,8 +7,10 @@
 //           demdfn's example disc map, or a user's trace file (--traces, e.g. FracPaQ's
 //           SD11A.txt, mapped inside a circle).
 // Either way the traces are scaled to the sample (an image's width or a map's extent maps
-// onto the sample width; image-like coordinates are flipped so that y points up), cut to the
-// sample, written as input/dfn.csv (the models' [[dfn]] file) and described for the report.
+// onto the sample width), cut to the sample, written as input/dfn.csv (the models' [[dfn]]
+// file) and described for the report. A trace map keeps its orientation unless its y axis
+// points down (image-like files such as FracPaQ's; --flip-y auto, the default), and the report
+// shows it as given beside the DFN on the sample (input/map_and_model.png).
 #pragma once
 #include <array>
 #include <filesystem>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "dfn/fracture.hpp"
+#include "dfn/transform.hpp"
 
 namespace demdfn {
 
@@ -26,6 +29,7 @@ struct CaseSource {
   bool binary_image = false;  // the picture is a binary fracture map, not a photograph
   std::string traces;         // a trace file (any format of dfn/fracture_io.hpp)
   std::optional<std::array<double, 4>> crop;  // x0, y0, x1, y1 of the trace map, its units
+  FlipY flip_y = FlipY::automatic;            // of the trace map (dfn/transform.hpp)
 };
 
 struct CaseInput {

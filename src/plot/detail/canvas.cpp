@@ -347,4 +347,30 @@ void Canvas::save_png(const std::string& path) const {
   if (!out) throw Error(fmt::format("cannot write figure '{}': write failed", path));
 }
 
+void save_png_row(const std::vector<std::string>& pictures, const std::string& path, int gap) {
+  std::vector<cv::Mat> images;
+  int width = 0, height = 0;
+  for (const std::string& p : pictures) {
+    cv::Mat m = cv::imread(p, cv::IMREAD_COLOR);
+    if (m.empty()) throw Error(fmt::format("cannot read picture '{}'", p));
+    width += m.cols + (images.empty() ? 0 : gap);
+    height = std::max(height, m.rows);
+    images.push_back(std::move(m));
+  }
+  cv::Mat row(height, std::max(width, 1), CV_8UC3, cv::Scalar(255, 255, 255));
+  int x = 0;
+  for (const cv::Mat& m : images) {
+    m.copyTo(row(cv::Rect(x, 0, m.cols, m.rows)));
+    x += m.cols + gap;
+  }
+  std::vector<std::uint8_t> bytes;
+  if (!cv::imencode(".png", row, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6}))
+    throw Error(fmt::format("cannot encode the figure for '{}' as PNG", path));
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(bytes.data()),
+            static_cast<std::streamsize>(bytes.size()));
+  out.close();
+  if (!out) throw Error(fmt::format("cannot write figure '{}'", path));
+}
+
 }  // namespace demdfn::plot::detail

@@ -80,4 +80,9 @@ class Canvas {
   cv::Rect clip_;
 };
 
+// Reads PNG pictures and writes them side by side (tops aligned, white below the shorter
+// ones, a white gap between) as one PNG. Throws demdfn::Error naming an unreadable picture or
+// the output that cannot be written.
+void save_png_row(const std::vector<std::string>& pictures, const std::string& path, int gap);
+
 }  // namespace demdfn::plot::detail

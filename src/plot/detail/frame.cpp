@@ -11,10 +11,15 @@ namespace demdfn::plot::detail {
 
 namespace {
 
-AxisTicks make_axis(double lo, double hi, int max_count) {
+AxisTicks make_axis(double lo, double hi, int max_count, bool log) {
   AxisTicks a;
   a.lo = lo;
   a.hi = hi;
+  if (log) {
+    a.ticks = log_ticks(lo, hi);
+    for (double v : a.ticks.values) a.labels.push_back(format_number(std::pow(10.0, v), 6));
+    return a;
+  }
   a.ticks = nice_ticks(lo, hi, max_count);
   a.labels = tick_labels(a.ticks);
   return a;
@@ -27,19 +32,20 @@ double widest(const std::vector<std::string>& labels, const Font& font) {
 }
 
 // x ticks: as many as fit with at least 1.5 label heights of space between neighbours.
-AxisTicks fit_x_axis(double lo, double hi, double length, const Style& st) {
+AxisTicks fit_x_axis(double lo, double hi, double length, const Style& st, bool log) {
+  if (log) return make_axis(lo, hi, 0, true);
   const double lh = line_height(st.tick);
   int count = std::clamp(static_cast<int>(length / (5.0 * lh)) + 1, 2, 11);
   for (;; --count) {
-    AxisTicks a = make_axis(lo, hi, count);
+    AxisTicks a = make_axis(lo, hi, count, false);
     const double spacing = a.ticks.step / (hi - lo) * length;
     if (count <= 2 || spacing >= widest(a.labels, st.tick) + 1.5 * lh) return a;
   }
 }
 
-AxisTicks fit_y_axis(double lo, double hi, double length, const Style& st) {
+AxisTicks fit_y_axis(double lo, double hi, double length, const Style& st, bool log) {
   const double lh = line_height(st.tick);
-  return make_axis(lo, hi, std::clamp(static_cast<int>(length / (4.0 * lh)) + 1, 2, 9));
+  return make_axis(lo, hi, std::clamp(static_cast<int>(length / (4.0 * lh)) + 1, 2, 9), log);
 }
 
 }  // namespace
@@ -78,6 +84,9 @@ Frame layout_frame(const FrameRequest& rq, int width, int height) {
   f.style = Style::for_size(width, height);
   f.x_scale = rq.x_scale;
   f.y_scale = rq.y_scale;
+  f.x_log = rq.x_log;
+  f.y_log = rq.y_log;
+  f.y_reversed = rq.y_reversed;
   const Style& st = f.style;
   const double lh_tick = line_height(st.tick), lh_label = line_height(st.label);
   const double top = st.pad + (rq.title.empty() ? 0.5 * lh_tick : line_height(st.title) + st.gap);
@@ -86,8 +95,10 @@ Frame layout_frame(const FrameRequest& rq, int width, int height) {
   const double bottom = st.pad + rq.bottom_reserve + axis_text;
   const double left_fixed =
       st.pad + (rq.y_label.empty() ? 0.0 : lh_label + st.gap) + 0.5 * st.gap + st.tick_len;
-  const double xd0 = rq.x_lo * rq.x_scale, xd1 = rq.x_hi * rq.x_scale;
-  const double yd0 = rq.y_lo * rq.y_scale, yd1 = rq.y_hi * rq.y_scale;
+  const double xd0 = f.x_display(rq.x_lo), xd1 = f.x_display(rq.x_hi);
+  const double yd0 = f.y_display(rq.y_lo), yd1 = f.y_display(rq.y_hi);
+  if (!std::isfinite(xd0 + xd1 + yd0 + yd1))
+    throw Error("figure: a logarithmic axis needs positive limits");
 
   double ylw = 0, overflow = 0;
   for (int pass = 0; pass < 6; ++pass) {
@@ -110,8 +121,8 @@ Frame layout_frame(const FrameRequest& rq, int width, int height) {
       }
     }
     f.plot = plot;
-    f.x = fit_x_axis(xd0, xd1, plot.w(), st);
-    f.y = fit_y_axis(yd0, yd1, plot.h(), st);
+    f.x = fit_x_axis(xd0, xd1, plot.w(), st, rq.x_log);
+    f.y = fit_y_axis(yd0, yd1, plot.h(), st, rq.y_log);
     const double new_ylw = widest(f.y.labels, st.tick);
     // The last x tick label may stick out right of the plot; keep it inside the picture.
     double new_overflow = 0;

@@ -2,6 +2,8 @@
 // area with its ticks, labels and title (Frame), and the drawing of those axes. Every figure
 // type lays itself out through layout_frame, so pixel_of and save_png agree by construction.
 #pragma once
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,8 @@ struct FrameRequest {
   std::string title, x_label, y_label;
   double x_lo = 0, x_hi = 1, y_lo = 0, y_hi = 1;  // physical units
   double x_scale = 1, y_scale = 1;                // display = physical * scale
+  bool x_log = false, y_log = false;              // display = log10(physical * scale)
+  bool y_reversed = false;                        // y grows downwards
   bool equal_aspect = false;                      // one physical unit = same pixels on x and y
   double right_reserve = 0;   // pixels right of the plot area (colour bar, outside legend)
   double bottom_reserve = 0;  // pixels below the x axis label (legend below)
@@ -41,15 +45,22 @@ struct Frame {
   Rect plot;  // the data area
   AxisTicks x, y;
   double x_scale = 1, y_scale = 1;
+  bool x_log = false, y_log = false, y_reversed = false;
   double y_label_width = 0;  // widest y tick label
   double below_axis = 0;     // y of the lowest axis text (tick labels or axis label)
 
   Pixel display_to_pixel(double xd, double yd) const {
-    return {plot.x0 + (xd - x.lo) / (x.hi - x.lo) * plot.w(),
-            plot.y0 + (y.hi - yd) / (y.hi - y.lo) * plot.h()};
+    const double fy = y_reversed ? (yd - y.lo) / (y.hi - y.lo) : (y.hi - yd) / (y.hi - y.lo);
+    return {plot.x0 + (xd - x.lo) / (x.hi - x.lo) * plot.w(), plot.y0 + fy * plot.h()};
   }
+  // Display value of a physical one (NaN for a non-positive value on a log axis).
+  double x_display(double x_phys) const { return display(x_phys * x_scale, x_log); }
+  double y_display(double y_phys) const { return display(y_phys * y_scale, y_log); }
   Pixel to_pixel(double x_phys, double y_phys) const {
-    return display_to_pixel(x_phys * x_scale, y_phys * y_scale);
+    return display_to_pixel(x_display(x_phys), y_display(y_phys));
+  }
+  static double display(double v, bool log) {
+    return !log ? v : (v > 0.0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN());
   }
   // Pixels per physical unit along x.
   double x_pixels_per_unit() const { return plot.w() / (x.hi - x.lo) * x_scale; }
