@@ -92,6 +92,23 @@ TEST_F(FromImageCli, DiscAndWidthScaling) {
   EXPECT_EQ(dfn.size(), 8u);
 }
 
+// A preset scaled to the 500 px image, with the options given over it.
+TEST_F(FromImageCli, PresetScaledToTheImageWithOptionsOverIt) {
+  const std::string out = (fs::path(dir_) / "preset_out").string();
+  const CommandResult r = run_demdfn(
+      "dfn from-image \"" + image() + "\" --preset thin-section --spur 3 --out \"" + out + "\"",
+      dir_);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("preset thin-section for 500 x 500 px"));
+  std::ifstream in(fs::path(out) / "report.json");
+  const nlohmann::json o = nlohmann::json::parse(in)["options"];
+  EXPECT_DOUBLE_EQ(o["binarise"]["ridge"].get<double>(), 1.5 * 500 / 512);
+  EXPECT_DOUBLE_EQ(o["binarise"]["smooth"].get<double>(), 1.0 * 500 / 512);
+  EXPECT_EQ(o["clean"]["close"], 5);      // 5 x 500 / 512 = 4.9, rounded to 5 (odd)
+  EXPECT_EQ(o["clean"]["max_width"], 6);  // 6 x 500 / 512 = 5.9
+  EXPECT_DOUBLE_EQ(o["graph"]["spur"].get<double>(), 3.0);  // given: over the preset
+}
+
 TEST_F(FromImageCli, BadValuesFailWithAClearMessage) {
   const std::string out = (fs::path(dir_) / "bad_out").string();
   const std::string base = "dfn from-image \"" + image() + "\" --out \"" + out + "\" ";
@@ -111,6 +128,9 @@ TEST_F(FromImageCli, BadValuesFailWithAClearMessage) {
            {"--crop 10 10 5 50", "expected x0 < x1 and y0 < y1"},
            {"--crop 0 0 10 10 --disc 50 50 10", "either --crop or --disc"},
            {"--thinning fast", "thinning 'fast'"},
+           {"--preset selfie", "unknown preset 'selfie': expected outcrop-photo"},
+           {"--ridge -1", "line filter scale -1 px"},
+           {"--max-width -3", "maximum width -3 px"},
        }) {
     const CommandResult r = run_demdfn(base + c.args, dir_);
     EXPECT_EQ(r.status, 1) << c.args << ": " << r.output;

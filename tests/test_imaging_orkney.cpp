@@ -112,7 +112,7 @@ void expect_main_fractures_found(const std::vector<Polyline>& traces, double min
 TEST(ImagingOrkney, BinaryMap) {
   const std::string tif = imaging_test::fracpaq_file("Orkney1aBinary.tif");
   if (tif.empty()) GTEST_SKIP() << "../shared/data/fracpaq/Orkney1aBinary.tif is not available";
-  const Extraction r = run(tif, binary_fracture_map_options(), "orkney_binary");
+  const Extraction r = run(tif, preset_options(ImageKind::binary_map), "orkney_binary");
   const ImageReport& rep = r.result.report;
   // WhiteIsZero read correctly: the fracture pixels (5.5 %) are the foreground.
   EXPECT_TRUE(rep.white_is_zero);
@@ -126,7 +126,7 @@ TEST(ImagingOrkney, Photograph) {
   const std::string tif = imaging_test::fracpaq_file("Orkney1aBinary.tif");
   if (jpg.empty() || tif.empty())
     GTEST_SKIP() << "../shared/data/fracpaq/Orkney1a* is not available";
-  const Extraction r = run(jpg, outcrop_photograph_options(), "orkney_photo");
+  const Extraction r = run(jpg, preset_options(ImageKind::outcrop_photo), "orkney_photo");
   const ImageReport& rep = r.result.report;
   EXPECT_EQ(rep.channels, 3);
   EXPECT_GT(rep.cleaned_fraction, 0.03);

@@ -14,60 +14,50 @@
 #include "imaging/image_pipeline.hpp"
 #include "imaging/image_reader.hpp"
 #include "imaging/image_settings.hpp"
+#include "imaging/pipeline_presets.hpp"
 
 namespace demdfn::cli {
 
 namespace {
 
-// Command-line values, defaulting to the library's defaults.
+// Command-line values: only the options given are set, over the preset (or the library's
+// defaults), as a [[dfn]] kind = "image" entry's keys are.
 struct FromImageArgs {
-  inline static const ImagePipelineOptions defaults{};
   std::string image;
   std::string out;
-  std::optional<double> pixel_size, width;
-  std::string threshold = "otsu";
-  std::string fractures = to_string(defaults.binarise.fractures);
-  std::string grey = to_string(defaults.grey.mode);
-  std::string thinning = to_string(defaults.thinning);
-  bool stretch = defaults.grey.stretch;
-  double smooth = defaults.binarise.smooth;
-  int background_median = defaults.binarise.background_median;
-  int adaptive_block = defaults.binarise.adaptive_block;
-  double adaptive_offset = defaults.binarise.adaptive_offset;
-  int min_component = defaults.clean.min_component;
-  int close = defaults.clean.close;
-  int fill_holes = defaults.clean.fill_holes;
-  double spur = defaults.graph.spur;
-  double tolerance = defaults.traces.tolerance;
-  double min_length = defaults.min_length;
-  double bridge = defaults.graph.bridge_gap;
-  double junction_merge = defaults.graph.junction_merge;
-  bool no_join = !defaults.traces.join;
-  double join_angle = defaults.traces.join_angle_deg;
+  std::optional<std::string> preset, threshold, fractures, grey, thinning;
+  std::optional<double> pixel_size, width, smooth, adaptive_offset, ridge, spur, tolerance,
+      min_length, bridge, junction_merge, join_angle;
+  std::optional<std::int64_t> background_median, adaptive_block, min_component, close, fill_holes,
+      max_width;
+  bool stretch = false, no_join = false;
   std::vector<double> crop, disc, offset;
 };
 
 // The command line's values as the settings a [[dfn]] kind = "image" entry would give: one
 // translation (imaging/image_settings.hpp) for both, so they accept the same values.
-ImagePipelineOptions to_options(const FromImageArgs& a) {
+ImageSettings to_settings(const FromImageArgs& a) {
   if (!a.crop.empty() && !a.disc.empty()) throw Error("give either --crop or --disc, not both");
   ImageSettings s;
+  s.preset = a.preset;
   s.grey = a.grey;
-  s.stretch = a.stretch;
+  if (a.stretch) s.stretch = true;
   s.fractures = a.fractures;
   s.smooth = a.smooth;
   s.background_median = a.background_median;
   s.threshold = a.threshold;
   s.adaptive_block = a.adaptive_block;
   s.adaptive_offset = a.adaptive_offset;
+  s.ridge = a.ridge;
   s.close = a.close;
   s.fill_holes = a.fill_holes;
+  s.max_width = a.max_width;
   s.min_component = a.min_component;
   s.thinning = a.thinning;
   s.spur = a.spur;
   s.junction_merge = a.junction_merge;
   s.bridge = a.bridge;
-  s.join = !a.no_join;
+  if (a.no_join) s.join = false;
   s.join_angle = a.join_angle;
   s.tolerance = a.tolerance;
   s.min_length = a.min_length;
@@ -76,8 +66,12 @@ ImagePipelineOptions to_options(const FromImageArgs& a) {
   s.pixel_size = a.pixel_size;
   s.width = a.width;
   if (!a.offset.empty()) s.offset = Vec2{a.offset[0], a.offset[1]};
+  return s;
+}
+
+ImagePipelineOptions to_options(const ImageSettings& s, int width, int height) {
   try {
-    return image_pipeline_options(s);
+    return image_pipeline_options(s, width, height);
   } catch (const ImageSettingError& e) {
     // Named as the option was typed: background_median -> --background-median.
     std::string flag = e.key();
@@ -88,13 +82,16 @@ ImagePipelineOptions to_options(const FromImageArgs& a) {
 }
 
 void run_from_image(const FromImageArgs& a) {
-  const ImagePipelineOptions options = to_options(a);
+  const ImageSettings settings = to_settings(a);
+  (void)to_options(settings, 0, 0);  // bad options before reading a large image
   const Raster image = read_image(a.image);
+  const ImagePipelineOptions options = to_options(settings, image.width, image.height);
   const ImageDfnResult result = extract_fractures(image, options);
   const std::vector<std::string> files = write_image_dfn_outputs(image, result, options, a.out);
   const ImageReport& r = result.report;
   std::string degrees;
   for (const auto& [d, n] : r.nodes_by_degree) degrees += fmt::format(" {}:{}", d, n);
+  if (a.preset) fmt::print("preset {} for {} x {} px\n", *a.preset, image.width, image.height);
   fmt::print("{}: {} x {} px, fracture pixels {:.2f} % (after cleaning {:.2f} %)\n", a.image,
              r.width, r.height, 100.0 * r.foreground_fraction, 100.0 * r.cleaned_fraction);
   fmt::print("skeleton {:.0f} px in {} branches ({} after pruning); nodes by degree:{}\n",
@@ -119,52 +116,51 @@ void add_dfn_from_image_command(CLI::App& dfn) {
   c->add_option("image", args->image, "input image (PNG, TIFF or JPEG; grey or colour)")
       ->required();
   c->add_option("--out", args->out, "output folder (created if needed)")->required();
+  c->add_option("--preset", args->preset,
+                "settings for a kind of image, sizes scaled to the image: outcrop-photo, "
+                "drone-orthomosaic, thin-section, binary-map (other options override it)");
   c->add_option("--pixel-size", args->pixel_size, "pixel size in m");
   c->add_option("--width", args->width, "physical width of the whole image in m");
-  c->add_option("--threshold", args->threshold, "otsu, adaptive or a grey level 0..255")
-      ->capture_default_str();
-  c->add_option("--fractures", args->fractures, "fractures are dark or bright")
-      ->capture_default_str();
+  c->add_option("--threshold", args->threshold, "otsu (default), adaptive or a grey level 0..255");
+  c->add_option("--fractures", args->fractures, "fractures are dark (default) or bright");
   c->add_option("--grey", args->grey,
-                "grey conversion: luminance, mean, red, green, blue, min-channel, max-channel")
-      ->capture_default_str();
+                "grey conversion: luminance (default), mean, red, green, blue, min-channel, "
+                "max-channel");
   c->add_flag("--stretch", args->stretch, "stretch the grey range to 0..255 before thresholding");
-  c->add_option("--smooth", args->smooth, "Gaussian smoothing sigma in px (0 = off)")
-      ->capture_default_str();
-  c->add_option(
-       "--background-median", args->background_median,
-       "background correction: median kernel in px (odd, wider than the fractures; 0 = off)")
-      ->capture_default_str();
+  c->add_option("--smooth", args->smooth, "Gaussian smoothing sigma in px (default 0 = off)");
+  c->add_option("--background-median", args->background_median,
+                "background correction: median kernel in px (odd, wider than the fractures; "
+                "default 0 = off)");
   c->add_option("--adaptive-block", args->adaptive_block,
-                "adaptive threshold: block size in px (odd)")
-      ->capture_default_str();
-  c->add_option("--adaptive-offset", args->adaptive_offset,
-                "adaptive threshold: grey levels darker (brighter) than the local mean")
-      ->capture_default_str();
-  c->add_option("--min-component", args->min_component, "remove fracture blobs below this many px")
-      ->capture_default_str();
-  c->add_option("--close", args->close, "close gaps: morphological closing kernel in px (0 = off)")
-      ->capture_default_str();
-  c->add_option("--fill-holes", args->fill_holes, "fill rock islands below this many px (0 = off)")
-      ->capture_default_str();
-  c->add_option("--thinning", args->thinning, "zhang-suen or guo-hall")->capture_default_str();
-  c->add_option("--spur", args->spur, "prune side branches shorter than this many px")
-      ->capture_default_str();
+                "adaptive threshold: block size in px (odd; default 51)");
+  c->add_option(
+      "--adaptive-offset", args->adaptive_offset,
+      "adaptive threshold: grey levels darker (brighter) than the local mean (default 10)");
+  c->add_option("--ridge", args->ridge,
+                "line filter for thin cracks: scale in px, about the cracks' half width (default "
+                "0 = off)");
+  c->add_option("--min-component", args->min_component,
+                "remove fracture blobs below this many px (default 10)");
+  c->add_option("--close", args->close,
+                "close gaps: morphological closing kernel in px (default 0 = off)");
+  c->add_option("--fill-holes", args->fill_holes,
+                "fill rock islands below this many px (default 10; 0 = off)");
+  c->add_option("--max-width", args->max_width,
+                "remove parts wider than this many px: dark grains, water, shadows (default 0 = "
+                "off)");
+  c->add_option("--thinning", args->thinning, "zhang-suen (default) or guo-hall");
+  c->add_option("--spur", args->spur, "prune side branches shorter than this many px (default 10)");
   c->add_option("--junction-merge", args->junction_merge,
-                "merge junctions closer than this many px (negative: 1.5 x local width)")
-      ->capture_default_str();
+                "merge junctions closer than this many px (default -1: 1.5 x local width)");
   c->add_option("--bridge", args->bridge,
-                "bridge aligned gaps between trace ends up to this many px (0 = off)")
-      ->capture_default_str();
+                "bridge aligned gaps between trace ends up to this many px (default 0 = off)");
   c->add_flag("--no-join", args->no_join, "keep every branch between junctions as its own trace");
   c->add_option("--join-angle", args->join_angle,
                 "join branches through a junction when they deviate from straight by at most this "
-                "many degrees")
-      ->capture_default_str();
-  c->add_option("--tolerance", args->tolerance, "Douglas-Peucker tolerance in px")
-      ->capture_default_str();
-  c->add_option("--min-length", args->min_length, "drop traces shorter than this many px")
-      ->capture_default_str();
+                "many degrees (default 30)");
+  c->add_option("--tolerance", args->tolerance, "Douglas-Peucker tolerance in px (default 1)");
+  c->add_option("--min-length", args->min_length,
+                "drop traces shorter than this many px (default 10)");
   c->add_option("--crop", args->crop, "keep the rectangle x0 y0 x1 y1 (px, y down)")->expected(4);
   c->add_option("--disc", args->disc, "keep the disc cx cy r (px, y down), e.g. a Brazilian disc")
       ->expected(3);

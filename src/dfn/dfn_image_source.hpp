@@ -18,6 +18,9 @@
 namespace demdfn {
 
 struct ImageSettings {
+  // A preset named by the kind of image (imaging/pipeline_presets.hpp), its sizes scaled with
+  // the image; the other settings override it.
+  std::optional<std::string> preset;  // outcrop-photo, drone-orthomosaic, thin-section, binary-map
   // 1 grey conversion
   std::optional<std::string> grey;  // luminance, mean, red, green, blue, min-channel, max-channel
   std::optional<bool> stretch;
@@ -29,8 +32,9 @@ struct ImageSettings {
   std::optional<std::string> fractures;  // "dark" | "bright"
   std::optional<std::int64_t> adaptive_block;
   std::optional<double> adaptive_offset;
+  std::optional<double> ridge;  // line filter scale, px (0 = off)
   // 4 cleaning (px)
-  std::optional<std::int64_t> close, fill_holes, min_component;
+  std::optional<std::int64_t> close, fill_holes, max_width, min_component;
   // 5 thinning
   std::optional<std::string> thinning;  // "zhang-suen" | "guo-hall"
   // 7 graph cleanup (px)

@@ -194,13 +194,33 @@ void parse_baecher(const TomlTableReader& r, DfnSpec& spec) {
 
 // The keys of kind = "image" that are pipeline settings, in the order of the pipeline.
 const std::vector<std::string_view>& image_setting_keys() {
-  static const std::vector<std::string_view> keys = {
-      "grey",       "stretch",        "smooth",         "background_median",
-      "threshold",  "fractures",      "adaptive_block", "adaptive_offset",
-      "close",      "fill_holes",     "min_component",  "thinning",
-      "spur",       "junction_merge", "bridge",         "join",
-      "join_angle", "tolerance",      "min_length",     "crop",
-      "disc",       "pixel_size",     "width",          "offset"};
+  static const std::vector<std::string_view> keys = {"preset",
+                                                     "grey",
+                                                     "stretch",
+                                                     "smooth",
+                                                     "background_median",
+                                                     "threshold",
+                                                     "fractures",
+                                                     "adaptive_block",
+                                                     "adaptive_offset",
+                                                     "ridge",
+                                                     "close",
+                                                     "fill_holes",
+                                                     "max_width",
+                                                     "min_component",
+                                                     "thinning",
+                                                     "spur",
+                                                     "junction_merge",
+                                                     "bridge",
+                                                     "join",
+                                                     "join_angle",
+                                                     "tolerance",
+                                                     "min_length",
+                                                     "crop",
+                                                     "disc",
+                                                     "pixel_size",
+                                                     "width",
+                                                     "offset"};
   return keys;
 }
 
@@ -212,6 +232,7 @@ void parse_image(const TomlTableReader& r, DfnSpec& spec, const std::string& sou
   const auto p = r.string("path");
   if (!p || p->empty()) r.fail_table("missing key 'path' (the image: PNG, TIFF or JPEG)");
   im.path = resolve_path(*p, source);
+  s.preset = r.string("preset");
   s.grey = r.string("grey");
   s.stretch = r.boolean("stretch");
   s.smooth = r.number("smooth");
@@ -227,8 +248,10 @@ void parse_image(const TomlTableReader& r, DfnSpec& spec, const std::string& sou
   s.fractures = r.string("fractures");
   s.adaptive_block = r.integer("adaptive_block");
   s.adaptive_offset = r.number("adaptive_offset");
+  s.ridge = r.number("ridge");
   s.close = r.integer("close");
   s.fill_holes = r.integer("fill_holes");
+  s.max_width = r.integer("max_width");
   s.min_component = r.integer("min_component");
   s.thinning = r.string("thinning");
   s.spur = r.number("spur");

@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "imaging/opencv_bridge.hpp"
+#include "imaging/ridge_filter.hpp"
 
 namespace demdfn {
 
@@ -27,6 +28,8 @@ FracturePolarity parse_fracture_polarity(const std::string& name) {
 void validate(const BinariseOptions& o) {
   if (!(o.smooth >= 0.0 && o.smooth <= 100.0))
     throw Error(fmt::format("smoothing sigma {} px: expected 0 (off) to 100", o.smooth));
+  if (!(o.ridge >= 0.0 && o.ridge <= 100.0))
+    throw Error(fmt::format("line filter scale {} px: expected 0 (off) to 100", o.ridge));
   if (o.background_median != 0 && (o.background_median < 3 || o.background_median % 2 == 0))
     throw Error(fmt::format("background median kernel {} px: expected 0 (off) or an odd size >= 3",
                             o.background_median));
@@ -80,6 +83,7 @@ BinariseResult binarise(const Image8& grey, const BinariseOptions& o, const Imag
   }
   if (o.background_median > 0)
     r.corrected = correct_background(r.corrected, o.background_median, o.fractures);
+  if (o.ridge > 0.0) r.corrected = ridge_filter(r.corrected, o.ridge, o.fractures);
   r.mask = Image8(grey.width, grey.height);
   const bool dark = o.fractures == FracturePolarity::dark;
   auto apply = [&](double t) {

@@ -10,6 +10,10 @@
 // fractures darker the more they stand out) and grey - background for bright ones (rock -> 0).
 // It removes uneven lighting and rock colour that changes across a photograph.
 //
+// Line filter (ridge = s > 0, px): the (corrected) image is replaced by the strength of thin
+// lines at scales s..2s (imaging/ridge_filter.hpp), as grey levels of the same polarity, so
+// that the threshold below picks thin cracks rather than the grey of the texture.
+//
 // Thresholds, on the (corrected) grey level g in 0..255:
 //   fixed     dark fractures: g <= value; bright: g > value;
 //   otsu      the same with the value from Otsu's method (raster/threshold.hpp, over the
@@ -38,6 +42,7 @@ struct BinariseOptions {
   double value = 128.0;           // fixed: grey level 0..255
   int adaptive_block = 51;        // px, odd >= 3
   double adaptive_offset = 10.0;  // grey levels
+  double ridge = 0.0;             // px: line filter scale (imaging/ridge_filter.hpp); 0 = off
 };
 
 // Throws demdfn::Error naming the option for a value out of range.

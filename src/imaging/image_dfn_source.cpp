@@ -27,13 +27,14 @@ void fit_region_to_sample(ImagePipelineOptions& o, int width, int height, const 
 
 ImageDfnEntry extract_image_entry(const DfnImageSource& source, const Domain& sample) {
   ImageDfnEntry e;
-  e.options = image_pipeline_options(source.settings);
-  e.options.keep_stages = source.pictures;
+  check_image_settings(source.settings);  // setting errors before reading a large file
   try {
     e.image = read_image(source.path);
   } catch (const Error& err) {
     throw ImageSettingError("path", err.what());
   }
+  e.options = image_pipeline_options(source.settings, e.image.width, e.image.height);
+  e.options.keep_stages = source.pictures;
   const auto region_key = [&] { return source.settings.disc ? "disc" : "crop"; };
   try {
     e.options.region.validate(e.image.width, e.image.height);

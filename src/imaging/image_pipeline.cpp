@@ -175,7 +175,7 @@ ImageDfnResult extract_fractures(const Raster& image, const ImagePipelineOptions
   res.graph = std::move(graph);
   if (o.keep_stages) {
     res.stages.grey = std::move(grey);
-    if (o.binarise.background_median > 0 || o.binarise.smooth > 0.0)
+    if (o.binarise.background_median > 0 || o.binarise.smooth > 0.0 || o.binarise.ridge > 0.0)
       res.stages.corrected = std::move(bin.corrected);
     res.stages.binary = std::move(bin.mask);
     res.stages.cleaned = std::move(cleaned);

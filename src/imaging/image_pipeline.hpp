@@ -34,7 +34,7 @@ namespace demdfn {
 struct ImagePipelineOptions {
   GreyOptions grey;
   BinariseOptions binarise;
-  CleanOptions clean{.close = 0, .fill_holes = 10, .min_component = 10};
+  CleanOptions clean{.close = 0, .fill_holes = 10, .max_width = 0, .min_component = 10};
   ThinningMethod thinning = ThinningMethod::zhang_suen;
   GraphCleanupOptions graph;
   NodeRefinementOptions nodes;

@@ -32,6 +32,7 @@ nlohmann::json to_json(const ImageReport& r) {
         {"cleaned_pixels", r.cleaned_pixels},
         {"cleaned_fraction", r.cleaned_fraction},
         {"holes_filled", r.clean.holes_filled},
+        {"thick_pixels_removed", r.clean.thick_pixels_removed},
         {"components_removed", r.clean.components_removed},
         {"components_kept", r.clean.components_kept},
         {"mean_width_px", r.mean_width_px}}},

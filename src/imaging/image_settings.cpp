@@ -8,6 +8,7 @@
 #include <functional>
 
 #include "imaging/image_pipeline.hpp"
+#include "imaging/pipeline_presets.hpp"
 
 namespace demdfn {
 
@@ -80,10 +81,13 @@ const std::vector<Setting>& settings_in_order() {
               }),
       setting("adaptive_offset", &S::adaptive_offset,
               [](double v, O& o) { o.binarise.adaptive_offset = v; }),
+      setting("ridge", &S::ridge, [](double v, O& o) { o.binarise.ridge = v; }),
       setting("close", &S::close,
               [](std::int64_t v, O& o) { o.clean.close = to_int(v, "closing kernel"); }),
       setting("fill_holes", &S::fill_holes,
               [](std::int64_t v, O& o) { o.clean.fill_holes = to_int(v, "hole filling"); }),
+      setting("max_width", &S::max_width,
+              [](std::int64_t v, O& o) { o.clean.max_width = to_int(v, "maximum width"); }),
       setting("min_component", &S::min_component,
               [](std::int64_t v, O& o) { o.clean.min_component = to_int(v, "minimum component"); }),
       setting("thinning", &S::thinning,
@@ -123,8 +127,15 @@ const std::vector<Setting>& settings_in_order() {
 
 }  // namespace
 
-ImagePipelineOptions image_pipeline_options(const ImageSettings& settings) {
+ImagePipelineOptions image_pipeline_options(const ImageSettings& settings, int width, int height) {
   ImagePipelineOptions o;
+  if (settings.preset) {
+    try {
+      o = preset_options(parse_image_kind(*settings.preset), width, height);
+    } catch (const Error& e) {
+      throw ImageSettingError("preset", e.what());
+    }
+  }
   for (const Setting& s : settings_in_order()) {
     try {
       if (s.apply(settings, o)) o.validate();

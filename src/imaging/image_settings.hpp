@@ -34,12 +34,14 @@ class ImageSettingError : public Error {
 // 0..255 (a fixed threshold). Throws demdfn::Error.
 void parse_threshold(const std::string& text, BinariseOptions& binarise);
 
-// The pipeline options of `settings`, defaults where unset. Settings are applied in pipeline
-// order and checked as they are applied, so the first bad one is named (a threshold method
-// is applied before its parameters). The region is checked against the image later, in
-// extract_fractures. Throws ImageSettingError.
-// Include imaging/image_pipeline.hpp to use the result.
-ImagePipelineOptions image_pipeline_options(const ImageSettings& settings);
+// The pipeline options of `settings`: the preset for an image of width x height pixels (its
+// sizes scaled to the image; <= 0: the 512 px reference), or the defaults, with every given
+// setting applied over it. Settings are applied in pipeline order and checked as they are
+// applied, so the first bad one is named (a threshold method is applied before its
+// parameters). The region is checked against the image later, in extract_fractures. Throws
+// ImageSettingError. Include imaging/image_pipeline.hpp to use the result.
+ImagePipelineOptions image_pipeline_options(const ImageSettings& settings, int width = 0,
+                                            int height = 0);
 // The same checks without the result.
 void check_image_settings(const ImageSettings& settings);
 

@@ -17,6 +17,8 @@ void validate(const CleanOptions& o) {
   if (o.close < 0 || o.close > 501)
     throw Error(fmt::format("closing kernel {} px: expected 0 (off) to 501", o.close));
   if (o.fill_holes < 0) throw Error(fmt::format("hole filling {} px: expected >= 0", o.fill_holes));
+  if (o.max_width < 0 || o.max_width > 501)
+    throw Error(fmt::format("maximum width {} px: expected 0 (off) to 501", o.max_width));
   if (o.min_component < 0)
     throw Error(fmt::format("minimum component {} px: expected >= 0", o.min_component));
 }
@@ -51,6 +53,20 @@ Image8 clean_mask(const Image8& mask, const CleanOptions& o, CleanReport* report
     for (int r = 0; r < out.height; ++r)
       for (int c = 0; c < out.width; ++c)
         if (fill[labels.at<int>(r, c)]) out.at(c, r) = 1;
+  }
+  if (o.max_width > 0) {
+    const int d = o.max_width + 1 + (o.max_width % 2);  // odd, > max_width
+    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(d, d));
+    cv::Mat thick;
+    cv::morphologyEx(m, thick, cv::MORPH_OPEN, disc, cv::Point(-1, -1), 1, cv::BORDER_CONSTANT,
+                     cv::Scalar(0));
+    cv::dilate(thick, thick, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3)));
+    for (int r = 0; r < out.height; ++r)
+      for (int c = 0; c < out.width; ++c)
+        if (thick.at<std::uint8_t>(r, c) && out.at(c, r)) {
+          out.at(c, r) = 0;
+          ++rep.thick_pixels_removed;
+        }
   }
   {
     cv::Mat labels, stats, centroids;

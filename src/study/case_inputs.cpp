@@ -196,7 +196,9 @@ CaseInput prepare_case_1(const CaseSource& source, double sample_width, const fs
       throw Error(fmt::format("--image '{}': no such file", source.image));
     const Raster raster = read_image(source.image);
     extract_case_image(
-        raster, source.binary_image ? binary_fracture_map_options() : outcrop_photograph_options(),
+        raster,
+        preset_options(source.binary_image ? ImageKind::binary_map : ImageKind::outcrop_photo,
+                       raster.width, raster.height),
         sample_width, study_dir, input);
     input.description =
         fmt::format("the {} '{}' through the image pipeline ({} settings), {:.0f} mm wide",
