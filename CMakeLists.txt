@@ -8,7 +8,9 @@ endif()
 option(DEMDFN_BUILD_TESTS "Build the GoogleTest suite" ${DEMDFN_TOP_LEVEL})
 option(DEMDFN_BUILD_BENCH "Build the Google Benchmark targets" ${DEMDFN_TOP_LEVEL})
 option(DEMDFN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(DEMDFN_NATIVE "Use every instruction of the building machine's processor (-march=native)" ON)
+# Off by default: the step kernels of every x86-64 instruction set are in the binary and chosen
+# at run time (see below), so a portable build runs at full speed on any x86-64 machine.
+option(DEMDFN_NATIVE "Compile everything for the building machine's processor (-march=native)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,8 +20,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 # No contraction of a*b+c into fused multiply-adds: the results are then the same bits with
-# and without -march=native (vector units and scalar code round every operation alike), so
-# state hashes do not depend on the machine that built the program.
+# every instruction set (vector units and scalar code round every operation alike), so state
+# hashes depend neither on the machine that built the program nor on the kernel path it runs.
 add_compile_options(-ffp-contract=off)
 if(DEMDFN_NATIVE)
   add_compile_options(-march=native)
@@ -62,8 +64,28 @@ set(DEMDFN_SHIPPED_TABLE ${PROJECT_SOURCE_DIR}/data/optimal_windows.csv)
 file(READ ${DEMDFN_SHIPPED_TABLE} DEMDFN_SHIPPED_TABLE_TEXT)
 configure_file(${PROJECT_SOURCE_DIR}/cmake/shipped_table.cpp.in ${PROJECT_BINARY_DIR}/generated/shipped_table.cpp @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${DEMDFN_SHIPPED_TABLE})
-add_library(demdfn_lib STATIC ${DEMDFN_SOURCES} ${PROJECT_BINARY_DIR}/generated/shipped_table.cpp)
+# The step kernels of the wider x86-64 instruction sets (src/solver/kernels/step_kernels_<set>.cpp)
+# are compiled apart with that set's flags and linked into the same library; the program runs
+# the best one the processor has (core/instruction_set.hpp, ARCHITECTURE.md "Build flags").
+list(FILTER DEMDFN_SOURCES EXCLUDE REGEX "/step_kernels_avx(2|512)\\.cpp$")
+set(DEMDFN_KERNEL_OBJECTS "")
+function(demdfn_kernel_path set arch)
+  add_library(demdfn_kernels_${set} OBJECT ${PROJECT_SOURCE_DIR}/src/solver/kernels/step_kernels_${set}.cpp)
+  target_compile_options(demdfn_kernels_${set} PRIVATE -march=${arch})
+  target_include_directories(demdfn_kernels_${set} PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(demdfn_kernels_${set} PRIVATE OpenMP::OpenMP_CXX fmt::fmt demdfn_warnings)
+  set(DEMDFN_KERNEL_OBJECTS ${DEMDFN_KERNEL_OBJECTS} $<TARGET_OBJECTS:demdfn_kernels_${set}> PARENT_SCOPE)
+endfunction()
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  demdfn_kernel_path(avx2 x86-64-v3)
+  demdfn_kernel_path(avx512 x86-64-v4)
+endif()
+add_library(demdfn_lib STATIC ${DEMDFN_SOURCES} ${PROJECT_BINARY_DIR}/generated/shipped_table.cpp
+  ${DEMDFN_KERNEL_OBJECTS})
 add_library(demdfn::lib ALIAS demdfn_lib)
+if(DEMDFN_KERNEL_OBJECTS)
+  target_compile_definitions(demdfn_lib PRIVATE DEMDFN_X86_KERNELS)
+endif()
 target_include_directories(demdfn_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(demdfn_lib
   PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json

@@ -10,3 +10,20 @@ target_compile_definitions(demdfn_tests PRIVATE
   DEMDFN_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
 add_dependencies(demdfn_tests demdfn)
 gtest_discover_tests(demdfn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The golden state hashes once more on each kernel path forced through DEMDFN_ISA (the run
+# above takes the best path of the processor); a path the processor lacks is skipped.
+foreach(set portable avx2 avx512)
+  add_test(NAME GoldenHashesOnPath.${set} COMMAND demdfn_tests --gtest_filter=GoldenHashes*)
+  set_tests_properties(GoldenHashesOnPath.${set} PROPERTIES ENVIRONMENT DEMDFN_ISA=${set}
+    TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endforeach()
+
+# The kernel objects compiled for AVX2 and AVX-512 define no symbol that other code could be
+# linked to (an inline function compiled there and picked by the linker for everyone would
+# stop a processor without that set).
+if(TARGET demdfn_kernels_avx2)
+  add_test(NAME KernelPathSymbols COMMAND /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/python/kernel_symbols.py
+    avx2 $<TARGET_OBJECTS:demdfn_kernels_avx2> avx512 $<TARGET_OBJECTS:demdfn_kernels_avx512>)
+endif()

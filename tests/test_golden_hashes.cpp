@@ -3,13 +3,18 @@
 // tests/golden/state_hashes.csv. They pin the bits of the whole pipeline (packing, bonds,
 // coupling, lab tests, kernels), so that refactorings and kernel paths can be checked to change
 // nothing. (Release only: scripts/test.sh leaves GoldenHashes out of the sanitizer pass.)
+// The suite runs once on the best kernel path of the processor and once on each path forced
+// through DEMDFN_ISA (tests/CMakeLists.txt), which the program inherits; a forced path this
+// processor does not run is skipped.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "core/instruction_set.hpp"
 
 namespace demdfn {
 namespace {
@@ -34,7 +39,32 @@ std::string state_hash_of(const fs::path& summary) {
   return nlohmann::json::parse(read_file(summary))["state_hash"].get<std::string>();
 }
 
-class GoldenExample : public ::testing::TestWithParam<const char*> {};
+// The kernel path DEMDFN_ISA forces, when this processor does not run it: the tests skip.
+std::string forced_path_missing() {
+  const char* forced = std::getenv("DEMDFN_ISA");
+  if (!forced || !*forced) return {};
+  const auto set = instruction_set_from_name(forced);
+  if (set && !instruction_set_runs_here(*set))
+    return std::string("DEMDFN_ISA=") + forced + ": this processor lacks " +
+           instruction_set_needs(*set);
+  return {};
+}
+
+class GoldenExample : public ::testing::TestWithParam<const char*> {
+ protected:
+  void SetUp() override {
+    if (const std::string missing = forced_path_missing(); !missing.empty())
+      GTEST_SKIP() << missing;
+  }
+};
+
+class GoldenHashes : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (const std::string missing = forced_path_missing(); !missing.empty())
+      GTEST_SKIP() << missing;
+  }
+};
 
 TEST_P(GoldenExample, StateHashMatchesAtOneAndTwoThreads) {
   const std::string name = GetParam();
@@ -56,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(GoldenHashes, GoldenExample,
                                            "image_dfn_compression", "paper_single_crack_tension",
                                            "polydisperse_disc"));
 
-TEST(GoldenHashes, QuickPaperStudyModels) {
+TEST_F(GoldenHashes, QuickPaperStudyModels) {
   const fs::path out = test_dir("golden_quick_study");
   const auto r = run_demdfn("study paper --quick --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -11,6 +11,7 @@
 #include "config/config_parser.hpp"
 #include "config/config_writer.hpp"
 #include "core/error.hpp"
+#include "core/instruction_set.hpp"
 #include "core/parallel.hpp"
 #include "coupling/aperture_series.hpp"
 #include "coupling/crack_aperture.hpp"
@@ -338,9 +339,11 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
   RunLog log(job.out / "log.txt");
   const bool tty = options.progress && isatty(fileno(stderr));
   log.line(
-      fmt::format("{} at step {} with {} thread(s): {} particles, {} bonds, time step {:.6g} s",
+      fmt::format("{} at step {} with {} thread(s), {} kernels: {} particles, {} bonds, time step "
+                  "{:.6g} s",
                   resumed ? "resumed" : "started", job.model.step_count, thread_count(),
-                  job.model.particles.size(), job.model.bonds.size(), job.model.time_step));
+                  name_of(kernel_instruction_set()), job.model.particles.size(),
+                  job.model.bonds.size(), job.model.time_step));
 
   RunSchedule schedule;
   schedule.target_step = job.config.solver.steps;

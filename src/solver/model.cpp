@@ -10,10 +10,11 @@
 #include "core/cell_grid.hpp"
 #include "core/error.hpp"
 #include "core/hash.hpp"
+#include "core/instruction_set.hpp"
 #include "core/pair_key.hpp"
 #include "core/parallel.hpp"
 #include "core/uniform_array.hpp"
-#include "solver/step_kernels.hpp"
+#include "solver/kernels/step_kernels.hpp"
 
 namespace demdfn {
 
@@ -217,9 +218,11 @@ void Model::bond_forces() {
   broken_this_step_ = 0;
   if (!constant_masks().any_intact_bond) return;
   const BondKernel kernel = bond_kernel_arguments();
-  for (const std::uint64_t b : for_balanced_ranges<std::uint64_t>(
-           bonds.size(),
-           [&](std::size_t begin, std::size_t end) { return bond_kernel(kernel, begin, end); }))
+  const InstructionSet set = kernel_instruction_set();
+  for (const std::uint64_t b :
+       for_balanced_ranges<std::uint64_t>(bonds.size(), [&](std::size_t begin, std::size_t end) {
+         return bond_kernel(kernel, begin, end, set);
+       }))
     broken_this_step_ += b;
 }
 
@@ -268,11 +271,9 @@ ContactKernel Model::contact_kernel_arguments() {
 void Model::disk_contact_forces() {
   const ContactKernel kernel = contact_kernel_arguments();
   const bool smooth = joint_law.kind == JointLaw::Kind::smooth;
+  const InstructionSet set = kernel_instruction_set();
   for_each_balanced_range(contacts.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
-    if (smooth)
-      contact_kernel<true>(kernel, begin, end);
-    else
-      contact_kernel<false>(kernel, begin, end);
+    contact_kernel(kernel, begin, end, smooth, set);
   });
 }
 
@@ -332,8 +333,9 @@ GatherKernel Model::gather_kernel_arguments() {
 
 void Model::gather_forces() {
   const GatherKernel kernel = gather_kernel_arguments();
+  const InstructionSet set = kernel_instruction_set();
   for_each_balanced_range(particles.size(), [&](std::size_t begin, std::size_t end, std::size_t) {
-    gather_kernel(kernel, begin, end);
+    gather_kernel(kernel, begin, end, set);
   });
 }
 
@@ -384,10 +386,12 @@ MotionKernel Model::motion_kernel_arguments() {
 
 void Model::move_particles() {
   const MotionKernel kernel = motion_kernel_arguments();
+  const InstructionSet set = kernel_instruction_set();
   MotionMaxima maxima;
-  for (const MotionMaxima& m : for_balanced_ranges<MotionMaxima>(
-           particles.size(),
-           [&](std::size_t begin, std::size_t end) { return motion_kernel(kernel, begin, end); })) {
+  for (const MotionMaxima& m :
+       for_balanced_ranges<MotionMaxima>(particles.size(), [&](std::size_t begin, std::size_t end) {
+         return motion_kernel(kernel, begin, end, set);
+       })) {
     maxima.displacement2 = std::max(maxima.displacement2, m.displacement2);
     maxima.step_ratio2 = std::max(maxima.step_ratio2, m.step_ratio2);
   }

@@ -16,7 +16,7 @@
 
 namespace demdfn {
 
-// The argument structs of the step's kernels (solver/step_kernels.hpp).
+// The argument structs of the step's kernels (solver/kernels/step_kernels.hpp).
 struct DiskMotion;
 struct BondKernel;
 struct ContactKernel;

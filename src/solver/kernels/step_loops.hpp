@@ -1,11 +1,19 @@
-// The hot loops of one time step (ARCHITECTURE.md, "One time step"), each a kernel over an
-// index range [begin, end) of its items with every array it touches in a struct passed by
-// value. Model::step runs them over chunks balanced between the threads (core/balanced_ranges.hpp).
+// The portable loops of the step's kernels (solver/kernels/step_kernels.hpp): the plain
+// reading of the laws, and the reference every other path must reproduce bit for bit. Each
+// kernel translation unit includes them and compiles them with its own instruction set (the
+// wider paths run them for what their intrinsics do not cover, and the motion loop, which the
+// compiler vectorizes well, as it is).
 //
-// The bond and motion kernels are written without branches on the data (every item is
+// Everything here has internal linkage (an unnamed namespace): the translation units are
+// compiled with different instruction sets, and an inline function or template instance with
+// external linkage would be emitted by each and merged by the linker into one copy, which
+// could then be an AVX-512 copy run by the portable path on a processor without AVX-512.
+//
+// The bond and motion loops are written without branches on the data (every item is
 // computed, results are selected), so that the compiler can vectorize them; the selected
 // values are the same bits the branching code produced, so results do not change.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -19,39 +27,11 @@
 #include "core/incidence.hpp"
 #include "core/uniform_array.hpp"
 #include "particles/particle_store.hpp"
-#include "solver/bond_loop_avx512.hpp"
-#include "solver/contact_loop_avx512.hpp"
-#include "solver/gather_avx2.hpp"
-#include "solver/gather_parts.hpp"
+#include "solver/kernels/gather_parts.hpp"
+#include "solver/kernels/step_kernels.hpp"
 
 namespace demdfn {
-
-// The disk centres and velocities that the pair kernels read, and how many disks there are.
-struct DiskMotion {
-  const double* x;
-  const double* y;
-  const double* vx;
-  const double* vy;
-  const double* omega;
-  std::int32_t count;
-};
-
-struct BondKernel {
-  DiskMotion disks;
-  UniformArray radius;  // of the disks
-  const std::int32_t* i;
-  const std::int32_t* j;
-  UniformArray rest, kn, ks, kb, tension_limit, moment_factor, shear_limit;
-  double dt;
-  double tan_friction;
-  double* fn;
-  double* fs;
-  double* moment;
-  BondState* state;
-  PairForce* force;
-};
-
-namespace detail {
+namespace {  // internal linkage: see above
 
 // The stiffnesses and strengths of BondKernel and the disk radii, read per item (plain
 // arrays: contiguous vector loads) ...
@@ -120,76 +100,25 @@ std::uint64_t bond_loop(const BondKernel& K, const Constants C, const Rest rest,
   return broken;
 }
 
-}  // namespace detail
-
-// How a kernel is run: portable C++ (the compiler vectorizes what it can), or hand-written
-// intrinsics where the build targets them (solver/bond_loop_avx512.hpp, contact_loop_avx512.hpp,
-// gather_avx2.hpp).
-// Both give the same bits; tests compare them.
-enum class KernelCode { portable, intrinsics };
-
-#ifdef DEMDFN_BOND_LOOP_AVX512
-inline constexpr bool kBondIntrinsics = true;
-#else
-inline constexpr bool kBondIntrinsics = false;
-#endif
-#ifdef DEMDFN_CONTACT_LOOP_AVX512
-inline constexpr bool kContactIntrinsics = true;
-#else
-inline constexpr bool kContactIntrinsics = false;
-#endif
-#ifdef DEMDFN_GATHER_AVX2
-inline constexpr bool kGatherIntrinsics = true;
-#else
-inline constexpr bool kGatherIntrinsics = false;
-#endif
-
-// Parallel-bond forces and failure (bonds/parallel_bond_law.hpp) of bonds [begin, end).
-// A bond that is not intact keeps its (zero) forces, state and force slot. Returns the number
-// of bonds that failed. Intrinsics are used where the build has them (kBondIntrinsics) and
-// the model has at least 8 disks.
-inline std::uint64_t bond_kernel(const BondKernel K, std::size_t begin, std::size_t end,
-                                 KernelCode code = kBondIntrinsics ? KernelCode::intrinsics
-                                                                   : KernelCode::portable) {
-  if (begin >= end) return 0;
+// Runs loop(constants, rest) with the bond constants and disk radii held in registers when
+// every item shares them (masks 0), else read per item; the rest length apart (see above).
+template <class Loop>
+std::uint64_t with_bond_constants(const BondKernel& K, Loop loop) {
   const bool shared = (K.kn.mask | K.ks.mask | K.kb.mask | K.tension_limit.mask |
                        K.moment_factor.mask | K.shear_limit.mask | K.radius.mask) == 0;
-  auto run = [&](auto constants, auto rest) -> std::uint64_t {
-#ifdef DEMDFN_BOND_LOOP_AVX512
-    if (code == KernelCode::intrinsics && K.disks.count >= 8)
-      return detail::bond_loop_avx512(K, constants, rest, begin, end,
-                                      [&](std::size_t tail_begin, std::size_t e) {
-                                        return detail::bond_loop(K, constants, rest, tail_begin, e);
-                                      });
-#endif
-    (void)code;
-    return detail::bond_loop(K, constants, rest, begin, end);
-  };
   auto with_rest = [&](auto rest) {
     if (shared)
-      return run(detail::BondConstants<double>{K.kn.data[0], K.ks.data[0], K.kb.data[0],
-                                               K.tension_limit.data[0], K.moment_factor.data[0],
-                                               K.shear_limit.data[0], K.radius.data[0]},
-                 rest);
-    return run(detail::BondConstants<const double*>{K.kn.data, K.ks.data, K.kb.data,
-                                                    K.tension_limit.data, K.moment_factor.data,
-                                                    K.shear_limit.data, K.radius.data},
-               rest);
+      return loop(
+          BondConstants<double>{K.kn.data[0], K.ks.data[0], K.kb.data[0], K.tension_limit.data[0],
+                                K.moment_factor.data[0], K.shear_limit.data[0], K.radius.data[0]},
+          rest);
+    return loop(
+        BondConstants<const double*>{K.kn.data, K.ks.data, K.kb.data, K.tension_limit.data,
+                                     K.moment_factor.data, K.shear_limit.data, K.radius.data},
+        rest);
   };
   return K.rest.mask == 0 ? with_rest(K.rest.data[0]) : with_rest(K.rest.data);
 }
-
-struct ContactKernel {
-  DiskMotion disks;
-  const double* radius;
-  ContactList* contacts;
-  UniformArray kn, ks, friction, touch;
-  double dt;
-  double tan_dilation;  // smooth joints
-  PairForce* force;
-};
-
-namespace detail {
 
 template <bool SmoothJoints>
 void contact_loop(const ContactKernel& K, std::size_t begin, std::size_t end) {
@@ -254,53 +183,7 @@ void contact_loop(const ContactKernel& K, std::size_t begin, std::size_t end) {
   }
 }
 
-}  // namespace detail
-
-// Disk-disk contact forces of contacts [begin, end): the linear contact law, or for joint
-// contacts with SmoothJoints the smooth-joint law (contact/smooth_joint_law.hpp).
-// Intrinsics for the linear law where the build has them (kContactIntrinsics) and the model
-// has at least 8 disks.
-template <bool SmoothJoints>
-void contact_kernel(const ContactKernel K, std::size_t begin, std::size_t end,
-                    KernelCode code = kContactIntrinsics ? KernelCode::intrinsics
-                                                         : KernelCode::portable) {
-#ifdef DEMDFN_CONTACT_LOOP_AVX512
-  if (!SmoothJoints && code == KernelCode::intrinsics && K.disks.count >= 8)
-    return detail::contact_loop_avx512(K, begin, end, [&](std::size_t tail_begin, std::size_t e) {
-      detail::contact_loop<false>(K, tail_begin, e);
-    });
-#endif
-  (void)code;
-  detail::contact_loop<SmoothJoints>(K, begin, end);
-}
-
-struct GatherKernel {
-  // A table is null when it has no entry (for bonds: no intact bond); it is then not read.
-  const Incidence* bonds;
-  const PairForce* bond_force;
-  const Incidence* contacts;
-  const PairForce* contact_force;
-  const Incidence* walls;
-  const double* wall_fx;
-  const double* wall_fy;
-  const double* wall_torque;
-  double* fx;
-  double* fy;
-  double* torque;
-};
-
-// Sums the forces of each particle in [begin, end): its bonds', then its contacts', then its
-// walls', each in the fixed order of the CSR tables. A bond that is not intact has a zero force
-// slot (the bond kernel writes it every evaluation), and adding a zero to a sum that starts at
-// +0.0 never changes its bits, so it needs no test. Intrinsics where the build has them
-// (kGatherIntrinsics).
-inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t end,
-                          KernelCode code = kGatherIntrinsics ? KernelCode::intrinsics
-                                                              : KernelCode::portable) {
-#ifdef DEMDFN_GATHER_AVX2
-  if (code == KernelCode::intrinsics) return detail::gather_avx2(K, begin, end);
-#endif
-  (void)code;
+inline void gather_loop(const GatherKernel& K, std::size_t begin, std::size_t end) {
   const std::uint32_t* __restrict b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
   const std::uint32_t* __restrict b_ent = K.bonds ? K.bonds->entries.data() : nullptr;
   const std::uint32_t* __restrict c_off = K.contacts ? K.contacts->offsets.data() : nullptr;
@@ -338,33 +221,6 @@ inline void gather_kernel(const GatherKernel K, std::size_t begin, std::size_t e
     out_tq[p] = tq;
   }
 }
-
-struct MotionKernel {
-  double* x;
-  double* y;
-  double* theta;
-  double* vx;
-  double* vy;
-  double* omega;
-  double* damping_work;
-  const double* fx;
-  const double* fy;
-  const double* torque;
-  UniformArray inv_mass, inv_inertia, radius;  // shared in a regular packing
-  const std::uint8_t* fixed;
-  const double* x_ref;
-  const double* y_ref;
-  double dt;
-  double alpha;  // local damping coefficient
-};
-
-// The largest squared displacement since the last rebuild and the largest (|v| dt / r)^2.
-struct MotionMaxima {
-  double displacement2 = 0.0;
-  double step_ratio2 = 0.0;
-};
-
-namespace detail {
 
 template <class Value>
 struct DiskConstants {
@@ -431,19 +287,50 @@ MotionMaxima motion_loop(const MotionKernel& K, const Constants C, std::size_t b
   return {max_disp2, max_ratio2};
 }
 
-}  // namespace detail
-
-// PFC local damping and the leapfrog update of particles [begin, end) (ARCHITECTURE.md, step 7).
-inline MotionMaxima motion_kernel(const MotionKernel K, std::size_t begin, std::size_t end) {
-  if (begin >= end) return {};
+// Runs loop(constants) with the disks' masses and radii held in registers when all disks
+// share them, else read per disk.
+template <class Loop>
+MotionMaxima with_disk_constants(const MotionKernel& K, Loop loop) {
   if ((K.inv_mass.mask | K.inv_inertia.mask | K.radius.mask) == 0)
-    return detail::motion_loop(
-        K,
-        detail::DiskConstants<double>{K.inv_mass.data[0], K.inv_inertia.data[0], K.radius.data[0]},
-        begin, end);
-  return detail::motion_loop(
-      K, detail::DiskConstants<const double*>{K.inv_mass.data, K.inv_inertia.data, K.radius.data},
-      begin, end);
+    return loop(DiskConstants<double>{K.inv_mass.data[0], K.inv_inertia.data[0], K.radius.data[0]});
+  return loop(DiskConstants<const double*>{K.inv_mass.data, K.inv_inertia.data, K.radius.data});
 }
 
+// The kernels of a path whose pair loops run blocks of `lanes` pairs (the AVX2 and AVX-512
+// paths): `blocks(constants, rest, begin, end, tail)` runs the blocks of [begin, end) and
+// hands what is left to `tail`, the portable loop. Models with fewer disks than a block has
+// lanes run the portable loop (a block's windows of consecutive disks would not fit).
+template <class Blocks>
+std::uint64_t bond_kernel_in_blocks(const BondKernel& K, std::size_t begin, std::size_t end,
+                                    std::int32_t lanes, Blocks blocks) {
+  if (begin >= end) return 0;
+  return with_bond_constants(K, [&](auto constants, auto rest) -> std::uint64_t {
+    auto tail = [&](std::size_t tail_begin, std::size_t e) {
+      return bond_loop(K, constants, rest, tail_begin, e);
+    };
+    if (K.disks.count < lanes) return tail(begin, end);
+    return blocks(constants, rest, begin, end, tail);
+  });
+}
+
+// As bond_kernel_in_blocks, for the linear contact law: `blocks(begin, end, tail)`. Smooth
+// joints run the portable loop.
+template <class Blocks>
+void contact_kernel_in_blocks(const ContactKernel& K, std::size_t begin, std::size_t end,
+                              bool smooth_joints, std::int32_t lanes, Blocks blocks) {
+  if (smooth_joints) return contact_loop<true>(K, begin, end);
+  auto tail = [&](std::size_t tail_begin, std::size_t e) { contact_loop<false>(K, tail_begin, e); };
+  if (K.disks.count < lanes) return tail(begin, end);
+  blocks(begin, end, tail);
+}
+
+// The motion kernel of every path: the portable loop, compiled for the path's registers.
+inline MotionMaxima motion_kernel_of_path(const MotionKernel& K, std::size_t begin,
+                                          std::size_t end) {
+  if (begin >= end) return {};
+  return with_disk_constants(K,
+                             [&](auto constants) { return motion_loop(K, constants, begin, end); });
+}
+
+}  // namespace
 }  // namespace demdfn

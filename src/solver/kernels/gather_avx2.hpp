@@ -1,5 +1,5 @@
-// The force gather of gather_kernel (solver/step_kernels.hpp) with AVX2 intrinsics, for builds
-// that target AVX2 (the native build on current x86 processors).
+// The force gather (gather_loop of step_loops.hpp) with AVX2 intrinsics, for the AVX2 and
+// AVX-512 paths (step_kernels_avx2.cpp, step_kernels_avx512.cpp).
 //
 // Why: the portable loop adds each pair's record to three scalar sums with a sign and a select
 // per entry. Here a particle's sums live in one 4-wide register [fx, fy, torque, -]: per entry
@@ -10,8 +10,9 @@
 // The sums are formed in the same order with the same operations (x + (-1 * y) is x - y), so
 // every result has the same bits as the portable loop; a test compares the two.
 #pragma once
-#if defined(__AVX2__)
-#define DEMDFN_GATHER_AVX2 1
+#if !defined(__AVX2__)
+#error "compile the AVX2 kernels with -march=x86-64-v3 or above"
+#endif
 #include <immintrin.h>
 
 #include <cstddef>
@@ -19,9 +20,10 @@
 
 #include "bonds/bond_store.hpp"
 #include "core/incidence.hpp"
-#include "solver/gather_parts.hpp"
+#include "solver/kernels/gather_parts.hpp"
 
-namespace demdfn::detail {
+namespace demdfn {
+namespace {
 
 class PairSums {
  public:
@@ -53,7 +55,7 @@ class PairSums {
   __m256d sign_[2];
 };
 
-// Same contract and bits as the portable gather_kernel body.
+// Same contract and bits as gather_loop.
 template <class Kernel>
 void gather_avx2(const Kernel& K, std::size_t begin, std::size_t end) {
   const std::uint32_t* b_off = K.bonds ? K.bonds->offsets.data() : nullptr;
@@ -89,5 +91,5 @@ void gather_avx2(const Kernel& K, std::size_t begin, std::size_t end) {
   }
 }
 
-}  // namespace demdfn::detail
-#endif
+}  // namespace
+}  // namespace demdfn

@@ -1,24 +1,38 @@
-// The kernels written with intrinsics against the portable kernels of solver/step_kernels.hpp,
-// which are the plain reading of the laws: every output must have the same bits.
-// - AVX-512 bond loop (solver/bond_loop_avx512.hpp): forces, force slots, states and number
-//   of failures, for regular and polydisperse packings, bonds in any order, ranges that start
-//   anywhere, failures in both modes.
-// - AVX-512 contact loop (solver/contact_loop_avx512.hpp): normal and shear forces, slip
-//   work and force slots of pairs apart, touching, sticking and sliding.
-// - AVX2 gather (solver/gather_avx2.hpp): the summed forces and torques of every particle,
-//   with bonds, contacts and walls, any number of each per particle.
+// Every kernel path (core/instruction_set.hpp: AVX2 and AVX-512, solver/kernels/) against the
+// portable kernels, which are the plain reading of the laws: every output must have the same
+// bits. Each path runs where this processor runs it; elsewhere its tests skip with a message.
+// - bond loop: forces, force slots, states and number of failures, for regular and
+//   polydisperse packings, bonds in any order, ranges that start anywhere, failures in both
+//   modes, models smaller than a block;
+// - contact loop: normal and shear forces, slip work and force slots of pairs apart,
+//   touching, sticking and sliding, and the smooth-joint variant;
+// - gather: the summed forces and torques of every particle, with bonds, contacts and walls,
+//   any number of each per particle;
+// - motion: positions, velocities, damping work and the maxima, with free, fixed and
+//   partly fixed disks, shared and per-disk masses.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstring>
+#include <ostream>
 #include <random>
+#include <string>
 #include <utility>
+#include <vector>
 
+#include "core/error.hpp"
+#include "core/instruction_set.hpp"
 #include "core/uniform_array.hpp"
 #include "model_fixtures.hpp"
-#include "solver/step_kernels.hpp"
+#include "solver/kernels/step_kernels.hpp"
 
 namespace demdfn {
+
+// Test names and messages show the path's name.
+void PrintTo(InstructionSet set, std::ostream* out) {
+  *out << name_of(set);
+}
+
 namespace {
 
 // Perturbed positions, velocities and bond histories, so that the forces are non-trivial and
@@ -82,14 +96,26 @@ bool same_bits(const Column<T>& a, const Column<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-// Runs both loops on copies of `m` over [begin, end), three times (states carry over), and
-// expects identical bits; returns the number of failures counted.
-std::uint64_t expect_same_as_generic(const Model& m, std::size_t begin, std::size_t end) {
+// A path this processor runs, else the test skips.
+class KernelPath : public ::testing::TestWithParam<InstructionSet> {
+ protected:
+  void SetUp() override {
+    if (!instruction_set_runs_here(GetParam()))
+      GTEST_SKIP() << "this processor does not run the " << name_of(GetParam())
+                   << " kernels: it lacks " << instruction_set_needs(GetParam());
+  }
+  InstructionSet path() const { return GetParam(); }
+};
+
+// Runs the portable loop and the path's on copies of `m` over [begin, end), three times
+// (states carry over), and expects identical bits; returns the number of failures counted.
+std::uint64_t expect_same_as_generic(const Model& m, std::size_t begin, std::size_t end,
+                                     InstructionSet path) {
   Model generic = m, vector = m;
   std::uint64_t failures = 0;
   for (int pass = 0; pass < 3; ++pass) {
-    const std::uint64_t g = bond_kernel(kernel_of(generic), begin, end, KernelCode::portable);
-    const std::uint64_t v = bond_kernel(kernel_of(vector), begin, end, KernelCode::intrinsics);
+    const std::uint64_t g = bond_kernel(kernel_of(generic), begin, end, InstructionSet::portable);
+    const std::uint64_t v = bond_kernel(kernel_of(vector), begin, end, path);
     EXPECT_EQ(g, v) << "pass " << pass;
     failures += g;
   }
@@ -110,35 +136,29 @@ std::size_t count_state(const Model& m, BondState s) {
   return n;
 }
 
-class BondLoopAvx512 : public ::testing::Test {
- protected:
-  void SetUp() override {
-    if (!kBondIntrinsics)
-      GTEST_SKIP() << "this build has no AVX-512 bond loop (not a native AVX-512 build)";
-  }
-};
-
-TEST_F(BondLoopAvx512, HexagonalLatticeSameBitsAsGenericLoop) {
+TEST_P(KernelPath, BondsHexagonalLatticeSameBitsAsGenericLoop) {
   const Model m = stirred(
       build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.012, 0.01, 0.25e-3)),
       1);
   ASSERT_GT(m.bonds.size(), 1000u);
-  const std::uint64_t failures = expect_same_as_generic(m, 0, m.bonds.size());
+  const std::uint64_t failures = expect_same_as_generic(m, 0, m.bonds.size(), path());
   EXPECT_GT(failures, 0u);  // the failure path is exercised
   // Ranges that start off a block boundary and end in a tail, as thread ranges do.
-  expect_same_as_generic(m, 3, m.bonds.size() - 5);
-  expect_same_as_generic(m, 101, 118);
+  for (std::size_t begin : {1, 3, 6, 101})
+    for (std::size_t length : {0, 1, 5, 17, 64})
+      expect_same_as_generic(m, begin, std::min(m.bonds.size(), begin + length), path());
+  expect_same_as_generic(m, 3, m.bonds.size() - 5, path());
 }
 
-TEST_F(BondLoopAvx512, PolydispersePackingPerItemConstantsSameBits) {
+TEST_P(KernelPath, BondsPolydispersePackingPerItemConstantsSameBits) {
   const Model m = stirred(
       build_model(testing::lattice_config(PackingParams::Kind::polydisperse, 0.012, 0.012, 0.3e-3)),
       2);
   ASSERT_NE(uniform_mask(m.particles.radius), 0u);  // radii read per disk
-  EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size()), 0u);
+  EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size(), path()), 0u);
 }
 
-TEST_F(BondLoopAvx512, ShuffledBondsFallBackToGathersSameBits) {
+TEST_P(KernelPath, BondsShuffledBondsFallBackToGathersSameBits) {
   // Bonds in random order: the ends of a block span many disks, so the loop gathers.
   Model m = stirred(
       build_model(testing::lattice_config(PackingParams::Kind::square, 0.01, 0.01, 0.25e-3)), 3);
@@ -148,10 +168,10 @@ TEST_F(BondLoopAvx512, ShuffledBondsFallBackToGathersSameBits) {
     std::swap(m.bonds.i[k - 1], m.bonds.i[o]);
     std::swap(m.bonds.j[k - 1], m.bonds.j[o]);
   }
-  EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size()), 0u);
+  EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size(), path()), 0u);
 }
 
-TEST_F(BondLoopAvx512, FailureModesAgreeBondByBond) {
+TEST_P(KernelPath, BondsFailureModesAgreeBondByBond) {
   // Large shear histories: many bonds fail in shear, and (stretched) others in tension.
   Model m = stirred(
       build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.006, 0.006, 0.25e-3)),
@@ -161,8 +181,8 @@ TEST_F(BondLoopAvx512, FailureModesAgreeBondByBond) {
     if (k % 3 == 1) m.bonds.rest_length[k] *= 0.99;  // stretched by 1 %
   }
   Model vector = m;
-  expect_same_as_generic(m, 0, m.bonds.size());
-  bond_kernel(kernel_of(vector), 0, vector.bonds.size(), KernelCode::intrinsics);
+  expect_same_as_generic(m, 0, m.bonds.size(), path());
+  bond_kernel(kernel_of(vector), 0, vector.bonds.size(), path());
   EXPECT_GT(count_state(vector, BondState::broken_shear), 0u);
   EXPECT_GT(count_state(vector, BondState::broken_tension), 0u);
 }
@@ -200,17 +220,15 @@ ContactKernel contact_kernel_of(Model& m) {
       uniform(c.friction), uniform(c.touch_distance), m.time_step, 0.0,           c.force.data()};
 }
 
-TEST(ContactLoopAvx512, SameBitsAsPortableLoopApartTouchingSliding) {
-  if (!kContactIntrinsics)
-    GTEST_SKIP() << "this build has no AVX-512 contact loop (not a native AVX-512 build)";
+TEST_P(KernelPath, ContactsSameBitsAsPortableLoopApartTouchingSliding) {
   for (const double shrink : {0.998, 0.99999}) {
     const Model start = contact_case(7, shrink);
     ASSERT_GT(start.contacts.size(), 500u);
     Model portable = start, vector = start;
     const std::size_t n = start.contacts.size();
     for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, n}, {5, n - 3}}) {
-      contact_kernel<false>(contact_kernel_of(portable), begin, end, KernelCode::portable);
-      contact_kernel<false>(contact_kernel_of(vector), begin, end, KernelCode::intrinsics);
+      contact_kernel(contact_kernel_of(portable), begin, end, false, InstructionSet::portable);
+      contact_kernel(contact_kernel_of(vector), begin, end, false, path());
     }
     EXPECT_TRUE(same_bits(portable.contacts.fn, vector.contacts.fn)) << shrink;
     EXPECT_TRUE(same_bits(portable.contacts.fs, vector.contacts.fs)) << shrink;
@@ -275,8 +293,7 @@ GatherKernel gather_of(Model& m, bool with_bonds, bool with_contacts_and_walls) 
                       m.particles.torque.data()};
 }
 
-TEST(GatherAvx2, SameBitsAsPortableGatherWithBondsContactsAndWalls) {
-  if (!kGatherIntrinsics) GTEST_SKIP() << "this build has no AVX2 gather (not a native AVX2 build)";
+TEST_P(KernelPath, GatherSameBitsAsPortableWithBondsContactsAndWalls) {
   Model portable = gather_case(6);
   ASSERT_GT(portable.contacts.size(), 100u);
   ASSERT_GT(portable.wall_contacts.size(), 10u);
@@ -289,12 +306,159 @@ TEST(GatherAvx2, SameBitsAsPortableGatherWithBondsContactsAndWalls) {
   for (const auto& [bonds, others] : {std::pair{true, true}, {false, true}, {true, false}}) {
     Model vector = portable;
     const std::size_t n = portable.particles.size();
-    gather_kernel(gather_of(portable, bonds, others), 0, n, KernelCode::portable);
-    gather_kernel(gather_of(vector, bonds, others), 0, n, KernelCode::intrinsics);
+    gather_kernel(gather_of(portable, bonds, others), 0, n, InstructionSet::portable);
+    gather_kernel(gather_of(vector, bonds, others), 0, n, path());
     EXPECT_TRUE(same_bits(portable.particles.fx, vector.particles.fx)) << bonds << others;
     EXPECT_TRUE(same_bits(portable.particles.fy, vector.particles.fy)) << bonds << others;
     EXPECT_TRUE(same_bits(portable.particles.torque, vector.particles.torque)) << bonds << others;
   }
+}
+
+TEST_P(KernelPath, BondsOfModelsSmallerThanABlockSameBits) {
+  // Three and five disks: fewer than an AVX-512 block's 8 lanes (and an AVX2 block's 4).
+  for (const double width : {1.1e-3, 2.1e-3}) {
+    const Model m = stirred(
+        build_model(testing::lattice_config(PackingParams::Kind::square, width, 1.0e-3, 0.25e-3)),
+        8);
+    ASSERT_GT(m.bonds.size(), 0u);
+    expect_same_as_generic(m, 0, m.bonds.size(), path());
+  }
+}
+
+TEST_P(KernelPath, SmoothJointContactsSameBitsAsPortableLoop) {
+  // Half the pairs joint, each with its own plane: the smooth-joint variant of the loop.
+  Model start = contact_case(9, 0.998);
+  std::mt19937_64 rng(10);
+  std::uniform_real_distribution<double> angle(0.0, 6.283185307179586);
+  for (std::size_t k = 0; k < start.contacts.size(); k += 2) {
+    const double a = angle(rng);
+    start.contacts.kind[k] = ContactKind::joint;
+    start.contacts.joint_nx[k] = std::cos(a);
+    start.contacts.joint_ny[k] = std::sin(a);
+    start.contacts.joint_touch[k] = start.contacts.touch_distance[k];
+  }
+  Model portable = start, vector = start;
+  const std::size_t n = start.contacts.size();
+  auto with_dilation = [](ContactKernel K) {
+    K.tan_dilation = 0.1;
+    return K;
+  };
+  contact_kernel(with_dilation(contact_kernel_of(portable)), 0, n, true, InstructionSet::portable);
+  contact_kernel(with_dilation(contact_kernel_of(vector)), 0, n, true, path());
+  EXPECT_TRUE(same_bits(portable.contacts.fn, vector.contacts.fn));
+  EXPECT_TRUE(same_bits(portable.contacts.fs, vector.contacts.fs));
+  EXPECT_TRUE(same_bits(portable.contacts.dilation, vector.contacts.dilation));
+  EXPECT_TRUE(same_bits(portable.contacts.slip_work, vector.contacts.slip_work));
+  const auto& fp = portable.contacts.force;
+  const auto& fv = vector.contacts.force;
+  EXPECT_EQ(std::memcmp(fp.data(), fv.data(), fp.size() * sizeof(PairForce)), 0);
+}
+
+// Random forces and velocities (some exactly zero, so that the damping's sign is 0), disks
+// free, fixed or fixed in some directions; masses per disk or shared.
+Model motion_case(std::uint64_t seed, bool polydisperse) {
+  Model m = build_model(testing::lattice_config(
+      polydisperse ? PackingParams::Kind::polydisperse : PackingParams::Kind::hexagonal, 0.01, 0.01,
+      0.3e-3));
+  m.rebuild_contacts();  // positions at the last rebuild
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  ParticleStore& P = m.particles;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const bool still = rng() % 7 == 0;
+    P.vx[p] = still ? 0.0 : 0.05 * unit(rng);
+    P.vy[p] = 0.05 * unit(rng);
+    P.omega[p] = still ? 0.0 : 50.0 * unit(rng);
+    P.fx[p] = rng() % 11 == 0 ? 0.0 : 10.0 * unit(rng);
+    P.fy[p] = 10.0 * unit(rng);
+    P.torque[p] = 1e-3 * unit(rng);
+    P.fixed[p] = static_cast<std::uint8_t>(rng() % 5 == 0 ? rng() % 8 : 0);
+    P.x[p] += 1e-6 * unit(rng);
+  }
+  m.damping = 0.7;
+  m.time_step = 1e-7;
+  m.damping_work.assign(P.size(), 0.0);
+  return m;
+}
+
+MotionKernel motion_kernel_of(Model& m, const std::vector<double>& x_ref,
+                              const std::vector<double>& y_ref) {
+  ParticleStore& P = m.particles;
+  return MotionKernel{
+      P.x.data(),        P.y.data(),      P.theta.data(),        P.vx.data(),
+      P.vy.data(),       P.omega.data(),  m.damping_work.data(), P.fx.data(),
+      P.fy.data(),       P.torque.data(), uniform(P.inv_mass),   uniform(P.inv_inertia),
+      uniform(P.radius), P.fixed.data(),  x_ref.data(),          y_ref.data(),
+      m.time_step,       m.damping};
+}
+
+TEST_P(KernelPath, MotionSameBitsAsPortableLoop) {
+  for (const bool polydisperse : {false, true}) {
+    const Model start = motion_case(11, polydisperse);
+    const std::vector<double> x_ref(start.particles.x.begin(), start.particles.x.end());
+    const std::vector<double> y_ref(start.particles.y.begin(), start.particles.y.end());
+    ASSERT_EQ(uniform_mask(start.particles.inv_mass) != 0, polydisperse);
+    Model portable = start, vector = start;
+    const std::size_t n = start.particles.size();
+    for (const auto& [begin, end] :
+         {std::pair<std::size_t, std::size_t>{0, n}, {3, n - 5}, {7, 8}}) {
+      const MotionMaxima mp = motion_kernel(motion_kernel_of(portable, x_ref, y_ref), begin, end,
+                                            InstructionSet::portable);
+      const MotionMaxima mv =
+          motion_kernel(motion_kernel_of(vector, x_ref, y_ref), begin, end, path());
+      EXPECT_EQ(std::memcmp(&mp, &mv, sizeof mp), 0) << polydisperse << " " << begin;
+      EXPECT_GT(mp.displacement2, 0.0);
+    }
+    const ParticleStore &P = portable.particles, &V = vector.particles;
+    for (const auto& [p, v] : {std::pair{&P.x, &V.x},
+                               {&P.y, &V.y},
+                               {&P.theta, &V.theta},
+                               {&P.vx, &V.vx},
+                               {&P.vy, &V.vy},
+                               {&P.omega, &V.omega}})
+      EXPECT_TRUE(same_bits(*p, *v)) << polydisperse;
+    EXPECT_TRUE(same_bits(portable.damping_work, vector.damping_work)) << polydisperse;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Paths, KernelPath,
+                         ::testing::Values(InstructionSet::avx2, InstructionSet::avx512),
+                         [](const ::testing::TestParamInfo<InstructionSet>& param) {
+                           return std::string(name_of(param.param));
+                         });
+
+TEST(InstructionSet, NamesRoundTripAndUnknownNamesAreRefused) {
+  for (InstructionSet s : all_instruction_sets())
+    EXPECT_EQ(instruction_set_from_name(name_of(s)), s);
+  EXPECT_FALSE(instruction_set_from_name("sse2"));
+  EXPECT_FALSE(instruction_set_from_name("AVX2"));
+  try {
+    set_kernel_instruction_set("avx1024", "--isa");
+    FAIL() << "an unknown name was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--isa = 'avx1024': unknown instruction set"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(InstructionSet, EachPathIsForcedWhereItRunsAndRefusedWhereNot) {
+  const InstructionSet before = kernel_instruction_set();
+  EXPECT_TRUE(instruction_set_runs_here(InstructionSet::portable));
+  for (InstructionSet s : all_instruction_sets()) {
+    if (instruction_set_runs_here(s)) {
+      set_kernel_instruction_set(s);
+      EXPECT_EQ(kernel_instruction_set(), s);
+      continue;
+    }
+    try {
+      set_kernel_instruction_set(s);
+      ADD_FAILURE() << name_of(s) << " was forced on a processor that does not run it";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(name_of(s)), std::string::npos) << e.what();
+    }
+  }
+  set_kernel_instruction_set(before);
 }
 
 }  // namespace

@@ -1,17 +1,14 @@
-// The bond loop of bond_kernel (solver/step_kernels.hpp) written with AVX-512 intrinsics, for
-// builds whose target has AVX-512 F, VL and BW (the native build on such a processor).
+// The bond loop (bond_loop of step_loops.hpp) written with AVX-512 intrinsics, for the
+// AVX-512 path (step_kernels_avx512.cpp).
 //
 // Why: the compiler's vectorized loop reads the two ends of 8 bonds with 10 gathers (x, y, vx,
 // vy, omega at each end); out of cache they dominate the step. Here the ends are read from
-// windows of consecutive disks (solver/pair_blocks_avx512.hpp), which halved the bond loop's
+// windows of consecutive disks (pair_blocks_avx512.hpp), which halved the bond loop's
 // time at 10^6 disks.
 //
 // The arithmetic is the generic loop's, operation for operation (no fused multiply-add, the
 // build uses -ffp-contract=off), so every result has the same bits; a test compares the two.
 #pragma once
-#include "solver/pair_blocks_avx512.hpp"
-#ifdef DEMDFN_PAIR_BLOCKS_AVX512
-#define DEMDFN_BOND_LOOP_AVX512 1
 #include <immintrin.h>
 
 #include <cstddef>
@@ -20,33 +17,42 @@
 #include "bonds/bond_store.hpp"
 #include "bonds/parallel_bond_law.hpp"
 #include "core/uniform_array.hpp"
+#include "solver/kernels/pair_blocks_avx512.hpp"
 
 // GCC 12 warns that the intrinsics' own undefined vectors may be used uninitialized.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
-namespace demdfn::detail {
+namespace demdfn {
+namespace {
 
 // Bonds [begin, end) in blocks of 8 (the rest by `tail`, the generic loop). Same contract and
-// same bits as detail::bond_loop.
+// same bits as bond_loop.
 template <class Kernel, class Constants, class Rest, class Tail>
 std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest rest,
                                std::size_t begin, std::size_t end, Tail tail) {
   static_assert(sizeof(BondState) == 1 && sizeof(PairForce) == 4 * sizeof(double));
-  const double* x = K.disks.x;
-  const double* y = K.disks.y;
-  const double* vx = K.disks.vx;
-  const double* vy = K.disks.vy;
-  const double* om = K.disks.omega;
+  // Local copies: the stores through double* below could otherwise alias K's fields.
+  const double* __restrict x = K.disks.x;
+  const double* __restrict y = K.disks.y;
+  const double* __restrict vx = K.disks.vx;
+  const double* __restrict vy = K.disks.vy;
+  const double* __restrict om = K.disks.omega;
+  double* __restrict fn_arr = K.fn;
+  double* __restrict fs_arr = K.fs;
+  double* __restrict mo_arr = K.moment;
+  BondState* __restrict state = K.state;
+  PairForce* __restrict out = K.force;
+  const std::int32_t* __restrict bi = K.i;
+  const std::int32_t* __restrict bj = K.j;
+  const std::int32_t disk_count = K.disks.count;
   const __m512d dt = _mm512_set1_pd(K.dt), tan_friction = _mm512_set1_pd(K.tan_friction);
   const __m512d half = _mm512_set1_pd(0.5), one = _mm512_set1_pd(1.0);
   std::uint64_t broken = 0;
   std::size_t k = begin;
-  for (; k + 8 <= end; k += 8) {
-    const __mmask8 was_intact = lanes_equal(reinterpret_cast<const std::uint8_t*>(K.state + k),
+  auto block = [&](const auto& a, const auto& b) {
+    const __mmask8 was_intact = lanes_equal(reinterpret_cast<const std::uint8_t*>(state + k),
                                             static_cast<std::uint8_t>(BondState::intact));
-    const LaneFetch a(K.i + k, K.disks.count);
-    const LaneFetch b(K.j + k, K.disks.count);
     const __m512d dx = _mm512_sub_pd(b(x), a(x)), dy = _mm512_sub_pd(b(y), a(y));
     const __m512d d = _mm512_sqrt_pd(_mm512_add_pd(_mm512_mul_pd(dx, dx), _mm512_mul_pd(dy, dy)));
     const __m512d inv_d = _mm512_div_pd(one, d);
@@ -64,9 +70,9 @@ std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest re
     // parallel_bond_update
     const __m512d fn = _mm512_mul_pd(bond_values(C.kn, k), _mm512_sub_pd(d, bond_values(rest, k)));
     const __m512d fs =
-        _mm512_add_pd(_mm512_loadu_pd(K.fs + k), _mm512_mul_pd(bond_values(C.ks, k), slide));
+        _mm512_add_pd(_mm512_loadu_pd(fs_arr + k), _mm512_mul_pd(bond_values(C.ks, k), slide));
     const __m512d moment = _mm512_add_pd(
-        _mm512_loadu_pd(K.moment + k),
+        _mm512_loadu_pd(mo_arr + k),
         _mm512_mul_pd(bond_values(C.kb, k), _mm512_mul_pd(_mm512_sub_pd(om_b, om_a), dt)));
     // parallel_bond_failure, as masks: a bond holds unless it fails in tension or shear.
     const __mmask8 tension = _mm512_cmp_pd_mask(
@@ -76,28 +82,29 @@ std::uint64_t bond_loop_avx512(const Kernel& K, const Constants C, const Rest re
         _mm512_sub_pd(bond_values(C.shear_limit, k), _mm512_mul_pd(fn, tan_friction));
     const __mmask8 shear = _mm512_cmp_pd_mask(_mm512_abs_pd(fs), shear_strength, _CMP_GE_OQ);
     const __mmask8 holds = was_intact & ~tension & ~shear;
-    _mm512_mask_storeu_pd(K.fn + k, was_intact, fn);
-    _mm512_mask_storeu_pd(K.fs + k, was_intact, fs);
-    _mm512_mask_storeu_pd(K.moment + k, was_intact, moment);
+    _mm512_mask_storeu_pd(fn_arr + k, was_intact, fn);
+    _mm512_mask_storeu_pd(fs_arr + k, was_intact, fs);
+    _mm512_mask_storeu_pd(mo_arr + k, was_intact, moment);
     if (const __mmask8 failed = was_intact & ~holds) {  // rare: the mode of each, one by one
       broken += static_cast<std::uint64_t>(__builtin_popcount(failed));
       for (int l = 0; l < 8; ++l)
         if ((failed >> l) & 1u)
-          K.state[k + l] = parallel_bond_failure({K.fn[k + l], K.fs[k + l], K.moment[k + l]},
-                                                 constant_of(C.tension_limit, k + l),
-                                                 constant_of(C.moment_factor, k + l),
-                                                 constant_of(C.shear_limit, k + l), K.tan_friction);
+          state[k + l] = parallel_bond_failure({fn_arr[k + l], fs_arr[k + l], mo_arr[k + l]},
+                                               constant_of(C.tension_limit, k + l),
+                                               constant_of(C.moment_factor, k + l),
+                                               constant_of(C.shear_limit, k + l), K.tan_friction);
     }
-    store_pair_forces(K.force + k,
+    store_pair_forces(out + k,
                       _mm512_maskz_sub_pd(holds, _mm512_mul_pd(fn, nx), _mm512_mul_pd(fs, ny)),
                       _mm512_maskz_add_pd(holds, _mm512_mul_pd(fn, ny), _mm512_mul_pd(fs, nx)),
                       _mm512_maskz_add_pd(holds, _mm512_mul_pd(arm_a, fs), moment),
                       _mm512_maskz_sub_pd(holds, _mm512_mul_pd(arm_b, fs), moment));
-  }
+  };
+  for (; k + 8 <= end; k += 8) with_end_fetches(bi + k, bj + k, disk_count, block);
   return broken + tail(k, end);
 }
 
-}  // namespace demdfn::detail
+}  // namespace
+}  // namespace demdfn
 
 #pragma GCC diagnostic pop
-#endif

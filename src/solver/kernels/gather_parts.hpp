@@ -1,5 +1,6 @@
-// Pieces shared by the portable force gather (solver/step_kernels.hpp) and the AVX2 one
-// (solver/gather_avx2.hpp): the prefetch hint (which changes no value) and the wall sums.
+// Pieces shared by the portable force gather (step_loops.hpp) and the AVX2 one
+// (gather_avx2.hpp): the prefetch hint (which changes no value) and the wall sums. Internal
+// linkage, as everything the kernel translation units compile (step_loops.hpp says why).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -7,6 +8,7 @@
 #include "bonds/bond_store.hpp"
 
 namespace demdfn {
+namespace {
 
 // How many particles ahead the gather asks for the force records of their own (side i)
 // bonds and contacts: the hardware prefetcher alone left the gather waiting on memory at
@@ -40,4 +42,5 @@ inline void add_wall_forces(const std::uint32_t* offsets, const std::uint32_t* e
   }
 }
 
+}  // namespace
 }  // namespace demdfn

@@ -1,0 +1,108 @@
+// The portable path of the step's kernels (compiled for the build's baseline instruction set)
+// and the dispatch to the path chosen at run time (core/instruction_set.hpp).
+#include "solver/kernels/step_kernels.hpp"
+
+#include "core/error.hpp"
+#include "solver/kernels/step_loops.hpp"
+
+namespace demdfn {
+
+namespace portable {
+
+std::uint64_t bond_kernel(const BondKernel& K, std::size_t begin, std::size_t end) {
+  if (begin >= end) return 0;
+  return with_bond_constants(
+      K, [&](auto constants, auto rest) { return bond_loop(K, constants, rest, begin, end); });
+}
+
+void contact_kernel(const ContactKernel& K, std::size_t begin, std::size_t end,
+                    bool smooth_joints) {
+  if (smooth_joints)
+    contact_loop<true>(K, begin, end);
+  else
+    contact_loop<false>(K, begin, end);
+}
+
+void gather_kernel(const GatherKernel& K, std::size_t begin, std::size_t end) {
+  gather_loop(K, begin, end);
+}
+
+MotionMaxima motion_kernel(const MotionKernel& K, std::size_t begin, std::size_t end) {
+  return motion_kernel_of_path(K, begin, end);
+}
+
+}  // namespace portable
+
+namespace {
+
+// The x86-64 paths are compiled only into x86-64 builds (instruction_set_built).
+[[noreturn]] void not_built(InstructionSet set) {
+  throw Error(std::string("step kernels: the ") + name_of(set) + " path is not in this build");
+}
+
+}  // namespace
+
+std::uint64_t bond_kernel(const BondKernel& K, std::size_t begin, std::size_t end,
+                          InstructionSet set) {
+  switch (set) {
+#ifdef DEMDFN_X86_KERNELS
+    case InstructionSet::avx512:
+      return avx512::bond_kernel(K, begin, end);
+    case InstructionSet::avx2:
+      return avx2::bond_kernel(K, begin, end);
+#endif
+    case InstructionSet::portable:
+      return portable::bond_kernel(K, begin, end);
+    default:
+      not_built(set);
+  }
+}
+
+void contact_kernel(const ContactKernel& K, std::size_t begin, std::size_t end, bool smooth_joints,
+                    InstructionSet set) {
+  switch (set) {
+#ifdef DEMDFN_X86_KERNELS
+    case InstructionSet::avx512:
+      return avx512::contact_kernel(K, begin, end, smooth_joints);
+    case InstructionSet::avx2:
+      return avx2::contact_kernel(K, begin, end, smooth_joints);
+#endif
+    case InstructionSet::portable:
+      return portable::contact_kernel(K, begin, end, smooth_joints);
+    default:
+      not_built(set);
+  }
+}
+
+void gather_kernel(const GatherKernel& K, std::size_t begin, std::size_t end, InstructionSet set) {
+  switch (set) {
+#ifdef DEMDFN_X86_KERNELS
+    case InstructionSet::avx512:
+      return avx512::gather_kernel(K, begin, end);
+    case InstructionSet::avx2:
+      return avx2::gather_kernel(K, begin, end);
+#endif
+    case InstructionSet::portable:
+      return portable::gather_kernel(K, begin, end);
+    default:
+      not_built(set);
+  }
+}
+
+MotionMaxima motion_kernel(const MotionKernel& K, std::size_t begin, std::size_t end,
+                           InstructionSet set) {
+  switch (set) {
+#ifdef DEMDFN_X86_KERNELS
+    case InstructionSet::avx512:
+      return avx512::motion_kernel(K, begin, end);
+    case InstructionSet::avx2:
+      return avx2::motion_kernel(K, begin, end);
+#endif
+    case InstructionSet::portable:
+      return portable::motion_kernel(K, begin, end);
+    default:
+      not_built(set);
+  }
+}
+
+}  // namespace demdfn
