@@ -5,3 +5,8 @@ target_link_libraries(demdfn_bench PRIVATE demdfn::lib benchmark::benchmark demd
 # DFN insertion into a bonded lattice (couple_fractures); run via bench/run_dfn_insert.sh.
 add_executable(demdfn_bench_dfn bench_dfn_insert.cpp)
 target_link_libraries(demdfn_bench_dfn PRIVATE demdfn::lib benchmark::benchmark demdfn_warnings)
+
+# The per-stage roofline table (bench/roofline.sh): stage times, bytes and flops per
+# particle-step, against a triad and the peak arithmetic measured in the same run.
+add_executable(demdfn_roofline roofline.cpp machine_limits.cpp)
+target_link_libraries(demdfn_roofline PRIVATE demdfn::lib demdfn_warnings)

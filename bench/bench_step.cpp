@@ -1,53 +1,20 @@
 // Throughput of a full DEM step (bonds, contacts, gather, integration with damping) in
-// particle-steps per second, on the paper model (100 mm x 100 mm, R = 0.5 mm, hexagonal,
-// about 11,500 bonded disks) and on about 10^6 disks, for 1 and 2 threads.
-// Two variants: "bonded" (intact parallel bonds) and "contacts" (all bonds broken, every
-// neighbour pair an unbonded frictional contact in light compression: the contact law and
-// its shear history, as LAMMPS' gran/hooke/history).
+// particle-steps per second, on the models of bench_models.hpp (the paper model and about
+// 10^6 disks, bonded and all-contact variants), for 1 and 2 threads, on the kernel path that
+// DEMDFN_ISA forces (else the best this processor runs), which each result's label names.
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <map>
-#include <memory>
+#include <cstdio>
+#include <exception>
 
-#include "config/config.hpp"
+#include "bench_models.hpp"
+#include "core/instruction_set.hpp"
 #include "core/parallel.hpp"
-#include "solver/model.hpp"
-#include "solver/model_builder.hpp"
 
 namespace {
 
-using demdfn::Config;
 using demdfn::Model;
-
-Config sample_config(double side) {
-  Config c;
-  c.sample.width = side;
-  c.sample.height = side;
-  c.packing.radius = 0.5e-3;
-  c.solver.damping = 0.7;
-  return c;
-}
-
-// Models are built once per (size, variant) and copied for each benchmark run.
-const Model& prototype(double side, bool contacts) {
-  static std::map<std::pair<double, bool>, std::unique_ptr<Model>> cache;
-  auto& slot = cache[{side, contacts}];
-  if (!slot) {
-    slot = std::make_unique<Model>(demdfn::build_model(sample_config(side)));
-    if (contacts) {
-      for (auto& s : slot->bonds.state) s = demdfn::BondState::broken_tension;
-      // Shrink the lattice by 0.001 % so that every neighbour pair overlaps slightly (the
-      // sample stays near equilibrium: no rebuilds while it is timed).
-      for (std::size_t p = 0; p < slot->particles.size(); ++p) {
-        slot->particles.x[p] *= 0.99999;
-        slot->particles.y[p] *= 0.99999;
-      }
-      slot->rebuild_contacts();
-    }
-  }
-  return *slot;
-}
+using demdfn::bench::prototype;
 
 void run_steps(benchmark::State& state, double side, bool contacts) {
   const int threads = static_cast<int>(state.range(0));
@@ -61,19 +28,20 @@ void run_steps(benchmark::State& state, double side, bool contacts) {
   state.counters["particle_steps_per_s"] =
       benchmark::Counter(n * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["rebuilds"] = static_cast<double>(m.rebuild_count());
+  state.SetLabel(demdfn::name_of(demdfn::kernel_instruction_set()));  // the kernel path that ran
 }
 
 void BM_PaperModelBonded(benchmark::State& s) {
-  run_steps(s, 0.1, false);
+  run_steps(s, demdfn::bench::kPaperSide, false);
 }
 void BM_PaperModelContacts(benchmark::State& s) {
-  run_steps(s, 0.1, true);
+  run_steps(s, demdfn::bench::kPaperSide, true);
 }
 void BM_MillionBonded(benchmark::State& s) {
-  run_steps(s, 1.0, false);
+  run_steps(s, demdfn::bench::kMillionSide, false);
 }
 void BM_MillionContacts(benchmark::State& s) {
-  run_steps(s, 1.0, true);
+  run_steps(s, demdfn::bench::kMillionSide, true);
 }
 
 }  // namespace
@@ -103,4 +71,18 @@ BENCHMARK(BM_MillionContacts)
     ->UseRealTime()
     ->MinTime(5.0);
 
-BENCHMARK_MAIN();
+// As BENCHMARK_MAIN, after checking the kernel path DEMDFN_ISA asks for (an unknown or, on
+// this processor, missing path is an error before any benchmark runs).
+int main(int argc, char** argv) {
+  try {
+    demdfn::kernel_instruction_set();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "demdfn_bench: %s\n", e.what());
+    return 1;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -50,6 +50,12 @@ std::string forced_path_missing() {
   return {};
 }
 
+// Output folders apart for each forced path: ctest runs the passes at the same time.
+std::string folder(const std::string& name) {
+  const char* forced = std::getenv("DEMDFN_ISA");
+  return forced && *forced ? name + "_" + forced : name;
+}
+
 class GoldenExample : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
@@ -71,7 +77,7 @@ TEST_P(GoldenExample, StateHashMatchesAtOneAndTwoThreads) {
   const auto golden = golden_hashes();
   ASSERT_TRUE(golden.count("example/" + name)) << name;
   for (int threads : {1, 2}) {
-    const fs::path out = test_dir("golden_" + name + "_" + std::to_string(threads));
+    const fs::path out = test_dir(folder("golden_" + name + "_" + std::to_string(threads)));
     const auto r =
         run_demdfn("run " + std::string(DEMDFN_SOURCE_DIR) + "/examples/" + name + ".toml --out " +
                    out.string() + " --threads " + std::to_string(threads));
@@ -87,7 +93,7 @@ INSTANTIATE_TEST_SUITE_P(GoldenHashes, GoldenExample,
                                            "polydisperse_disc"));
 
 TEST_F(GoldenHashes, QuickPaperStudyModels) {
-  const fs::path out = test_dir("golden_quick_study");
+  const fs::path out = test_dir(folder("golden_quick_study"));
   const auto r = run_demdfn("study paper --quick --out " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::size_t checked = 0;

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "cli_support.hpp"
+#include "io/binary_stream.hpp"
+#include "io/checkpoint.hpp"
 #include "job/run_job.hpp"
 #include "lab/test_curve.hpp"
 #include "model_fixtures.hpp"
@@ -202,6 +204,40 @@ TEST(LabTest, StoppedAndResumedTestEqualsUninterruptedTest) {
   for (const char* f : {"stress_strain.csv", "cracks.csv", "particles.csv",
                         "stages/half/particles.csv", "stages/top/bonds.csv"})
     EXPECT_EQ(read_file(whole / f), read_file(parts / f)) << f;
+}
+
+// The model a state file or checkpoint holds (the model is the first part of either).
+Model model_in(const std::filesystem::path& file) {
+  const auto bytes = read_checkpoint(file.string(), 0);
+  BinaryReader r(bytes.data(), bytes.size());
+  Model m;
+  m.load(r);
+  return m;
+}
+
+TEST(LabTest, PeakStageIsTheRunsStateAtThePeakRow) {
+  // The peak stage is replayed from a state kept up to 100 steps before the peak
+  // (LabTest::before_peak_): it must be the state the run itself had at the peak row, here
+  // read from a checkpoint of the same run stopped at that step.
+  Config c = lab_config(TestParams::Kind::tension, 0.02, 0.02);
+  c.test.post_peak_fraction = 0.8;
+  c.stages = {{"top", StageParams::Kind::peak, 0.0}};
+  RunJobOptions o;
+  o.progress = false;
+  o.out = test_dir("lab_peak_whole");
+  run_job(c, o);
+  const auto top = nlohmann::json::parse(read_file(o.out / "stages/top/stage.json"));
+  const int peak_step = top["step"].get<int>();
+  ASSERT_GT(peak_step, 300);  // several snapshots and a replay before the peak
+  const Model at_peak = model_in(o.out / "stages/top/state.bin");
+  EXPECT_EQ(at_peak.step_count, static_cast<std::uint64_t>(peak_step));
+  o.out = test_dir("lab_peak_stopped");
+  int polls = 0;
+  o.stop_requested = [&]() { return ++polls == peak_step + 1; };  // before step peak_step + 1
+  ASSERT_EQ(run_job(c, o).status, RunJobStatus::stopped);
+  const Model stopped = model_in(o.out / "checkpoint.bin");
+  ASSERT_EQ(stopped.step_count, static_cast<std::uint64_t>(peak_step));
+  EXPECT_EQ(at_peak.state_hash(), stopped.state_hash());
 }
 
 TEST(LabTest, StagesAreMeasuredWithTheConfiguredWindows) {

@@ -36,8 +36,9 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, doubl
   const std::size_t cells = static_cast<std::size_t>(nx_ * ny_);
   start_.assign(cells + 1, 0);
   cell_id_.resize(n);
+  cell_row_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    cell_id_[k] = static_cast<std::uint32_t>(cell_of(x[k], y[k]));
+    cell_id_[k] = static_cast<std::uint32_t>(cell_of(x[k], y[k], cell_row_[k]));
     ++start_[cell_id_[k] + 1];
   }
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
@@ -46,11 +47,12 @@ void CellGrid::build(std::span<const double> x, std::span<const double> y, doubl
   for (std::size_t k = 0; k < n; ++k) order_[cursor[cell_id_[k]]++] = static_cast<std::uint32_t>(k);
 }
 
-std::size_t CellGrid::cell_of(double px, double py) const {
+std::size_t CellGrid::cell_of(double px, double py, std::uint32_t& row) const {
   std::int64_t cx = static_cast<std::int64_t>((px - x0_) / cell_);
   std::int64_t cy = static_cast<std::int64_t>((py - y0_) / cell_);
   cx = std::clamp<std::int64_t>(cx, 0, nx_ - 1);
   cy = std::clamp<std::int64_t>(cy, 0, ny_ - 1);
+  row = static_cast<std::uint32_t>(cy);
   return static_cast<std::size_t>(cy * nx_ + cx);
 }
 

@@ -28,13 +28,14 @@ class CellGrid {
   double cell_size() const { return cell_; }
 
  private:
-  std::size_t cell_of(double px, double py) const;
+  std::size_t cell_of(double px, double py, std::uint32_t& row) const;
 
   double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0;
   std::int64_t nx_ = 1, ny_ = 1;
-  std::vector<std::uint32_t> start_;    // per cell, into order_
-  std::vector<std::uint32_t> order_;    // point indices sorted by cell, then index
-  std::vector<std::uint32_t> cell_id_;  // per point
+  std::vector<std::uint32_t> start_;     // per cell, into order_
+  std::vector<std::uint32_t> order_;     // point indices sorted by cell, then index
+  std::vector<std::uint32_t> cell_id_;   // per point
+  std::vector<std::uint32_t> cell_row_;  // per point: its cell's row (no division per pair search)
 };
 
 template <class Cutoff, class Visit>
@@ -44,25 +45,26 @@ void CellGrid::for_each_pair(std::span<const double> x, std::span<const double> 
   std::vector<std::uint32_t> partners;
   for (std::size_t a = 0; a < n; ++a) {
     const std::int64_t c = cell_id_[a];
-    const std::int64_t cx = c % nx_, cy = c / nx_;
+    const std::int64_t cy = cell_row_[a], cx = c - cy * nx_;
+    // The three cells of a row around cx are consecutive in order_: one range per row.
+    const std::int64_t first_x = std::max<std::int64_t>(cx - 1, 0);
+    const std::int64_t last_x = std::min<std::int64_t>(cx + 1, nx_ - 1);
     partners.clear();
-    for (std::int64_t dy = -1; dy <= 1; ++dy) {
-      const std::int64_t yy = cy + dy;
-      if (yy < 0 || yy >= ny_) continue;
-      for (std::int64_t dx = -1; dx <= 1; ++dx) {
-        const std::int64_t xx = cx + dx;
-        if (xx < 0 || xx >= nx_) continue;
-        const std::size_t cell = static_cast<std::size_t>(yy * nx_ + xx);
-        for (std::uint32_t s = start_[cell]; s < start_[cell + 1]; ++s) {
-          const std::uint32_t b = order_[s];
-          if (b <= a) continue;
-          const double ddx = x[b] - x[a], ddy = y[b] - y[a];
-          const double cut = cutoff(a, b);
-          if (ddx * ddx + ddy * ddy < cut * cut) partners.push_back(b);
-        }
+    for (std::int64_t yy = std::max<std::int64_t>(cy - 1, 0);
+         yy <= std::min<std::int64_t>(cy + 1, ny_ - 1); ++yy) {
+      const std::uint32_t end = start_[static_cast<std::size_t>(yy * nx_ + last_x + 1)];
+      for (std::uint32_t s = start_[static_cast<std::size_t>(yy * nx_ + first_x)]; s < end; ++s) {
+        const std::uint32_t b = order_[s];
+        if (b <= a) continue;
+        const double ddx = x[b] - x[a], ddy = y[b] - y[a];
+        const double cut = cutoff(a, b);
+        if (ddx * ddx + ddy * ddy < cut * cut) partners.push_back(b);
       }
     }
-    std::sort(partners.begin(), partners.end());
+    // Insertion sort: a disk has a handful of partners.
+    for (std::size_t k = 1; k < partners.size(); ++k)
+      for (std::size_t m = k; m > 0 && partners[m] < partners[m - 1]; --m)
+        std::swap(partners[m], partners[m - 1]);
     for (std::uint32_t b : partners) visit(a, b);
   }
 }

@@ -78,6 +78,22 @@ std::string progress_line(const RunProgress& p) {
       p.steps_per_second, format_duration(p.eta_seconds), p.unbalanced_force_ratio, p.cracks);
 }
 
+// Where the run's time went, per step: in the step's stages (solver/step_stages.hpp) and
+// outside them (the test's records and stages, aperture rows, the guard, frames, checkpoints).
+std::string profile_line(const StageTimes& t, std::uint64_t steps, double loop_seconds) {
+  if (steps == 0) return "time per step: no step taken";
+  const double per = 1e3 / static_cast<double>(steps);
+  std::string stages;
+  for (std::size_t s = 0; s < kStepStages; ++s)
+    if (t.seconds[s] > 0.0)
+      stages += fmt::format("{}{} {:.4f}", stages.empty() ? "" : ", ",
+                            name_of(static_cast<StepStage>(s)), t.seconds[s] * per);
+  return fmt::format(
+      "time per step: {:.4f} ms, of which {:.4f} ms in the step ({}) and {:.4f} ms "
+      "outside it ({} steps)",
+      loop_seconds * per, t.total() * per, stages, (loop_seconds - t.total()) * per, steps);
+}
+
 struct Job {
   Config config;
   std::string config_text;  // resolved TOML, written to the run folder
@@ -402,6 +418,10 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
   };
 
   RunJobResult result;
+  const std::uint64_t first_step = job.model.step_count;
+  const auto loop_start = std::chrono::steady_clock::now();
+  job.model.reset_stage_times();
+  job.model.time_stages(true);
   try {
     const RunStatus status = run_model(job.model, schedule, cb);
     result.status = status == RunStatus::finished ? RunJobStatus::finished : RunJobStatus::stopped;
@@ -411,6 +431,10 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  job.model.time_stages(false);
+  log.line(profile_line(
+      job.model.stage_times(), job.model.step_count - first_step,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - loop_start).count()));
   result.steps = job.model.step_count;
   result.state_hash = job.model.state_hash();
   if (result.status == RunJobStatus::stopped) {

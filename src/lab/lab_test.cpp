@@ -38,6 +38,10 @@ double segment_fraction_in_box(double x0, double y0, double x1, double y1, doubl
   return t1 - t0;
 }
 
+// The most steps the peak stage replays from the state kept before the peak (LabTest::
+// before_peak_): a copy of the model costs about as much as 2 to 3 steps.
+constexpr std::uint64_t kPeakReplaySteps = 100;
+
 bool has_stage(const std::vector<StageParams>& stages, StageParams::Kind kind) {
   return std::any_of(stages.begin(), stages.end(),
                      [&](const StageParams& s) { return s.kind == kind; });
@@ -207,10 +211,17 @@ double LabTest::gauge_stress_yy(const Model& m) const {
   const auto& P = m.particles;
   const LabGeometry& g = geometry_;
   double sum = 0.0;
+  // A segment wholly outside the box by more than this has no fraction in it (the clipping
+  // then gives none, far above its rounding) and is skipped without clipping: same sum.
+  const double margin = 1e-9 * (g.gauge_x1 - g.gauge_x0 + g.gauge_y1 - g.gauge_y0);
   auto add = [&](std::int32_t i, std::int32_t j, const PairForce& f) {
-    const double w = segment_fraction_in_box(P.x[i], P.y[i], P.x[j], P.y[j], g.gauge_x0, g.gauge_y0,
-                                             g.gauge_x1, g.gauge_y1);
-    if (w > 0.0) sum += w * f.fy * (P.y[j] - P.y[i]);
+    const double xi = P.x[i], yi = P.y[i], xj = P.x[j], yj = P.y[j];
+    if (std::max(xi, xj) < g.gauge_x0 - margin || std::min(xi, xj) > g.gauge_x1 + margin ||
+        std::max(yi, yj) < g.gauge_y0 - margin || std::min(yi, yj) > g.gauge_y1 + margin)
+      return;
+    const double w =
+        segment_fraction_in_box(xi, yi, xj, yj, g.gauge_x0, g.gauge_y0, g.gauge_x1, g.gauge_y1);
+    if (w > 0.0) sum += w * f.fy * (yj - yi);
   };
   for (std::size_t k = 0; k < m.bonds.size(); ++k)
     if (m.bonds.state[k] == BondState::intact) add(m.bonds.i[k], m.bonds.j[k], m.bonds.force[k]);
@@ -245,9 +256,10 @@ void LabTest::record(Model& m, const StageCallback& on_stage) {
   if (row.axial_stress > peak_stress_) {
     peak_stress_ = row.axial_stress;
     peak_row_ = row;
-    if (has_stage(stages_, StageParams::Kind::peak)) {
-      if (!at_peak_) at_peak_ = std::make_unique<Model>();
-      *at_peak_ = m;
+    if (has_stage(stages_, StageParams::Kind::peak) &&
+        (!before_peak_ || m.step_count >= before_peak_->step_count + kPeakReplaySteps)) {
+      if (!before_peak_) before_peak_ = std::make_unique<Model>();
+      *before_peak_ = m;
     }
   }
   for (std::size_t s = 0; s < stages_.size(); ++s) {
@@ -274,8 +286,19 @@ bool LabTest::after_step(Model& m, const StageCallback& on_stage) {
          row.axial_stress < test_.post_peak_fraction * peak_stress_;
 }
 
+void LabTest::replay_to(Model& m, std::uint64_t step) const {
+  while (m.step_count < step) {
+    m.step();
+    drive(m);
+  }
+}
+
 void LabTest::finish(const Model& m, const StageCallback& on_stage) {
-  if (at_peak_) fire(StageParams::Kind::peak, *at_peak_, peak_row_, on_stage);
+  if (before_peak_) {
+    Model peak = *before_peak_;
+    replay_to(peak, peak_row_.step);
+    fire(StageParams::Kind::peak, peak, peak_row_, on_stage);
+  }
   for (std::size_t s = 0; s < stages_.size(); ++s) {
     const StageParams& st = stages_[s];
     if (st.kind != StageParams::Kind::pre_peak || stage_done_[s] || !initial_ ||
@@ -287,10 +310,7 @@ void LabTest::finish(const Model& m, const StageCallback& on_stage) {
     });
     if (it == rows_.end()) continue;
     Model replay = *initial_;
-    while (replay.step_count < it->step) {
-      replay.step();
-      drive(replay);
-    }
+    replay_to(replay, it->step);
     stage_done_[s] = 1;
     if (on_stage) on_stage(st, replay, measure(replay));
   }
@@ -315,7 +335,7 @@ void LabTest::save(BinaryWriter& out) const {
   out.vector(rows_);
   out.value(peak_stress_), out.value(peak_row_), out.value(initial_taken_);
   save_optional_model(out, initial_);
-  save_optional_model(out, at_peak_);
+  save_optional_model(out, before_peak_);
 }
 
 void LabTest::load(BinaryReader& in) {
@@ -329,7 +349,7 @@ void LabTest::load(BinaryReader& in) {
   in.vector(rows_);
   in.value(peak_stress_), in.value(peak_row_), in.value(initial_taken_);
   load_optional_model(in, initial_);
-  load_optional_model(in, at_peak_);
+  load_optional_model(in, before_peak_);
 }
 
 }  // namespace demdfn

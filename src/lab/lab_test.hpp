@@ -67,6 +67,7 @@ class LabTest {
   CurveRow measure(const Model& model) const;
   double gauge_stress_yy(const Model& model) const;
   void record(Model& model, const StageCallback& on_stage);
+  void replay_to(Model& model, std::uint64_t step) const;  // steps and drives, as the run
   std::uint64_t loading_steps(const Model& model) const;
 
   TestParams test_;
@@ -87,7 +88,10 @@ class LabTest {
   std::vector<CurveRow> rows_;
   double peak_stress_ = 0.0;
   std::unique_ptr<Model> initial_;  // state when loading starts (for pre-peak replays)
-  std::unique_ptr<Model> at_peak_;  // state at the highest stress so far
+  // A state at or before the highest stress so far, at most kPeakReplaySteps steps before
+  // it: the peak stage replays the rest of the way (the run is deterministic). A copy of
+  // the whole model at every new peak row cost about a tenth of the run's time.
+  std::unique_ptr<Model> before_peak_;
   CurveRow peak_row_;
   bool initial_taken_ = false;
 };

@@ -1,6 +1,7 @@
 #include "solver/model.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -96,11 +97,30 @@ void Model::rebuild_contacts() {
     CellGrid grid;
     grid.build(particles.x, particles.y, 2.0 * rmax + skin);
     const auto& r = particles.radius;
+    // bond_between(a, b), with disk a's bonds listed once for all its candidate pairs (pairs
+    // come grouped by a): in a bonded sample every candidate is bonded, and the search is
+    // most of a rebuild.
+    std::int64_t listed = -1;
+    std::vector<std::pair<std::int32_t, std::int64_t>> ends;  // other end, bond
+    auto bond_of_pair = [&](std::int32_t a, std::int32_t b) -> std::int64_t {
+      if (a != listed) {
+        ends.clear();
+        const auto& inc = bonds.incidence;
+        for (std::uint32_t e = inc.offsets[a]; e < inc.offsets[a + 1]; ++e) {
+          const std::uint32_t k = inc.entries[e] >> 1;
+          ends.emplace_back(bonds.i[k] == a ? bonds.j[k] : bonds.i[k], k);
+        }
+        listed = a;
+      }
+      for (const auto& [other, k] : ends)
+        if (other == b) return k;
+      return -1;
+    };
     grid.for_each_pair(
         particles.x, particles.y, [&](std::size_t a, std::size_t b) { return r[a] + r[b] + skin; },
         [&](std::size_t a, std::size_t b) {
           const auto ia = static_cast<std::int32_t>(a), ib = static_cast<std::int32_t>(b);
-          const std::int64_t bond = bond_between(ia, ib);
+          const std::int64_t bond = bond_of_pair(ia, ib);
           if (bond >= 0 && bonds.state[bond] == BondState::intact) return;
           const std::uint64_t key = pair_key(ia, ib);
           const auto found = std::lower_bound(joint_pairs.begin(), joint_pairs.end(), key);
@@ -161,12 +181,11 @@ void Model::rebuild_contacts() {
   max_displacement_ = 0.0;
   rebuild_needed_ = false;
   ++rebuild_count_;
-  masks_.valid = false;
+  masks_.contacts_valid = false;  // the bonds' and disks' constants are as they were
 }
 
 const Model::ConstantMasks& Model::constant_masks() {
   if (!masks_.valid) {
-    masks_.any_intact_bond = bonds.intact_count() > 0;
     masks_.rest = uniform_mask(bonds.rest_length);
     masks_.kn = uniform_mask(bonds.kn);
     masks_.ks = uniform_mask(bonds.ks);
@@ -177,11 +196,23 @@ const Model::ConstantMasks& Model::constant_masks() {
     masks_.radius = uniform_mask(particles.radius);
     masks_.inv_mass = uniform_mask(particles.inv_mass);
     masks_.inv_inertia = uniform_mask(particles.inv_inertia);
+    masks_.grip_disks.clear();
+    for (std::size_t p = 0; p < particles.size(); ++p) {
+      const std::int32_t g = particles.group[p];
+      if (particles.fixed[p] && g >= 0 && g < static_cast<std::int32_t>(grips.size()))
+        masks_.grip_disks.push_back(static_cast<std::uint32_t>(p));
+    }
+    masks_.grips = grips.size();
+    masks_.valid = true;
+    masks_.contacts_valid = false;
+  }
+  if (!masks_.contacts_valid) {  // what a rebuild changes
+    masks_.any_intact_bond = bonds.intact_count() > 0;
     masks_.contact_kn = uniform_mask(contacts.kn);
     masks_.contact_ks = uniform_mask(contacts.ks);
     masks_.friction = uniform_mask(contacts.friction);
     masks_.touch = uniform_mask(contacts.touch_distance);
-    masks_.valid = true;
+    masks_.contacts_valid = true;
   }
   return masks_;
 }
@@ -342,24 +373,38 @@ void Model::gather_forces() {
 void Model::grip_reactions() {
   for (Grip& g : grips) g.force_x = g.force_y = 0.0;
   if (grips.empty()) return;
-  const std::size_t n = particles.size();
-  for (std::size_t p = 0; p < n; ++p) {
-    const std::int32_t g = particles.group[p];
-    if (!particles.fixed[p] || g < 0 || g >= static_cast<std::int32_t>(grips.size())) continue;
+  if (constant_masks().grips != grips.size()) masks_.valid = false;  // grips added since
+  for (const std::uint32_t p : constant_masks().grip_disks) {
     // The grip holds its disks against the force the rest of the sample exerts on them.
-    grips[g].force_x += particles.fx[p];
-    grips[g].force_y += particles.fy[p];
+    Grip& g = grips[particles.group[p]];
+    g.force_x += particles.fx[p];
+    g.force_y += particles.fy[p];
   }
 }
 
+void Model::lap(StepStage stage) {
+  if (!timing_stages_) return;
+  const auto now = std::chrono::steady_clock::now();
+  stage_times_[stage] += std::chrono::duration<double>(now - lap_start_).count();
+  lap_start_ = now;
+}
+
 void Model::compute_forces() {
+  if (timing_stages_) lap_start_ = std::chrono::steady_clock::now();
   if (rebuild_needed_) rebuild_contacts();
+  lap(StepStage::rebuild);
   bond_forces();
+  lap(StepStage::bonds);
   record_breaks();
+  lap(StepStage::cracks);
   disk_contact_forces();
+  lap(StepStage::contacts);
   wall_contact_forces();
+  lap(StepStage::walls);
   gather_forces();
+  lap(StepStage::gather);
   grip_reactions();
+  lap(StepStage::grips);
 }
 
 MotionKernel Model::motion_kernel_arguments() {
@@ -424,9 +469,12 @@ void Model::advance() {
   if (x_ref_.size() != particles.size()) rebuild_contacts();
   if (!(time_step > 0.0)) throw Error("model: time step is not set (must be positive)");
   move_particles();
+  lap(StepStage::motion);
   move_walls();
+  lap(StepStage::boundary);
   time += time_step;
   ++step_count;
+  if (timing_stages_) ++stage_times_.steps;
 }
 
 void Model::run(std::uint64_t n) {

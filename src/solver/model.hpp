@@ -3,6 +3,7 @@
 //   rebuild contacts if needed -> bond forces (+failure) -> disk contacts -> wall contacts
 //   -> gather per particle -> motion with local damping -> walls move -> bookkeeping.
 #pragma once
+#include <chrono>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "contact/state_view.hpp"
 #include "contact/wall.hpp"
 #include "particles/particle_store.hpp"
+#include "solver/step_stages.hpp"
 
 namespace demdfn {
 
@@ -85,8 +87,8 @@ class Model {
   void step();
 
   // Forces the contact lists to be rebuilt before the next force evaluation; also call it
-  // after editing per-item constants (radii, masses, bond or contact stiffnesses and limits),
-  // which the step reads through masks found at each rebuild.
+  // after editing per-item constants (radii, masses, bond or contact stiffnesses and limits,
+  // the disks a grip holds), which the step reads through masks found at each rebuild.
   void request_rebuild() {
     rebuild_needed_ = true;
     masks_.valid = false;
@@ -103,6 +105,12 @@ class Model {
   EnergyLedger energy() const;
   double unbalanced_force_ratio() const;
   double mean_radius() const;
+  // The wall time of each stage of the steps taken while timing is on (solver/step_stages.hpp;
+  // off by default: it reads the clock twice a stage).
+  void time_stages(bool on) { timing_stages_ = on; }
+  const StageTimes& stage_times() const { return stage_times_; }
+  void reset_stage_times() { stage_times_ = {}; }
+
   // Largest |v| dt / r seen in the last step, and the particle it belongs to.
   double last_max_step_ratio() const { return last_max_step_ratio_; }
 
@@ -154,16 +162,28 @@ class Model {
   void record_breaks();
 
   // Index masks of the per-item constants (core/uniform_array.hpp): 0 where every bond or
-  // contact holds the same bits. Not part of the state: found again after a rebuild or a load.
+  // contact holds the same bits. Not part of the state: found again after a load or
+  // request_rebuild, and those of the contacts (and whether a bond is intact) after a rebuild.
   struct ConstantMasks {
     bool valid = false;
+    bool contacts_valid = false;
     bool any_intact_bond = true;  // bonds never become intact again, so none: skip them all
     std::size_t rest, kn, ks, kb, tension, moment_factor, shear;  // bonds
     std::size_t contact_kn, contact_ks, friction, touch;          // disk contacts
     std::size_t radius, inv_mass, inv_inertia;                    // disks
+    // The fixed disks of a grip (group a grip index), in particle order, and the number of
+    // grips then: grip_reactions sums over them instead of testing every disk.
+    std::vector<std::uint32_t> grip_disks;
+    std::size_t grips = 0;
   };
   const ConstantMasks& constant_masks();
   ConstantMasks masks_;
+
+  // Adds the time since the last lap to `stage` (one clock reading per stage).
+  void lap(StepStage stage);
+  bool timing_stages_ = false;
+  StageTimes stage_times_;
+  std::chrono::steady_clock::time_point lap_start_;
 
   bool rebuild_needed_ = true;
   std::size_t rebuild_count_ = 0;

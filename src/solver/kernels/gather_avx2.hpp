@@ -3,8 +3,7 @@
 //
 // Why: the portable loop adds each pair's record to three scalar sums with a sign and a select
 // per entry. Here a particle's sums live in one 4-wide register [fx, fy, torque, -]: per entry
-// one 32-byte load of the record {fx, fy, torque_i, torque_j}, one in-lane permute that picks
-// torque_i or torque_j, one multiply by the side's signs (+1 or -1: exact) and one add. The
+// one 32-byte load of the record {fx, fy, torque_i, torque_j} and one add (PairSums::add). The
 // common case of a lattice (6 bonds, no contacts, no walls) runs without a loop.
 //
 // The sums are formed in the same order with the same operations (x + (-1 * y) is x - y), so
@@ -27,15 +26,14 @@ namespace {
 
 class PairSums {
  public:
-  PairSums()
-      : pick_{_mm256_setr_epi64x(0, 2, 0, 2),   // side i: fx, fy, torque_i
-              _mm256_setr_epi64x(0, 2, 2, 2)},  // side j: fx, fy, torque_j
-        sign_{_mm256_set1_pd(1.0), _mm256_setr_pd(-1.0, -1.0, 1.0, 1.0)} {}
-
+  // Side i adds its record {fx, fy, torque_i, torque_j} as it is (lane 3 is never read, and
+  // 1 * x is x, so this is the portable sum); side j adds {-fx, -fy, torque_j}: one in-lane
+  // permute and a multiplication by -1 or 1 (exact). Which side is a branch, and predicted:
+  // a lattice disk's entries come in the same order of sides (those of lower pairs first).
   __m256d add(__m256d sums, const PairForce* records, std::uint32_t entry) const {
-    const unsigned side = entry & 1u;
     const __m256d r = _mm256_loadu_pd(&records[entry >> 1].fx);
-    return _mm256_add_pd(sums, _mm256_mul_pd(_mm256_permutevar_pd(r, pick_[side]), sign_[side]));
+    if ((entry & 1u) == 0) return _mm256_add_pd(sums, r);
+    return _mm256_add_pd(sums, _mm256_mul_pd(_mm256_permute_pd(r, 0b1110), side_j_sign_));
   }
   // Entries [first, last) of a CSR table, in order.
   __m256d add_range(__m256d sums, const PairForce* records, const std::uint32_t* entries,
@@ -51,8 +49,7 @@ class PairSums {
   }
 
  private:
-  __m256i pick_[2];
-  __m256d sign_[2];
+  const __m256d side_j_sign_ = _mm256_setr_pd(-1.0, -1.0, 1.0, 1.0);
 };
 
 // Same contract and bits as gather_loop.

@@ -1,0 +1,48 @@
+// The models the step benchmarks run (bench_step.cpp, roofline.cpp): the paper model (100 mm x
+// 100 mm, R = 0.5 mm, hexagonal, about 11,400 bonded disks) and about 10^6 disks (1 m x 1 m),
+// bonded, or with every bond broken and each neighbour pair an unbonded frictional contact in
+// light compression (the contact law and its shear history, as LAMMPS' gran/hooke/history).
+#pragma once
+#include <map>
+#include <memory>
+#include <utility>
+
+#include "config/config.hpp"
+#include "solver/model.hpp"
+#include "solver/model_builder.hpp"
+
+namespace demdfn::bench {
+
+inline Config sample_config(double side) {
+  Config c;
+  c.sample.width = side;
+  c.sample.height = side;
+  c.packing.radius = 0.5e-3;
+  c.solver.damping = 0.7;
+  return c;
+}
+
+// Built once per (side, variant); runs copy it.
+inline const Model& prototype(double side, bool contacts) {
+  static std::map<std::pair<double, bool>, std::unique_ptr<Model>> cache;
+  auto& slot = cache[{side, contacts}];
+  if (!slot) {
+    slot = std::make_unique<Model>(build_model(sample_config(side)));
+    if (contacts) {
+      for (auto& s : slot->bonds.state) s = BondState::broken_tension;
+      // Shrink the lattice by 0.001 % so that every neighbour pair overlaps slightly (the
+      // sample stays near equilibrium: no rebuilds while it is timed).
+      for (std::size_t p = 0; p < slot->particles.size(); ++p) {
+        slot->particles.x[p] *= 0.99999;
+        slot->particles.y[p] *= 0.99999;
+      }
+      slot->rebuild_contacts();
+    }
+  }
+  return *slot;
+}
+
+inline constexpr double kPaperSide = 0.1;    // m
+inline constexpr double kMillionSide = 1.0;  // m
+
+}  // namespace demdfn::bench
