@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release -G Ninja >/dev/null
-cmake --build --preset release
+# The program only: the tests and benchmarks are built by scripts/test.sh.
+cmake --build --preset release --target demdfn
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 $SUDO cmake --install build/release --prefix /usr/local >/dev/null
