@@ -11,6 +11,7 @@
 #include "config/config_parser.hpp"
 #include "core/error.hpp"
 #include "job/run_job.hpp"
+#include "study/model_cost.hpp"
 
 namespace demdfn {
 
@@ -65,15 +66,6 @@ ModelStatus run_one(const QueuedModel& m, int threads, const QueueOptions& optio
   return status;
 }
 
-// Work estimate: particles times the test's expected steps (compression runs longest).
-double cost_of(const Config& c) {
-  const double area = c.sample.shape == SampleParams::Shape::disc
-                          ? 0.785 * c.sample.diameter * c.sample.diameter
-                          : c.sample.width * c.sample.height;
-  const double particles = area / (c.packing.radius * c.packing.radius);
-  return particles * (c.test.kind == TestParams::Kind::compression ? 10.0 : 1.0);
-}
-
 }  // namespace
 
 const char* name_of(ModelOutcome outcome) {
@@ -101,7 +93,7 @@ std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models,
   std::vector<std::size_t> order(models.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return cost_of(models[a].config) > cost_of(models[b].config);
+    return estimated_cost(models[a].config) > estimated_cost(models[b].config);
   });
 
   const int cores = std::max(1, omp_get_num_procs());

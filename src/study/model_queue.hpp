@@ -36,7 +36,8 @@ struct QueueOptions {
 // True when `folder` holds a finished run of `config` (its summary.json and an equal config.toml).
 bool finished_run(const std::filesystem::path& folder, const Config& config);
 
-// Runs the models longest first (the order given is kept in the result).
+// Runs the models longest first by estimated_cost (study/model_cost.hpp), so that no core
+// idles at the end; the order given is kept in the result.
 std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models,
                                          const QueueOptions& options);
 
