@@ -12,7 +12,8 @@ add_dependencies(demdfn_tests demdfn)
 gtest_discover_tests(demdfn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The golden state hashes once more on each kernel path forced through DEMDFN_ISA (the run
-# above takes the best path of the processor); a path the processor lacks is skipped.
+# above takes the best path of the processor, so that path's forced pass is skipped, as is a
+# path the processor lacks).
 foreach(set portable avx2 avx512)
   add_test(NAME GoldenHashesOnPath.${set} COMMAND demdfn_tests --gtest_filter=GoldenHashes*)
   set_tests_properties(GoldenHashesOnPath.${set} PROPERTIES ENVIRONMENT DEMDFN_ISA=${set}

@@ -4,14 +4,16 @@
 // coupling, lab tests, kernels), so that refactorings and kernel paths can be checked to change
 // nothing. (Release only: scripts/test.sh leaves GoldenHashes out of the sanitizer pass.)
 // The suite runs once on the best kernel path of the processor and once on each path forced
-// through DEMDFN_ISA (tests/CMakeLists.txt), which the program inherits; a forced path this
-// processor does not run is skipped.
+// through DEMDFN_ISA (tests/CMakeLists.txt), which the program inherits, at 2 threads; a
+// forced path this processor does not run, or the best one (the unforced pass runs it), is
+// skipped.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <vector>
 
 #include "cli_support.hpp"
 #include "core/instruction_set.hpp"
@@ -39,27 +41,38 @@ std::string state_hash_of(const fs::path& summary) {
   return nlohmann::json::parse(read_file(summary))["state_hash"].get<std::string>();
 }
 
-// The kernel path DEMDFN_ISA forces, when this processor does not run it: the tests skip.
-std::string forced_path_missing() {
+const char* forced_path() {
   const char* forced = std::getenv("DEMDFN_ISA");
-  if (!forced || !*forced) return {};
+  return forced && *forced ? forced : nullptr;
+}
+
+// Why a pass on the path DEMDFN_ISA forces is skipped: this processor does not run it, or it
+// is the path the unforced pass takes (the best one here), which that pass checks already.
+std::string forced_pass_skipped() {
+  const char* forced = forced_path();
+  if (!forced) return {};
   const auto set = instruction_set_from_name(forced);
   if (set && !instruction_set_runs_here(*set))
     return std::string("DEMDFN_ISA=") + forced + ": this processor lacks " +
            instruction_set_needs(*set);
+  InstructionSet best = InstructionSet::portable;  // all_instruction_sets: narrow to wide
+  for (InstructionSet s : all_instruction_sets())
+    if (instruction_set_runs_here(s)) best = s;
+  if (set && *set == best)
+    return std::string("DEMDFN_ISA=") + forced + ": the best path here, checked by GoldenHashes";
   return {};
 }
 
 // Output folders apart for each forced path: ctest runs the passes at the same time.
 std::string folder(const std::string& name) {
-  const char* forced = std::getenv("DEMDFN_ISA");
-  return forced && *forced ? name + "_" + forced : name;
+  const char* forced = forced_path();
+  return forced ? name + "_" + forced : name;
 }
 
 class GoldenExample : public ::testing::TestWithParam<const char*> {
  protected:
   void SetUp() override {
-    if (const std::string missing = forced_path_missing(); !missing.empty())
+    if (const std::string missing = forced_pass_skipped(); !missing.empty())
       GTEST_SKIP() << missing;
   }
 };
@@ -67,7 +80,7 @@ class GoldenExample : public ::testing::TestWithParam<const char*> {
 class GoldenHashes : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (const std::string missing = forced_path_missing(); !missing.empty())
+    if (const std::string missing = forced_pass_skipped(); !missing.empty())
       GTEST_SKIP() << missing;
   }
 };
@@ -76,7 +89,11 @@ TEST_P(GoldenExample, StateHashMatchesAtOneAndTwoThreads) {
   const std::string name = GetParam();
   const auto golden = golden_hashes();
   ASSERT_TRUE(golden.count("example/" + name)) << name;
-  for (int threads : {1, 2}) {
+  // The unforced pass runs 1 and 2 threads; a forced path 2 only (its kernels run in chunks
+  // there, and the golden hash is the 1-thread one), at half the cost.
+  const std::vector<int> thread_counts =
+      forced_path() ? std::vector<int>{2} : std::vector<int>{1, 2};
+  for (int threads : thread_counts) {
     const fs::path out = test_dir(folder("golden_" + name + "_" + std::to_string(threads)));
     const auto r =
         run_demdfn("run " + std::string(DEMDFN_SOURCE_DIR) + "/examples/" + name + ".toml --out " +
