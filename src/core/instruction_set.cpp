@@ -72,7 +72,7 @@ std::vector<InstructionSet> all_instruction_sets() {
   return {InstructionSet::portable, InstructionSet::avx2, InstructionSet::avx512};
 }
 
-bool instruction_set_built(InstructionSet set) {
+bool instruction_set_built([[maybe_unused]] InstructionSet set) {
 #ifdef DEMDFN_X86_KERNELS
   return true;
 #else
