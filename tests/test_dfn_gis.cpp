@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "dfn/fracture_io.hpp"
 #include "dfn/network_export.hpp"
+#include "dfn/placements.hpp"
 #include "dfn/statistics.hpp"
 #include "dfn/statistics_report.hpp"
 #include "dfn/topology.hpp"
@@ -262,6 +263,23 @@ TEST(DfnGis, GeoPackageAndShapefileExportReadBack) {
     EXPECT_EQ(back.fractures[1].name, "main");
     ASSERT_TRUE(back.domain.has_value());
     EXPECT_NEAR(back.domain->area(), s.domain->area(), 1e-9);
+  }
+}
+
+// A set without a CRS (a model, a FracPaQ map) exported to GeoPackage or Shapefile reads back
+// without one: GeoPackage's reserved "Undefined geographic SRS" (srs_id 0), which GDAL gives
+// such a layer, names no CRS and is not refused as geographic.
+TEST(DfnGis, ExportWithoutCrsReadsBackWithoutCrs) {
+  const fs::path dir = test_dir("gis_export_no_crs");
+  const FractureSet s = explicit_segments({{0, 0, 10, 5}, {2, 8, 9, 1}});
+  for (const std::string name : {"plain.gpkg", "plain.shp"}) {
+    const std::string path = (dir / name).string();
+    fs::remove(path);
+    write_fractures(s, path);
+    const FractureSet back = read_fractures(path);
+    EXPECT_FALSE(back.crs.has_value()) << name;
+    ASSERT_EQ(back.size(), 2u) << name;
+    EXPECT_EQ(back.fractures[1].points, s.fractures[1].points) << name;
   }
 }
 

@@ -8,6 +8,7 @@
 #include "config/config_overlay.hpp"
 #include "core/error.hpp"
 #include "dfn/dfn_spec.hpp"
+#include "dfn/fracture_io.hpp"
 #include "study/recommendation.hpp"
 #include "study/study_plan.hpp"
 
@@ -159,8 +160,13 @@ TEST(StudyPlan, TraceMapsKeepTheirOrientation) {
     ADD_FAILURE() << "no horizontal trace";
     return 0.0;
   };
+  // The same map as a GeoPackage (written through OGR): a GIS map too, y up.
+  const std::string gpkg = (dir / "map.gpkg").string();
+  std::filesystem::remove(gpkg);
+  write_fractures(read_fractures(geojson), gpkg);
   const double d = 0.1;  // the preset's disc diameter
   EXPECT_NEAR(top_trace_y(geojson, FlipY::automatic, "gis"), 0.9 * d, 1e-12);
+  EXPECT_NEAR(top_trace_y(gpkg, FlipY::automatic, "gpkg"), 0.9 * d, 1e-12);
   EXPECT_NEAR(top_trace_y(txt, FlipY::automatic, "fracpaq"), 0.1 * d, 1e-12);
   EXPECT_NEAR(top_trace_y(txt, FlipY::no, "fracpaq_no"), 0.9 * d, 1e-12);
   EXPECT_NEAR(top_trace_y(geojson, FlipY::yes, "gis_yes"), 0.1 * d, 1e-12);

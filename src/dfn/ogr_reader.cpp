@@ -13,6 +13,7 @@
 #include <cctype>
 #include <filesystem>
 #include <memory>
+#include <string_view>
 
 #include "core/error.hpp"
 #include "dfn/area_rings.hpp"
@@ -133,6 +134,10 @@ struct Reader {
   void read_crs(OGRLayerH layer, const std::string& lname) {
     OGRSpatialReferenceH srs = OGR_L_GetSpatialRef(layer);
     if (!srs) return;
+    // GeoPackage's reserved "undefined" systems (srs_id 0 and -1, which GDAL gives a layer
+    // written without a CRS) name no CRS: the map is in unknown units, as a CSV file.
+    const char* name = OSRGetName(srs);
+    if (name && std::string_view(name).starts_with("Undefined ")) return;
     char* wkt = nullptr;
     const char* opts[] = {"FORMAT=WKT2", nullptr};
     OSRExportToWktEx(srs, &wkt, opts);
