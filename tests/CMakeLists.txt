@@ -14,10 +14,18 @@ gtest_discover_tests(demdfn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 # The golden state hashes once more on each kernel path forced through DEMDFN_ISA (the run
 # above takes the best path of the processor, so that path's forced pass is skipped, as is a
 # path the processor lacks).
+# The examples and the quick study are apart, so that each stays well inside the timeout.
 foreach(set portable avx2 avx512)
-  add_test(NAME GoldenHashesOnPath.${set} COMMAND demdfn_tests --gtest_filter=GoldenHashes*)
-  set_tests_properties(GoldenHashesOnPath.${set} PROPERTIES ENVIRONMENT DEMDFN_ISA=${set}
-    TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  foreach(part examples quick_study)
+    if(part STREQUAL "examples")
+      set(filter "GoldenHashes/GoldenExample.*")
+    else()
+      set(filter "GoldenHashes.QuickPaperStudyModels")
+    endif()
+    add_test(NAME GoldenHashesOnPath.${set}.${part} COMMAND demdfn_tests --gtest_filter=${filter})
+    set_tests_properties(GoldenHashesOnPath.${set}.${part} PROPERTIES ENVIRONMENT DEMDFN_ISA=${set}
+      TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+  endforeach()
 endforeach()
 
 # The kernel objects compiled for AVX2 and AVX-512 define no symbol that other code could be
