@@ -37,4 +37,13 @@ inline Model two_bonded_disks(double r, double kn, double ks, double sigma_c, do
   return m;
 }
 
+// A [[dfn]] entry of one crack of `length` (m) at `dip` degrees, centred in the sample.
+inline DfnSpec single_crack_entry(double length, double dip_deg) {
+  DfnSpec s;
+  s.kind = DfnSpec::Kind::single;
+  s.single.length = length;
+  s.single.dip_deg = dip_deg;
+  return s;
+}
+
 }  // namespace demdfn::testing

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "config/dfn_spec_file.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "dfn/dfn_spec.hpp"

@@ -13,6 +13,7 @@
 #include "cli_support.hpp"
 #include "config/config_parser.hpp"
 #include "config/config_writer.hpp"
+#include "config/dfn_spec_file.hpp"
 #include "core/error.hpp"
 #include "dfn/dfn_spec.hpp"
 #include "dfn/fracture_io.hpp"
@@ -203,7 +204,7 @@ TEST(DfnImageConfig, ResumedRunKeepsTheImageFractures) {
 
 struct ErrorCase {
   std::string dfn;      // the [[dfn]] table's body
-  std::string message;  // expected in the error, after "cfg.toml: line L, column C: "
+  std::string message;  // expected in the error, after "cfg.toml:L:C: "
   int line;             // line of the offending key, counted in the whole config
   bool cli = false;     // also through `demdfn validate`
 };
@@ -215,42 +216,40 @@ TEST(DfnImageConfig, ConfigErrorsNameFileLineKeyAndRule) {
   const int first =
       static_cast<int>(std::count(header.begin(), header.end(), '\n')) + 1;  // line after kind
   const std::vector<ErrorCase> cases = {
-      {"", "[[dfn]]: missing key 'path' (the image", first - 2, true},
+      {"", "dfn[0].path: missing required key (the fracture file, or the image", first - 2, true},
       {"path = " + image + "\ntreshold = 200\n",
-       "[[dfn]] treshold: unknown key; allowed here:", first + 1, true},
+       "dfn[0].treshold: unknown key (did you mean 'threshold'?)", first + 1, true},
       {"path = " + image + "\nbackground-median = 41\n",
-       "[[dfn]] background-median: unknown key; TOML keys use '_' where the command line uses '-': "
+       "dfn[0].background-median: unknown key; TOML keys use '_' where the command line uses '-': "
        "write "
        "background_median",
        first + 1},
       {"path = \"nope.png\"\n",
-       "[[dfn]] path: no such image file '" + (dir / "nope.png").string() + "'", first, true},
+       "dfn[0].path: no such image file '" + (dir / "nope.png").string() + "'", first, true},
       {"path = " + image + "\nthreshold = 300\n",
-       "[[dfn]] threshold: threshold 300: expected a grey level between 0 and 255", first + 1,
-       true},
+       "dfn[0].threshold: threshold 300: expected a grey level between 0 and 255", first + 1, true},
       {"path = " + image + "\nthreshold = \"bright\"\n",
-       "[[dfn]] threshold: threshold 'bright': expected otsu, adaptive or a grey level", first + 1},
-      {"path = " + image + "\nthreshold = true\n", "[[dfn]] threshold: expected \"otsu\"",
+       "dfn[0].threshold: threshold 'bright': expected otsu, adaptive or a grey level", first + 1},
+      {"path = " + image + "\nthreshold = true\n", "dfn[0].threshold: expected \"otsu\"",
        first + 1},
       {"path = " + image + "\nthreshold = \"adaptive\"\nadaptive_block = 4\n",
-       "[[dfn]] adaptive_block: adaptive threshold block 4 px: expected an odd size >= 3",
+       "dfn[0].adaptive_block: adaptive threshold block 4 px: expected an odd size >= 3",
        first + 2},
-      {"path = " + image + "\nthinning = \"fast\"\n", "[[dfn]] thinning: thinning 'fast'",
+      {"path = " + image + "\nthinning = \"fast\"\n", "dfn[0].thinning: thinning 'fast'",
        first + 1},
       {"path = " + image + "\npreset = \"selfie\"\n",
-       "[[dfn]] preset: unknown preset 'selfie': expected outcrop-photo, drone-orthomosaic",
+       "dfn[0].preset: unknown preset 'selfie': expected outcrop-photo, drone-orthomosaic",
        first + 1, true},
-      {"path = " + image + "\nridge = -1\n", "[[dfn]] ridge: line filter scale -1 px", first + 1},
-      {"path = " + image + "\nclose = 2.5\n", "[[dfn]] close: expected an integer, found a float",
+      {"path = " + image + "\nridge = -1\n", "dfn[0].ridge: line filter scale -1 px", first + 1},
+      {"path = " + image + "\nclose = 2.5\n", "dfn[0].close: expected an integer, got 2.5",
        first + 1},
       {"path = " + image + "\npixel_size = 1e-4\nfit = true\n",
-       "[[dfn]] fit: fit = true scales the image", first + 2},
-      {"path = " + image + "\nfit = false\n", "[[dfn]] fit: fit = false needs the scale",
-       first + 1},
+       "dfn[0].fit: fit = true scales the image", first + 2},
+      {"path = " + image + "\nfit = false\n", "dfn[0].fit: fit = false needs the scale", first + 1},
       {"path = " + image + "\ncrop = [0, 0, 10, 10]\ndisc = [50, 50, 10]\n",
-       "[[dfn]] disc: give either crop or disc, not both", first + 2},
+       "dfn[0].disc: give either crop or disc, not both", first + 2},
       {"path = " + image + "\ncrop = [10, 10, 5, 50]\n",
-       "[[dfn]] crop: crop rectangle (10, 10) - (5, 50): expected x0 < x1", first + 1},
+       "dfn[0].crop: crop rectangle (10, 10) - (5, 50): expected x0 < x1", first + 1},
   };
   for (const ErrorCase& c : cases) {
     const std::string text = header + c.dfn;
@@ -259,7 +258,7 @@ TEST(DfnImageConfig, ConfigErrorsNameFileLineKeyAndRule) {
       parse_config(text, cfg.string());
       ADD_FAILURE() << "no error for:\n" << c.dfn;
     } catch (const Error& e) {
-      const std::string prefix = cfg.string() + ": line " + std::to_string(c.line) + ", column ";
+      const std::string prefix = cfg.string() + ":" + std::to_string(c.line) + ":";
       EXPECT_THAT(e.what(), HasSubstr(prefix)) << c.dfn;
       EXPECT_THAT(e.what(), HasSubstr(c.message)) << c.dfn;
     }
@@ -267,7 +266,7 @@ TEST(DfnImageConfig, ConfigErrorsNameFileLineKeyAndRule) {
     const auto r = run_demdfn("validate " + quoted(cfg));
     EXPECT_EQ(r.exit_code, 1) << c.dfn << r.output;
     EXPECT_THAT(r.output,
-                HasSubstr("demdfn: error: " + cfg.string() + ": line " + std::to_string(c.line)))
+                HasSubstr("demdfn: error: " + cfg.string() + ":" + std::to_string(c.line) + ":"))
         << r.output;
   }
 }
@@ -280,20 +279,19 @@ TEST(DfnImageConfig, ImageErrorsAtRunTimeNameTheEntry) {
   const int entry = static_cast<int>(std::count(header.begin(), header.end(), '\n')) - 1;
   const std::string image = quoted(example_images(dir) / "case1_crossed.png");
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"path = \"fake.png\"\n", "[[dfn]] kind = \"image\": path: " + (dir / "fake.png").string()},
+      {"path = \"fake.png\"\n", "dfn[0] (kind = \"image\"): path: " + (dir / "fake.png").string()},
       {"path = " + image + "\ncrop = [0, 0, 600, 400]\n",
-       "[[dfn]] kind = \"image\": crop: crop rectangle (0, 0) - "
+       "dfn[0] (kind = \"image\"): crop: crop rectangle (0, 0) - "
        "(600, 400) px: not inside the 500 x 500 image"},
       {"path = " + image + "\nthreshold = 0\nfill_holes = 0\n",
-       "[[dfn]] kind = \"image\": no fracture traces found in"},
+       "dfn[0] (kind = \"image\"): no fracture traces found in"},
   };
   for (const auto& [dfn, message] : cases) {
     const fs::path cfg = write_file(dir / "cfg.toml", header + dfn);
     const auto r =
         run_demdfn("run " + quoted(cfg) + " --out " + quoted(dir / "out") + " -q --threads 1");
     EXPECT_EQ(r.exit_code, 1) << dfn << r.output;
-    EXPECT_THAT(r.output,
-                HasSubstr(cfg.string() + ": line " + std::to_string(entry) + ": " + message))
+    EXPECT_THAT(r.output, HasSubstr(cfg.string() + ":" + std::to_string(entry) + ":1: " + message))
         << r.output;
   }
 }
@@ -309,13 +307,13 @@ TEST(DfnImageConfig, ResolvedConfigParsesBackEqualWithAnAbsolutePath) {
                  "clip = true\npictures = false\n");
   const Config c = parse_config(text, (dir / "cfg.toml").string());
   ASSERT_EQ(c.dfn.size(), 1u);
-  EXPECT_THAT(c.dfn[0], HasSubstr("path = '" + (dir / "map.png").string() + "'")) << c.dfn[0];
+  EXPECT_EQ(c.dfn[0].image.path, (dir / "map.png").string());
   const std::string resolved = to_toml(c);
   const Config back = parse_config(resolved, (dir / "elsewhere" / "config.toml").string());
   EXPECT_EQ(back, c) << resolved;
   EXPECT_EQ(back.dfn, c.dfn);
   // The entry itself reads back to the same spec.
-  const DfnSpec spec = parse_dfn_spec_document(c.dfn[0], "resolved.toml").entries.at(0);
+  const DfnSpec& spec = back.dfn.at(0);
   EXPECT_EQ(spec.kind, DfnSpec::Kind::image);
   EXPECT_EQ(spec.set, 2);
   EXPECT_TRUE(spec.image.fit);  // neither pixel_size nor width: fitted to the sample

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "config/dfn_spec_file.hpp"
 #include "core/error.hpp"
 #include "dfn/dfn_spec.hpp"
 #include "dfn/placements.hpp"
@@ -179,7 +180,7 @@ TEST(DfnSpec, FileEntriesFlipImageLikeFilesByDefault) {
                           dir + "/cfg.toml");
     ADD_FAILURE() << "flip_y = \"up\" accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("line 3, column 10: [[dfn]] flip_y: flip-y 'up'"),
+    EXPECT_NE(std::string(e.what()).find("cfg.toml:3:10: dfn[0].flip_y: flip-y 'up'"),
               std::string::npos)
         << e.what();
   }
@@ -197,15 +198,16 @@ void expect_error(const std::string& toml, const std::string& fragment) {
 
 TEST(DfnSpec, BadEntriesNameFileLineKeyAndRule) {
   expect_error("kind = \"single\"\nlength = 0.03\nlenght = 2\n",
-               "cfg.toml: line 3, column 10: [[dfn]] lenght: unknown key; allowed here:");
+               "cfg.toml:3:1: dfn[0].lenght: unknown key (did you mean 'length'?)");
   expect_error("kind = \"single\"\nlength = \"long\"\n",
-               "cfg.toml: line 2, column 10: [[dfn]] length: expected a number, found a string");
-  expect_error("kind = \"single\"\nlength = -1\n",
-               "line 2, column 10: [[dfn]] length: must be > 0");
-  expect_error("kind = \"single\"\n", "missing key 'length'");
-  expect_error("kind = \"triple\"\n", "line 1, column 8: [[dfn]] kind: unknown kind 'triple'");
+               "cfg.toml:2:10: dfn[0].length: expected a number, got \"long\"");
+  expect_error("kind = \"single\"\nlength = -1\n", "cfg.toml:2:10: dfn[0].length: must be > 0");
+  expect_error("kind = \"single\"\n", "cfg.toml:1:1: dfn[0].length: missing required key");
+  expect_error("kind = \"triple\"\n",
+               "cfg.toml:1:8: dfn[0].kind: expected one of \"single\", \"double\", \"baecher\", "
+               "\"file\", \"list\", \"image\", got \"triple\"");
   expect_error("kind = \"double\"\narrangement = \"stacked\"\nlength = 1\ngap = 0.1\n",
-               "line 4, column 7: [[dfn]] gap: applies to arrangement = \"collinear\" only");
+               "cfg.toml:4:1: dfn[0].gap: applies to arrangement = \"collinear\" only");
   expect_error("kind = \"baecher\"\ncount = 5\np21 = 3\nlength = 1\n",
                "give exactly one of count, intensity, p20, p21 (found 2)");
   expect_error(
@@ -214,12 +216,12 @@ TEST(DfnSpec, BadEntriesNameFileLineKeyAndRule) {
   expect_error(
       "kind = \"baecher\"\ncount = 5\nlength = 1\norientation = { distribution = \"von_mises\", "
       "mean = 0 }\n",
-      "missing key 'kappa'");
-  expect_error("kind = \"file\"\n", "missing key 'path'");
+      "dfn[0].orientation.kappa: missing required key");
+  expect_error("kind = \"file\"\n", "dfn[0].path: missing required key");
   expect_error("kind = \"list\"\nsegments = [[0, 0, 1]]\n", "each segment is [x1, y1, x2, y2]");
   expect_error("kind = \"single\"\nlength = 1\ncentre = [1, 2, 3]\n",
-               "centre: expected an array of 2 numbers");
-  expect_error("kind = = 3", "cfg.toml: line 1, column 8: invalid TOML");
+               "dfn[0].centre: expected an array of 2 numbers");
+  expect_error("kind = = 3", "cfg.toml:1:8: invalid TOML");
 }
 
 TEST(DfnSpec, SpecFilesNeedEntriesAndAValidDomain) {
@@ -229,7 +231,7 @@ TEST(DfnSpec, SpecFilesNeedEntriesAndAValidDomain) {
         "[domain]\nrectangle = [0, 0, -1, 1]\n[[dfn]]\nkind = \"single\"\nlength = 1\n", "s.toml");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("s.toml: line 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s.toml:2:"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("is empty"), std::string::npos) << e.what();
   }
   EXPECT_THROW(

@@ -136,8 +136,7 @@ TEST(LabTest, HorizontalCrackLowersTensilePeakVerticalMuchLess) {
   auto peak_with = [&](int dip) {
     Config c = lab_config(TestParams::Kind::tension, 0.02, 0.02);
     c.test.post_peak_fraction = 0.5;
-    if (dip >= 0)
-      c.dfn = {"[[dfn]]\nkind = \"single\"\nlength = 0.008\ndip = " + std::to_string(dip) + "\n"};
+    if (dip >= 0) c.dfn = {testing::single_crack_entry(0.008, dip)};
     const auto s = run(c, "lab_crack");
     if (dip >= 0) {
       EXPECT_GT(s["removed_links"].get<int>(), 5);
@@ -244,7 +243,7 @@ TEST(LabTest, StagesAreMeasuredWithTheConfiguredWindows) {
   Config c = lab_config(TestParams::Kind::tension, 0.03, 0.03);
   c.test.max_strain = 1e-4;
   c.stages = {{"start", StageParams::Kind::initial, 0.0}};
-  c.dfn = {"[[dfn]]\nkind = \"single\"\nlength = 0.012\ndip = 0\n"};
+  c.dfn = {testing::single_crack_entry(0.012, 0.0)};
   c.measure.window_ratios = {0.6, 1.0};
   const auto dir = test_dir("lab_measure");
   RunJobOptions o;

@@ -361,7 +361,7 @@ Config smooth_compression_config() {
   c.material.joint.law = JointParams::Law::smooth;
   c.material.joint.friction = 0.2;
   c.material.joint.dilation_deg = 5.0;
-  c.dfn = {"[[dfn]]\nkind = \"single\"\nlength = 0.008\ndip = 40\n"};
+  c.dfn = {testing::single_crack_entry(0.008, 40.0)};
   return resolved(c);
 }
 
@@ -441,7 +441,7 @@ TEST(ApertureSeries, OpeningGrowsInATensionRunAcrossTheLoadAndResumeGivesTheSame
   c.test.max_strain = 3e-4;
   c.test.ramp_steps = 500;
   c.output.aperture_interval = 100;
-  c.dfn = {"[[dfn]]\nkind = \"single\"\nlength = 0.006\ndip = 0\n"};  // perpendicular to the pull
+  c.dfn = {testing::single_crack_entry(0.006, 0.0)};  // perpendicular to the pull
   c = resolved(c);
   const auto whole = test_dir("aperture_whole"), parts = test_dir("aperture_parts");
   run_in(c, whole);

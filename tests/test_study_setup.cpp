@@ -18,25 +18,42 @@ namespace {
 using testing::test_dir;
 
 TEST(ConfigOverlay, TablesMergeAndValuesReplace) {
-  const std::string merged =
-      merge_toml_layers({{"[a]\nx = 1\ny = 2\n[[s]]\nn = 1\n[[s]]\nn = 2\n", "base"},
-                         {"[a]\ny = 5\nz = \"k\"\n[[s]]\nn = 7\n", "over"},
-                         {"a.x = 3.5", "--set a.x=3.5"}});
-  const std::string expected_x = "x = 3.5", expected_y = "y = 5", expected_z = "z = 'k'";
-  EXPECT_NE(merged.find(expected_x), std::string::npos) << merged;
-  EXPECT_NE(merged.find(expected_y), std::string::npos) << merged;
-  EXPECT_NE(merged.find("z = "), std::string::npos) << merged;
-  // Arrays of tables are replaced whole: one [[s]] with n = 7.
-  EXPECT_EQ(merged.find("n = 1"), std::string::npos) << merged;
-  EXPECT_NE(merged.find("n = 7"), std::string::npos) << merged;
+  Config c;
+  apply_layers(c,
+               {ConfigLayer("[material]\ndensity = 2000\n[material.bond]\ncohesion = 1e6\n"
+                            "[[stage]]\nat = \"initial\"\n[[stage]]\nat = \"peak\"\n",
+                            "base"),
+                ConfigLayer("[material.bond]\ntensile_strength = 5e6\n[[stage]]\nname = \"end\"\n"
+                            "at = \"end\"\n",
+                            "over"),
+                toml_assignment_layer("material.density = 3000"),
+                ConfigLayer::value("packing.radius", ConfigValue::of(1e-3), "--particle-radius")});
+  EXPECT_EQ(c.material.density, 3000.0);     // replaced by the --set value
+  EXPECT_EQ(c.material.bond.cohesion, 1e6);  // kept: the table merges
+  EXPECT_EQ(c.material.bond.tensile_strength, 5e6);
+  EXPECT_EQ(c.packing.radius, 1e-3);                  // a typed value, no text
+  EXPECT_EQ(c.material.bond.radius_multiplier, 1.0);  // untouched default
+  // Arrays of tables are replaced whole: one [[stage]], the last layer's.
+  ASSERT_EQ(c.stages.size(), 1u);
+  EXPECT_EQ(c.stages[0].name, "end");
 }
 
 TEST(ConfigOverlay, ErrorsNameTheLayer) {
   try {
-    merge_toml_layers({{"[a]\nx = 1\n", "base"}, {"[a]\nx = = 2\n", "my.toml"}});
+    ConfigLayer("[a]\nx = = 2\n", "my.toml");
     FAIL() << "no error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("my.toml:2:"), std::string::npos) << e.what();
+  }
+  try {
+    Config c;
+    apply_layers(c, {ConfigLayer("[material]\ndensity = 1\n", "base"),
+                     ConfigLayer("[material]\ndensty = 2\n", "my.toml")});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("my.toml:2:1: material.densty: unknown key"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(toml_assignment_layer("material.density"), Error);
   EXPECT_THROW(toml_assignment_layer("=3"), Error);
@@ -58,11 +75,9 @@ TEST(StudyPlan, SingleCrackPresetHasTheSixteenPaperModels) {
   EXPECT_DOUBLE_EQ(plan.models[5].dip_deg, 15.0);
   const Config& c = plan.models[5].config;
   ASSERT_EQ(c.dfn.size(), 1u);
-  const DfnSpecFile spec = parse_dfn_spec_document(c.dfn[0], "model");
-  ASSERT_EQ(spec.entries.size(), 1u);
-  EXPECT_EQ(spec.entries[0].kind, DfnSpec::Kind::single);
-  EXPECT_DOUBLE_EQ(spec.entries[0].single.length, 0.03);
-  EXPECT_DOUBLE_EQ(spec.entries[0].single.dip_deg, 15.0);
+  EXPECT_EQ(c.dfn[0].kind, DfnSpec::Kind::single);
+  EXPECT_DOUBLE_EQ(c.dfn[0].single.length, 0.03);
+  EXPECT_DOUBLE_EQ(c.dfn[0].single.dip_deg, 15.0);
   EXPECT_FALSE(c.output.state_files);
   EXPECT_TRUE(std::filesystem::exists(dir / "base_config.toml"));
 }
@@ -72,7 +87,7 @@ TEST(StudyPlan, DoubleCrackHasThreeArrangements) {
   ASSERT_EQ(plan.models.size(), 48u);
   EXPECT_EQ(plan.models.front().arrangement, "distant");
   EXPECT_EQ(plan.models.back().arrangement, "stacked");
-  EXPECT_NE(plan.models.back().config.dfn[0].find("stacked"), std::string::npos);
+  EXPECT_EQ(plan.models.back().config.dfn[0].double_cracks.arrangement, DoubleArrangement::stacked);
 }
 
 TEST(StudyPlan, OverridesReachEveryModel) {
@@ -98,7 +113,8 @@ TEST(StudyPlan, BadOverridesAreRefusedWithTheKey) {
     FAIL() << "no error";
   } catch (const Error& e) {
     const std::string what = e.what();
-    EXPECT_NE(what.find("base_config.toml:"), std::string::npos) << what;
+    // Located in the layer that wrote the key: the --set option.
+    EXPECT_NE(what.find("--set material.density = -3:1:"), std::string::npos) << what;
     EXPECT_NE(what.find("material.density"), std::string::npos) << what;
   }
   StudySettings with_dfn;

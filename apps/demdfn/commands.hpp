@@ -6,7 +6,7 @@
 
 namespace demdfn::cli {
 
-void add_run_commands(CLI::App& app);  // run, validate
+void add_run_commands(CLI::App& app);  // run, validate, docs config
 void add_dfn_commands(CLI::App& app);  // dfn generate | import | stats | export | from-image
 void add_dfn_from_image_command(CLI::App& dfn);  // dfn from-image
 void add_measure_commands(CLI::App& app);        // measure, invert

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "config/dfn_spec_file.hpp"
 #include "core/error.hpp"
 #include "dfn/baecher.hpp"
 #include "dfn/dfn_spec.hpp"

@@ -1,7 +1,8 @@
-// `demdfn run` and `demdfn validate`.
+// `demdfn run`, `demdfn validate` and `demdfn docs config`.
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "config/config_docs.hpp"
 #include "config/config_parser.hpp"
 #include "core/error.hpp"
 #include "job/run_job.hpp"
@@ -31,6 +32,13 @@ void add_run_commands(CLI::App& app) {
     load_config_file(*validate_file);
     fmt::print("{}: valid\n", *validate_file);
   });
+
+  auto* docs = app.add_subcommand("docs", "print generated documentation");
+  docs->require_subcommand(1);
+  docs->add_subcommand("config",
+                       "the configuration reference (docs/config.md), from the key "
+                       "descriptors")
+      ->callback([] { fmt::print("{}", config_reference_markdown()); });
 
   auto* run = app.add_subcommand("run", "run one model from a TOML configuration file");
   struct Options {

@@ -29,10 +29,10 @@ std::string read_text(const std::string& path) {
   return text.str();
 }
 
-std::string toml_list(const std::vector<double>& v) {
-  std::string text;
-  for (double x : v) text += fmt::format("{}{}", text.empty() ? "" : ", ", x);
-  return "[" + text + "]";
+ConfigValue numbers_value(const std::vector<double>& v) {
+  std::vector<ConfigValue> items;
+  for (double x : v) items.push_back(ConfigValue::of(x));
+  return ConfigValue::array(std::move(items));
 }
 
 struct StudyArgs {
@@ -53,19 +53,26 @@ StudySettings settings_from(const StudyArgs& a, const std::vector<StudyKind>& ki
   s.dips = a.angles;
   for (const std::string& name : a.arrangements)
     s.arrangements.push_back(parse_double_arrangement(name));
-  if (!a.config.empty()) s.overrides.push_back({read_text(a.config), a.config});
-  // Command-line shortcuts are --set values, applied before the explicit ones.
-  std::vector<std::string> sets;
-  if (a.radius) sets.push_back(fmt::format("packing.radius = {}", *a.radius));
-  if (!a.packing.empty()) sets.push_back(fmt::format("packing.type = \"{}\"", a.packing));
-  if (a.strain_rate) sets.push_back(fmt::format("test.strain_rate = {}", *a.strain_rate));
+  if (!a.config.empty()) s.overrides.emplace_back(read_text(a.config), a.config);
+  // Command-line shortcuts are typed values at their keys, applied before the --set values.
+  if (a.radius)
+    s.overrides.push_back(
+        ConfigLayer::value("packing.radius", ConfigValue::of(*a.radius), "--particle-radius"));
+  if (!a.packing.empty())
+    s.overrides.push_back(
+        ConfigLayer::value("packing.type", ConfigValue::of(a.packing), "--packing"));
+  if (a.strain_rate)
+    s.overrides.push_back(
+        ConfigLayer::value("test.strain_rate", ConfigValue::of(*a.strain_rate), "--strain-rate"));
   if (!a.windows.empty()) {
     std::vector<double> w = a.windows;
     std::sort(w.begin(), w.end());
-    sets.push_back("measure.window_ratios = " + toml_list(w));
+    s.overrides.push_back(
+        ConfigLayer::value("measure.window_ratios", numbers_value(w), "--windows"));
   }
-  if (!a.maps.empty()) sets.push_back("measure.map_ratios = " + toml_list(a.maps));
-  for (const std::string& text : sets) s.overrides.push_back(toml_assignment_layer(text));
+  if (!a.maps.empty())
+    s.overrides.push_back(
+        ConfigLayer::value("measure.map_ratios", numbers_value(a.maps), "--map-windows"));
   for (const std::string& text : a.set) s.overrides.push_back(toml_assignment_layer(text));
   if (!a.crop.empty() && a.crop.size() != 4)
     throw Error("--crop: expected four numbers x0,y0,x1,y1");
@@ -189,10 +196,11 @@ void add_recommend(CLI::App& app) {
       if (!single) s.arrangements = {parse_double_arrangement(a->arrangement)};
       // The paper's proportions: R as given, the crack 30 % of the sample side.
       const double side = std::max(a->length / 0.3, 40.0 * a->radius);
-      for (const std::string& text :
-           {fmt::format("packing.radius = {}", a->radius), fmt::format("sample.width = {}", side),
-            fmt::format("sample.height = {}", side)})
-        s.overrides.push_back(toml_assignment_layer(text));
+      s.overrides.push_back(
+          ConfigLayer::value("packing.radius", ConfigValue::of(a->radius), "--particle-radius"));
+      s.overrides.push_back(ConfigLayer::value("sample.width", ConfigValue::of(side), "recommend"));
+      s.overrides.push_back(
+          ConfigLayer::value("sample.height", ConfigValue::of(side), "recommend"));
       const fs::path out = a->out.empty() ? fs::path("recommend-study") : fs::path(a->out);
       StudyRunOptions options;
       options.stop_requested = install_stop_signal();

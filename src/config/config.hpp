@@ -1,14 +1,15 @@
 // Typed run configuration: the model's parameters (solver/model_params.hpp, each part owned by
 // its stage) and what a run adds: the test and its stages, the measurements, the outputs and
 // the fractures. A TOML file is parsed once into these structs (config_parser); nothing
-// downstream reads TOML. All values are SI (m, kg, s, N, Pa); angles in degrees where the key
-// name says so.
+// downstream reads TOML, and config/ is the only folder that sees it (toml_reader.hpp). All values
+// are SI (m, kg, s, N, Pa); angles in degrees where the key name says so.
 #pragma once
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "dfn/dfn_spec.hpp"
 #include "lab/test_params.hpp"
 #include "output/measure_params.hpp"
 #include "solver/model_params.hpp"
@@ -36,12 +37,8 @@ struct Config : ModelParams {
   TestParams test;
   std::vector<StageParams> stages;
   MeasureParams measure;
-  // [[dfn]] entries (dfn/dfn_spec.hpp), kept as their resolved TOML text (file paths made
-  // absolute): the fracture set is built from them when the model is built.
-  std::vector<std::string> dfn;
-  // Line of each [[dfn]] entry in `source` (0: unknown), so that errors found when the
-  // fractures are built name it; like `source`, not part of what a config describes.
-  std::vector<std::size_t> dfn_lines;
+  // [[dfn]] entries: the fracture set is built from them when the model is built.
+  std::vector<DfnSpec> dfn;
 
   // Equal configurations describe the same run: `source` (where it was read from) is not
   // compared, so that parse_config(to_toml(c)) == c whatever the file name.

@@ -1,67 +1,49 @@
 #include "config/config_overlay.hpp"
 
-#include <fmt/core.h>
-#include <toml++/toml.h>
+#include <fmt/format.h>
 
-#include <sstream>
-
-#include "core/error.hpp"
+#include "config/config_error.hpp"
+#include "config/config_parser.hpp"
+#include "config/toml_reader.hpp"
 
 namespace demdfn {
 
-namespace {
+ConfigLayer::ConfigLayer(std::string_view toml_text, std::string source_name)
+    : tree(read_toml(toml_text, source_name)), source(std::move(source_name)) {}
 
-toml::table parse_layer(const TomlLayer& layer) {
-  try {
-    return toml::parse(layer.text, layer.source);
-  } catch (const toml::parse_error& e) {
-    const auto& at = e.source().begin;
-    throw Error(fmt::format("{}:{}:{}: invalid TOML: {}", layer.source, at.line, at.column,
-                            e.description()));
+ConfigLayer ConfigLayer::value(std::string_view dotted_key, ConfigValue value,
+                               std::string source_name) {
+  ConfigLayer layer;
+  layer.source = std::move(source_name);
+  ConfigValue* table = &layer.tree;
+  std::string_view rest = dotted_key;
+  for (std::size_t dot = rest.find('.'); dot != std::string_view::npos; dot = rest.find('.')) {
+    table = &table->table_at(std::string(rest.substr(0, dot)));
+    rest.remove_prefix(dot + 1);
   }
+  table->set(std::string(rest), std::move(value));
+  return layer;
 }
 
-void merge_into(toml::table& base, const toml::table& overlay) {
-  for (const auto& [key, value] : overlay) {
-    toml::node* existing = base.get(key);
-    if (existing != nullptr && existing->is_table() && value.is_table()) {
-      merge_into(*existing->as_table(), *value.as_table());
-    } else {
-      base.insert_or_assign(key, value);
-    }
-  }
-}
-
-}  // namespace
-
-std::string merge_toml_layers(const std::vector<TomlLayer>& layers) {
-  toml::table merged;
-  for (const TomlLayer& layer : layers) merge_into(merged, parse_layer(layer));
-  std::ostringstream out;
-  out << toml::toml_formatter(merged);
-  return out.str() + "\n";
-}
-
-TomlLayer toml_assignment_layer(const std::string& assignment) {
+ConfigLayer toml_assignment_layer(const std::string& assignment) {
   const std::string source = fmt::format("--set {}", assignment);
   const auto eq = assignment.find('=');
   const auto key = assignment.substr(0, eq == std::string::npos ? 0 : eq);
   if (eq == std::string::npos || key.find_first_not_of(" \t") == std::string::npos)
     throw Error(
         fmt::format("{}: expected KEY=VALUE, e.g. material.bond.tensile_strength=30e6", source));
-  TomlLayer layer{assignment, source};
   try {
-    (void)toml::parse(layer.text, source);
-  } catch (const toml::parse_error& e) {
+    return ConfigLayer(assignment, source);
+  } catch (const ConfigError& e) {
     throw Error(fmt::format(
         "{}: expected KEY=VALUE with a TOML value (a number, \"text\", true, [1, 2]): {}", source,
-        e.description()));
+        e.rule()));
   }
-  return layer;
 }
 
-bool toml_has_key(const std::string& text, const std::string& key) {
-  return parse_layer({text, "config"}).contains(key);
+void apply_layers(Config& config, const std::vector<ConfigLayer>& layers, KeyLocations* locations) {
+  for (const ConfigLayer& layer : layers)
+    apply_config_layer(config, layer.tree, layer.source, locations);
 }
 
 }  // namespace demdfn

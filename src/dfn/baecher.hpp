@@ -27,6 +27,8 @@ struct OrientationSet {
   OrientationDistribution orientation;
   std::optional<LengthDistribution> length;  // default: BaecherParams::length
   std::optional<std::int32_t> id;            // set id; default: index in `sets`
+
+  bool operator==(const OrientationSet&) const = default;
 };
 
 struct BaecherParams {
@@ -44,6 +46,8 @@ struct BaecherParams {
 
   // Throws demdfn::Error naming the parameter and the rule it breaks.
   void validate(const std::string& context) const;
+
+  bool operator==(const BaecherParams&) const = default;
 };
 const char* to_string(BaecherParams::Stop stop);
 

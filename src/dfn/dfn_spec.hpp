@@ -1,6 +1,7 @@
 // Typed description of one [[dfn]] entry of a run configuration (and of the spec files of
-// `demdfn dfn generate`), and the function that builds its fractures. No TOML here: the parser
-// entry points take text or a path; the config parser uses dfn_spec_toml.hpp.
+// `demdfn dfn generate`), and the function that builds its fractures. No TOML here: entries
+// are read by the configuration's descriptors (config/dfn_sections.cpp), which state every
+// key, its domain and the rules between keys.
 //
 // [[dfn]] kinds and keys (lengths in model units, angles in degrees; docs/dfn.md):
 //   common:  kind, set, aperture, name
@@ -22,8 +23,6 @@
 //            pixel_size | width, crop | disc, offset, pictures = true, clip = false. Built
 //            only with an ImageFractureBuilder (imaging/image_dfn_source.hpp): dfn/ does not
 //            run the image pipeline.
-// A spec file for `dfn generate` holds an optional [domain] table (rectangle = [x0, y0, x1, y1]
-// or circle = [cx, cy, r]) and one or more [[dfn]] entries.
 #pragma once
 #include <array>
 #include <cstddef>
@@ -43,18 +42,24 @@
 namespace demdfn {
 
 struct DfnFileSource {
-  std::string path;  // resolved against the spec file's folder
+  std::string path;  // absolute (a relative path is resolved against the spec file's folder)
   std::optional<FractureFormat> format;
   CoordinateTransform transform;  // flip_y there is resolved from `flip` when the file is read
   FlipY flip = FlipY::automatic;  // auto: mirror files whose y points down (FracPaQ)
   bool skip_invalid = false;
+
+  bool operator==(const DfnFileSource&) const = default;
 };
 
 struct DfnSpec {
   enum class Kind { single, double_cracks, baecher, file, list, image };
   Kind kind = Kind::single;
-  std::string source;              // file the entry was read from
-  std::size_t line = 0;            // line of the entry
+  // Where the entry was written (for messages; not part of what it describes): the file, the
+  // position of its table and its key ("dfn[0]").
+  std::string source;
+  std::size_t line = 0;
+  std::size_t column = 0;
+  std::string key;
   std::int32_t set = 0;            // set id of deterministic / file fractures without one
   std::optional<double> aperture;  // given to every fracture of the entry
   std::string name;                // given to every fracture of the entry
@@ -66,20 +71,11 @@ struct DfnSpec {
   DfnFileSource file;
   DfnImageSource image;
   std::vector<std::array<double, 4>> segments;
+
+  // Equal entries describe the same fractures, wherever they were written.
+  bool operator==(const DfnSpec& o) const;
 };
 const char* to_string(DfnSpec::Kind kind);
-
-struct DfnSpecFile {
-  std::string source;
-  std::optional<Domain> domain;
-  std::vector<DfnSpec> entries;
-};
-
-// One entry given as TOML text whose top level holds the entry's keys (kind = ...).
-DfnSpec parse_dfn_spec_string(std::string_view toml_text, const std::string& source);
-// A whole spec file: optional [domain] and [[dfn]] entries (at least one).
-DfnSpecFile parse_dfn_spec_document(std::string_view toml_text, const std::string& source);
-DfnSpecFile parse_dfn_spec_file(const std::string& path);
 
 // Makes the traces of a kind = "image" entry for a sample occupying `domain`, in model units
 // (imaging/image_dfn_source.hpp has the one the run job uses). Ids, set, aperture, name and

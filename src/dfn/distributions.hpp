@@ -39,6 +39,8 @@ struct LengthDistribution {
   double upper_bound() const;  // largest possible length (infinity when unbounded)
   double cdf(double x) const;  // P(L <= x), for goodness-of-fit tests
   std::string describe() const;
+
+  bool operator==(const LengthDistribution&) const = default;
 };
 const char* to_string(LengthDistribution::Kind kind);
 LengthDistribution::Kind parse_length_kind(const std::string& name);
@@ -57,6 +59,8 @@ struct OrientationDistribution {
   void validate(const std::string& context) const;
   double sample_deg(Rng& rng) const;  // axial, [0, 180)
   std::string describe() const;
+
+  bool operator==(const OrientationDistribution&) const = default;
 };
 const char* to_string(OrientationDistribution::Kind kind);
 OrientationDistribution::Kind parse_orientation_kind(const std::string& name);

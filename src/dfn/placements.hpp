@@ -29,6 +29,8 @@ struct SingleCrackParams {
   double length = 0.0;
   double dip_deg = 0.0;
   std::optional<Vec2> centre;  // default: the middle of the domain
+
+  bool operator==(const SingleCrackParams&) const = default;
 };
 
 enum class DoubleArrangement { distant, collinear, stacked };
@@ -46,6 +48,8 @@ struct DoubleCrackParams {
   std::optional<double> offset;             // stacked shift along the crack of the second crack
   std::optional<double> normal_separation;  // distant
   std::optional<double> along_separation;   // distant
+
+  bool operator==(const DoubleCrackParams&) const = default;
 };
 
 // One straight crack (id first_id, set `set`).

@@ -35,6 +35,8 @@ struct CoordinateTransform {
   Vec2 offset;
 
   bool identity() const { return !flip_y && !scale && !fit && offset.x == 0.0 && offset.y == 0.0; }
+
+  bool operator==(const CoordinateTransform&) const = default;
 };
 
 struct TransformReport {

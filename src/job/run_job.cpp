@@ -126,15 +126,7 @@ struct Job {
 
   // Builds the fracture set of the [[dfn]] entries.
   void build_fracture_set() {
-    std::vector<DfnSpec> specs;
-    for (std::size_t k = 0; k < config.dfn.size(); ++k)
-      for (DfnSpec& spec : parse_dfn_spec_document(config.dfn[k], config.source).entries) {
-        // Messages name the entry's line in the config file, not in its resolved text.
-        if (k < config.dfn_lines.size() && config.dfn_lines[k] != 0)
-          spec.line = config.dfn_lines[k];
-        specs.push_back(std::move(spec));
-      }
-    fractures = build_fractures(specs, sample_domain(), run_image_builder(out));
+    fractures = build_fractures(config.dfn, sample_domain(), run_image_builder(out));
   }
 
   // Builds the fracture set of the [[dfn]] entries and inserts it into the model.

@@ -2,10 +2,6 @@
 
 namespace demdfn {
 
-std::string_view name_of(MeasureParams::Form form) {
-  return form == MeasureParams::Form::thornton ? "thornton" : "itasca";
-}
-
 std::string_view name_of(MeasureParams::Extraction extraction) {
   return extraction == MeasureParams::Extraction::skeleton ? "skeleton" : "components";
 }

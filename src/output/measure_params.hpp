@@ -2,18 +2,19 @@
 // (measure/, inversion/): a coordination map per window size and, when the run has fractures,
 // the crack inversion and window sweep against them.
 #pragma once
-#include <string>
 #include <string_view>
 #include <vector>
+
+#include "measure/contact_counting.hpp"
+#include "measure/coordination.hpp"
 
 namespace demdfn {
 
 struct MeasureParams {
-  std::vector<double> window_ratios;  // R_w / 2R; empty: no measurement
-  std::vector<double> map_ratios;     // maps written for these R_w / 2R; empty: window_ratios
-  std::string rule = "paper";         // contact counting rule (measure/contact_counting.hpp)
-  enum class Form { itasca, thornton };
-  Form form = Form::itasca;
+  std::vector<double> window_ratios;    // R_w / 2R; empty: no measurement
+  std::vector<double> map_ratios;       // maps written for these R_w / 2R; empty: window_ratios
+  CountRule rule = CountRule::paper();  // which contacts count
+  CoordinationForm form = CoordinationForm::itasca;
   double spacing_factor = 2.0;  // window spacing / R_w (2: tangent circles)
   // Windows closer than this to the sample boundary (in mean particle diameters) are flagged
   // as cut and kept out of crack detection: boundary disks have fewer contacts.
@@ -28,7 +29,6 @@ struct MeasureParams {
   bool operator==(const MeasureParams&) const = default;
 };
 
-std::string_view name_of(MeasureParams::Form form);
 std::string_view name_of(MeasureParams::Extraction extraction);
 
 }  // namespace demdfn

@@ -15,10 +15,7 @@ void write_stage_measurements(const std::filesystem::path& dir, const StateView&
                               const Domain& sample, const FractureSet& fractures,
                               const MeasureParams& mc, const std::string& name) {
   if (mc.window_ratios.empty()) return;
-  WindowOptions window;
-  window.rule = *count_rule_from_name(mc.rule);
-  window.form = mc.form == MeasureParams::Form::thornton ? CoordinationForm::thornton
-                                                         : CoordinationForm::itasca;
+  const WindowOptions window{mc.rule, mc.form};
   const double mean_r = state.mean_radius();
   const bool truth = !fractures.fractures.empty();
   const std::filesystem::path maps = dir / "maps";

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "config/config_parser.hpp"
+#include "config/config_writer.hpp"
+#include "config/dfn_sections.hpp"
 #include "core/error.hpp"
 #include "io/csv_writer.hpp"
 
@@ -19,30 +21,30 @@ std::string millimetres(double metres) {
   return fmt::format("{:g}", std::round(metres * 1e4) / 10.0);
 }
 
-// The model's own layer: lean output unless asked otherwise, its fractures last.
-std::string model_layer(bool keep_states, const std::string& dfn_entry,
-                        const std::string& extra = {}) {
-  std::string text = fmt::format("[output]\nstate_files = {}\n", keep_states ? "true" : "false");
-  if (!keep_states) text += "vtk_interval = 0\n";
-  return text + extra + "\n[[dfn]]\n" + dfn_entry;
-}
-
-Config model_config(const std::string& base_text, const std::string& layer,
+// A model's config: the base, lean output unless asked otherwise, and its fractures.
+Config model_config(const Config& base, bool keep_states, DfnSpec fractures,
                     const fs::path& folder) {
-  const std::string text =
-      merge_toml_layers({{base_text, "base_config.toml"}, {layer, "model layer"}});
-  return parse_config(text, (folder / "config.toml").string());
+  Config c = base;
+  c.source = (folder / "config.toml").string();
+  c.output.state_files = keep_states;
+  if (!keep_states) c.output.vtk_interval = 0;
+  fractures.source = c.source;
+  fractures.key = "dfn[0]";
+  c.dfn = {std::move(fractures)};
+  validate_config(c, c.source);
+  return c;
 }
 
-void refuse_fractures(const std::string& base_text, StudyKind kind) {
-  if (toml_has_key(base_text, "dfn"))
-    throw Error(fmt::format(
-        "study {}: the configuration has [[dfn]] entries, but the study places the fractures "
-        "itself; remove them from the --config file",
-        name_of(kind)));
+void refuse_fractures(const std::vector<ConfigLayer>& layers, StudyKind kind) {
+  for (const ConfigLayer& layer : layers)
+    if (layer.has_table("dfn"))
+      throw Error(fmt::format(
+          "study {}: {} has [[dfn]] entries, but the study places the fractures itself; remove "
+          "them",
+          name_of(kind), layer.source));
 }
 
-void plan_crack_models(StudyPlan& plan, const StudySettings& s, const std::string& base_text) {
+void plan_crack_models(StudyPlan& plan, const StudySettings& s) {
   const auto lengths = s.lengths.empty() ? preset_lengths(plan.kind, plan.quick) : s.lengths;
   const auto dips = s.dips.empty() ? preset_dips(plan.kind, plan.quick) : s.dips;
   const double side = std::min(plan.base.sample.width, plan.base.sample.height);
@@ -73,36 +75,43 @@ void plan_crack_models(StudyPlan& plan, const StudySettings& s, const std::strin
         m.dip_deg = dip;
         m.name = fmt::format("{}_L{}_dip{:g}", arrangement, millimetres(length), dip);
         m.folder = plan.dir / "models" / m.name;
-        std::string entry =
-            arrangement == "single"
-                ? fmt::format("kind = \"single\"\nlength = {}\ndip = {}\n", length, dip)
-                : fmt::format("kind = \"double\"\narrangement = \"{}\"\nlength = {}\ndip = {}\n",
-                              arrangement, length, dip);
-        m.config = model_config(base_text, model_layer(s.keep_states, entry), m.folder);
+        DfnSpec entry;
+        if (arrangement == "single") {
+          entry.kind = DfnSpec::Kind::single;
+          entry.single.length = length;
+          entry.single.dip_deg = dip;
+        } else {
+          entry.kind = DfnSpec::Kind::double_cracks;
+          entry.double_cracks.arrangement = parse_double_arrangement(arrangement);
+          entry.double_cracks.length = length;
+          entry.double_cracks.dip_deg = dip;
+        }
+        m.config = model_config(plan.base, s.keep_states, entry, m.folder);
         plan.models.push_back(std::move(m));
       }
 }
 
-void plan_case_model(StudyPlan& plan, const StudySettings& s, const std::string& base_text) {
+void plan_case_model(StudyPlan& plan, const StudySettings& s) {
   StudyModel m;
   m.arrangement = name_of(plan.kind);
   m.name = plan.kind == StudyKind::case_1 ? "case1" : "case2";
   m.folder = plan.dir / "models" / m.name;
-  std::string extra;
+  Config base = plan.base;
   if (plan.kind == StudyKind::case_1) {
     if (plan.base.sample.shape != SampleParams::Shape::rectangle)
       throw Error("study case-1: the sample must be a rectangle (sample.shape = \"rectangle\")");
     plan.case_input = prepare_case_1(s.case_1, plan.base.sample.width, plan.dir);
-    extra = fmt::format("\n[sample]\nheight = {}\n", plan.case_input.sample_height);
+    base.sample.height = plan.case_input.sample_height;
   } else {
     if (plan.base.sample.shape != SampleParams::Shape::disc)
       throw Error("study case-2: the sample must be a disc (sample.shape = \"disc\")");
     plan.case_input = prepare_case_2(s.case_2, plan.base.sample.diameter, plan.dir);
   }
-  // The path as a TOML literal string: no escapes to worry about.
-  const std::string entry = fmt::format("kind = \"file\"\npath = '{}'\nformat = \"csv\"\n",
-                                        plan.case_input.dfn_file.string());
-  m.config = model_config(base_text, model_layer(s.keep_states, entry, extra), m.folder);
+  DfnSpec entry;
+  entry.kind = DfnSpec::Kind::file;
+  entry.file.path = config_path(plan.case_input.dfn_file.string(), "");
+  entry.file.format = FractureFormat::csv;
+  m.config = model_config(base, s.keep_states, entry, m.folder);
   plan.models.push_back(std::move(m));
 }
 
@@ -124,14 +133,14 @@ StudyPlan plan_study(StudyKind kind, const StudySettings& settings, const fs::pa
   plan.quick = settings.quick;
   plan.dir = dir;
   fs::create_directories(dir);
-  std::vector<TomlLayer> layers{
-      {study_preset(kind, settings.quick), fmt::format("{} preset", name_of(kind))}};
-  layers.insert(layers.end(), settings.overrides.begin(), settings.overrides.end());
-  const std::string base_text = merge_toml_layers(layers);
-  refuse_fractures(base_text, kind);
+  refuse_fractures(settings.overrides, kind);
   const fs::path base_path = dir / "base_config.toml";
-  write_text_file(base_path, base_text);
-  plan.base = parse_config(base_text, base_path.string());
+  plan.base = study_preset(kind, settings.quick);
+  plan.base.source = base_path.string();
+  KeyLocations locations;
+  apply_layers(plan.base, settings.overrides, &locations);
+  validate_config(plan.base, KeyChecker(base_path.string(), &locations));
+  write_text_file(base_path, to_toml(plan.base));
   if (plan.base.measure.window_ratios.size() < 2)
     throw Error(fmt::format("{}: measure.window_ratios: a study sweeps at least two window sizes",
                             base_path.string()));
@@ -140,9 +149,9 @@ StudyPlan plan_study(StudyKind kind, const StudySettings& settings, const fs::pa
         fmt::format("{}: a study measures at its [[stage]]s; none is given", base_path.string()));
   for (const StageParams& st : plan.base.stages) plan.stage_names.push_back(st.name);
   if (kind == StudyKind::single_crack || kind == StudyKind::double_crack) {
-    plan_crack_models(plan, settings, base_text);
+    plan_crack_models(plan, settings);
   } else {
-    plan_case_model(plan, settings, base_text);
+    plan_case_model(plan, settings);
   }
   return plan;
 }

@@ -1,8 +1,9 @@
-// What a study runs: its settings (from the command line), the merged base configuration and
-// one run configuration per model. A model's config is its study's preset, the user's
-// --config file and --set values merged over it (io/config_overlay.hpp), and the model's own
-// keys: its fractures ([[dfn]]) and lean output folders. base_config.toml in the study folder
-// is the merged base, so that an error message's line points into a file the user can open.
+// What a study runs: its settings (from the command line), the base configuration and one run
+// configuration per model, all typed. The base is the study's preset with the user's --config
+// file, the command line's shortcuts and --set values read over it (config/config_overlay.hpp:
+// an error names the file or option and line of the key); a model's config is the base with
+// the model's fractures ([[dfn]]) and lean output folders. base_config.toml in the study folder
+// is the base as resolved config.
 #pragma once
 #include <filesystem>
 #include <functional>
@@ -23,7 +24,7 @@ struct StudySettings {
   std::vector<double> lengths;
   std::vector<double> dips;
   std::vector<DoubleArrangement> arrangements;
-  std::vector<TomlLayer> overrides;  // the --config file, then each --set, in order
+  std::vector<ConfigLayer> overrides;  // the --config file, shortcuts, each --set, in order
   CaseSource case_1, case_2;
   bool keep_states = false;  // full model folders (state files) instead of lean ones
 };

@@ -89,7 +89,7 @@ std::string material_lines(const Config& c) {
     stages += fmt::format("{}'{}'", stages.empty() ? "" : ", ", s.name);
   lines += fmt::format(
       "- Windows: R_w/2R = {} on tangent grids (counting rule '{}'), at the stages {}.\n", ratios,
-      c.measure.rule, stages);
+      to_string(c.measure.rule), stages);
   return lines;
 }
 
