@@ -15,7 +15,9 @@ namespace demdfn {
 namespace {
 
 Config preset(StudyKind kind, bool quick) {
-  return parse_config(study_preset(kind, quick), name_of(kind));
+  Config c = study_preset(kind, quick);
+  validate_config(c, std::string(name_of(kind)));
+  return c;
 }
 
 Config tension(double rate) {
