@@ -10,3 +10,8 @@ target_link_libraries(demdfn_bench_dfn PRIVATE demdfn::lib benchmark::benchmark 
 # particle-step, against a triad and the peak arithmetic measured in the same run.
 add_executable(demdfn_roofline roofline.cpp machine_limits.cpp)
 target_link_libraries(demdfn_roofline PRIVATE demdfn::lib demdfn_warnings)
+
+# Grid phases a window sweep needs, and its cost against earlier versions' sweep, on the crack
+# models of a study run with --keep-states (docs/coordination.md, "Grid phases").
+add_executable(demdfn_grid_phases grid_phase_convergence.cpp)
+target_link_libraries(demdfn_grid_phases PRIVATE demdfn::lib demdfn_warnings)

@@ -716,3 +716,53 @@ TEST(ConfigExamples, EveryExampleParses) {
 
 }  // namespace
 }  // namespace demdfn
+
+namespace demdfn {
+namespace {
+
+// ---------------------------------------------------------------------------------------
+// Keys of the error statistics and of the loading axis
+
+TEST(Config, GridPhasesLayoutEstimatorAndLoadingAxis) {
+  const Config d = parse_config("", "empty.toml");
+  EXPECT_EQ(d.measure.grid_phases, 16u);
+  EXPECT_EQ(d.measure.layout, MeasureParams::Layout::square);
+  EXPECT_EQ(d.measure.length_estimator, MeasureParams::LengthEstimator::deficit_profile);
+  EXPECT_EQ(d.test.loading_axis_deg, 90.0);
+  const Config c = parse_config(
+      "[measure]\ngrid_phases = 4\nlayout = \"hexagonal\"\nlength_estimator = \"extent\"\n"
+      "[test]\ntype = \"compression\"\nloading_axis = \"x\"\n",
+      "keys.toml");
+  EXPECT_EQ(c.measure.grid_phases, 4u);
+  EXPECT_EQ(c.measure.layout, MeasureParams::Layout::hexagonal);
+  EXPECT_EQ(c.measure.length_estimator, MeasureParams::LengthEstimator::extent);
+  EXPECT_EQ(c.test.loading_axis_deg, 0.0);
+  EXPECT_EQ(parse_config("[test]\nloading_axis = \"y\"\n", "y.toml").test.loading_axis_deg, 90.0);
+  EXPECT_EQ(parse_config("[test]\nloading_axis = 30\n", "a.toml").test.loading_axis_deg, 30.0);
+  EXPECT_EQ(parse_config(to_toml(c), "again.toml"), c);
+}
+
+TEST(ConfigError, GridPhasesLayoutEstimatorAndLoadingAxis) {
+  EXPECT_THAT(parse_error("[measure]\ngrid_phases = 0\n"),
+              names(2, "measure.grid_phases",
+                    "expected an integer from 1 to 4096 (grids per window size), got 0"));
+  EXPECT_THAT(parse_error("[measure]\nlayout = \"triangular\"\n"),
+              names(2, "measure.layout",
+                    "expected one of \"square\", \"hexagonal\", got \"triangular\""));
+  EXPECT_THAT(parse_error("[measure]\nlength_estimator = \"ends\"\n"),
+              names(2, "measure.length_estimator",
+                    "expected one of \"deficit-profile\", \"extent\", \"centres\", got \"ends\""));
+  EXPECT_THAT(parse_error("[measure]\nlayout = \"hexagonal\"\nextraction = \"skeleton\"\n"),
+              HasSubstr("measure.layout"));
+  EXPECT_THAT(parse_error("[test]\nloading_axis = \"z\"\n"),
+              names(2, "test.loading_axis",
+                    "expected \"x\", \"y\" or an angle in degrees from x, got \"z\""));
+  EXPECT_THAT(parse_error("[test]\nloading_axis = 200\n"),
+              names(2, "test.loading_axis",
+                    "expected \"x\", \"y\" or an angle in [0, 180) degrees from x, got 200"));
+  EXPECT_THAT(parse_error("[test]\ntype = \"tension\"\nloading_axis = 30\n"),
+              HasSubstr("test.grip_lateral_free = false"));
+}
+
+}  // namespace
+}  // namespace demdfn

@@ -6,6 +6,7 @@
 // (Release only: scripts/test.sh leaves the StudyEndToEnd tests out of the sanitizer pass.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -55,6 +56,15 @@ void expect_every_output(const fs::path& dir) {
   }
   expect_figures_exist(dir / "REPORT.md");
   EXPECT_EQ(read_json(dir / "summary.json")["studies"].size(), 4u);
+  // Every map of every sweep is a draw: 16 grid phases per window size and stage.
+  const std::string draws = read_file(dir / "single-crack" / "error_draws.csv");
+  const std::string curves = read_file(dir / "single-crack" / "error_curves.csv");
+  const auto lines = [](const std::string& t) { return std::count(t.begin(), t.end(), '\n'); };
+  EXPECT_EQ(lines(draws) - 1, 16 * (lines(curves) - 1));
+  EXPECT_NE(curves.find("dfn_error_p10"), std::string::npos);
+  EXPECT_NE(read_file(dir / "optimal_windows.csv").find("optimal_ratio_lo"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "single-crack" / "figures" / "optimal_projection_single.png"));
+  EXPECT_GT(read_json(dir / "summary.json")["measure_cpu_seconds"].get<double>(), 0.0);
 }
 
 void expect_single_cracks_found(const fs::path& dir) {

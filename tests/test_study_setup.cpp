@@ -219,6 +219,39 @@ TEST(Recommendation, InterpolatesInLengthAndTakesTheSafestDip) {
   EXPECT_NEAR(far.window_ratio, 1.2, 1e-12);
 }
 
+// The same with the interval and censoring columns of tables with error statistics.
+const char* kTableWithIntervals =
+    "model,arrangement,length_m,dip_deg,radius_m,L_over_2R,stage,optimal_ratio,optimal_ratio_knee,"
+    "error_smallest,error_at_optimal,optimal_ratio_lo,optimal_ratio_hi,optimal_ratio_knee_lo,"
+    "optimal_ratio_knee_hi,optimal_censored,draws,windows_at_optimal,member_visits_at_optimal\n"
+    "a,single,0.02,0,0.0005,20,initial,0.8,0.9,0.01,0.04,0.7,1.0,0.9,0.9,0,16,3906,8900\n"
+    "b,single,0.04,0,0.0005,40,initial,1.2,1.3,0.01,0.05,1.1,1.4,1.3,1.3,0,16,1736,8950\n"
+    "c,single,0.02,45,0.0005,20,initial,0.6,0.7,0.02,0.05,0.5,0.6,0.7,0.7,0,16,6944,8980\n"
+    "d,single,0.04,45,0.0005,40,initial,1.6,1.6,0.02,0.06,1.6,1.6,1.6,1.6,1,16,977,8900\n";
+
+TEST(Recommendation, IntervalsInterpolateAndCensoringCarriesOver) {
+  const auto table = parse_optimal_windows(kTableWithIntervals, "t.csv");
+  ASSERT_EQ(table.size(), 4u);
+  EXPECT_TRUE(table[3].censored);
+  EXPECT_DOUBLE_EQ(table[0].windows_at_optimal, 3906.0);
+  // L/2R = 25: dip 0 -> 0.9 in [0.7 + 0.25 * 0.4, 1.0 + 0.25 * 0.4] = [0.8, 1.1];
+  // dip 45 -> 0.6 + 0.25 * 1.0 = 0.85 in [0.5 + 0.25 * 1.1, 0.6 + 0.25 * 1.0] = [0.775, 0.85].
+  const Recommendation r = recommend_window(table, {0.5e-3, 0.025, "single", {}, {}});
+  EXPECT_NEAR(r.window_ratio, 0.85, 1e-12);
+  EXPECT_NEAR(r.window_ratio_lo, 0.775, 1e-12);
+  EXPECT_NEAR(r.window_ratio_hi, 0.85, 1e-12);
+  EXPECT_TRUE(r.censored);  // dip 45 rests on a censored row
+  const std::string text = describe(r);
+  EXPECT_NE(text.find("or larger (interval 0.78-0.85)"), std::string::npos) << text;
+  EXPECT_NE(text.find("windows per cm^2"), std::string::npos) << text;
+  // A table without those columns: the optimum is its own interval.
+  const Recommendation old = recommend_window(parse_optimal_windows(kTable, "t.csv"),
+                                              {0.5e-3, 0.025, "single", {}, {}});
+  EXPECT_NEAR(old.window_ratio_lo, 0.8, 1e-12);
+  EXPECT_NEAR(old.window_ratio_hi, 0.8, 1e-12);
+  EXPECT_FALSE(old.censored);
+}
+
 TEST(Recommendation, RefusesWhatTheTableCannotAnswer) {
   const auto table = parse_optimal_windows(kTable, "t.csv");
   EXPECT_THROW(recommend_window(table, {0.5e-3, 0.02, "collinear", {}, {}}), Error);

@@ -19,6 +19,7 @@
 #include "io/checkpoint.hpp"
 #include "measure/coordination_map.hpp"
 #include "output/map_outputs.hpp"
+#include "output/measure_params.hpp"
 #include "output/model_summary.hpp"
 #include "output/sweep_outputs.hpp"
 #include "solver/model.hpp"
@@ -46,7 +47,8 @@ Model load_state(const std::string& where) {
 }
 
 struct CommonArgs {
-  std::string state, out, rule = "paper", form = "itasca", fractures;
+  std::string state, out, rule = "paper", form = "itasca", fractures, layout = "square";
+  std::string estimator = "deficit-profile";
   std::vector<double> sample;
   double margin_ratio = 1.0;  // layout margin in particle diameters
   bool skeleton = false;
@@ -66,6 +68,29 @@ void add_common(CLI::App* c, CommonArgs& a) {
                 "windows closer than this many particle diameters to the boundary are cut");
   c->add_option("--fractures", a.fractures, "true DFN (any format dfn import reads)");
   c->add_flag("--skeleton", a.skeleton, "extract cracks from the skeleton (crossed cracks)");
+  c->add_option("--layout", a.layout, "window centres: square (default) or hexagonal");
+  c->add_option("--estimator", a.estimator,
+                "crack length: deficit-profile (default; ends from the deficit profile along "
+                "each crack), extent (cells' extent plus one spacing) or centres");
+}
+
+LayoutKind layout_of(const CommonArgs& a) {
+  const auto k = layout_kind_from_name(a.layout);
+  if (!k) throw Error(fmt::format("--layout: '{}' is neither square nor hexagonal", a.layout));
+  return *k;
+}
+
+InversionOptions inversion_options(const CommonArgs& a, const Model& m) {
+  InversionOptions io;
+  io.skeleton = a.skeleton;
+  const auto e = length_estimator_from_name(a.estimator);
+  if (!e)
+    throw Error(fmt::format("--estimator: unknown estimator '{}'; expected deficit-profile, "
+                            "extent or centres",
+                            a.estimator));
+  io.length = *e;
+  io.particle_radius = m.mean_radius();
+  return io;
 }
 
 WindowOptions window_options(const CommonArgs& a) {
@@ -93,6 +118,7 @@ nlohmann::json tally_json(const CoordinationTally& t) {
 
 struct MeasureArgs : CommonArgs {
   std::optional<double> window, ratio, spacing;
+  std::vector<double> phase;
 };
 
 void run_measure(const MeasureArgs& a) {
@@ -105,25 +131,28 @@ void run_measure(const MeasureArgs& a) {
   const Domain sample = sample_of(a, m);
   std::optional<FractureSet> truth;
   if (!a.fractures.empty()) truth = read_fractures(a.fractures);
-  InversionOptions io;
-  io.skeleton = a.skeleton;
+  WindowLayoutOptions lo{rw, a.spacing.value_or(0.0), a.margin_ratio * 2.0 * mean_r};
+  lo.kind = layout_of(a);
+  if (a.phase.size() == 2) lo.phase = {a.phase[0], a.phase[1]};
+  const InversionOptions io = inversion_options(a, m);
   const WindowMeasurer measurer(m, w);
   const StageMeasurement stage =
-      measure_stage(measurer, sample, {rw, a.spacing.value_or(0.0), a.margin_ratio * 2.0 * mean_r},
-                    truth ? &*truth : nullptr, &io);
+      measure_stage(measurer, sample, lo, {truth ? &*truth : nullptr, &io});
   const CoordinationMap& map = stage.map;
   const WindowLayout& layout = map.layout;
   fs::create_directories(a.out);
   const fs::path out = a.out;
   write_map_csv(out / "coordination_map.csv", map, truth ? &stage.mauldon : nullptr);
   write_map_png(out / "coordination_map.png", map, truth ? &*truth : nullptr);
-  write_map_vti(out / "coordination_map.vti", map);
+  if (layout.kind == LayoutKind::square) write_map_vti(out / "coordination_map.vti", map);
   nlohmann::json j{{"rule", to_string(w.rule)},
                    {"form", to_string(w.form)},
                    {"mean_radius_m", mean_r},
                    {"window_radius_m", rw},
                    {"window_ratio", rw / (2.0 * mean_r)},
                    {"spacing_m", layout.spacing},
+                   {"layout", to_string(layout.kind)},
+                   {"phase", {layout.phase.x, layout.phase.y}},
                    {"nx", layout.nx},
                    {"ny", layout.ny},
                    {"global", tally_json(global_coordination(m, w.rule))}};
@@ -140,6 +169,8 @@ void run_measure(const MeasureArgs& a) {
 
 struct InvertArgs : CommonArgs {
   std::vector<double> ratios;
+  std::size_t phases = MeasureParams{}.grid_phases;
+  double spacing_factor = 2.0;
   double tolerance = 0.05;
   std::string threshold = "matrix";
   double threshold_margin = 0.25;
@@ -154,21 +185,29 @@ void run_invert(const InvertArgs& a) {
   o.window = window_options(a);
   o.margin = a.margin_ratio * 2.0 * m.mean_radius();
   o.tolerance = a.tolerance;
+  o.phases = a.phases;
+  o.layout = layout_of(a);
+  o.spacing_factor = a.spacing_factor;
+  o.inversion = inversion_options(a, m);
   if (a.threshold == "otsu")
     o.inversion.threshold.method = ThresholdMethod::otsu;
   else if (a.threshold != "matrix")
     throw Error(fmt::format("--threshold: '{}' is neither matrix nor otsu", a.threshold));
   o.inversion.threshold.margin = a.threshold_margin;
-  o.inversion.skeleton = a.skeleton;
   const SweepResult s = run_window_sweep(m, sample_of(a, m), truth, o);
   fs::create_directories(a.out);
   const fs::path out = a.out;
   write_sweep_csv(out / "window_sweep.csv", s);
+  write_sweep_draws_csv(out / "window_sweep_draws.csv", s);
   write_sweep_png(out / "window_sweep.png", s);
   write_json(out / "window_sweep.json", sweep_json(s));
   const auto x = s.ratios();
-  fmt::print("optimal R_w/2R: {:.3g} (tolerance), {:.3g} (knee) -> {}\n",
-             x[s.optimal.tolerance_index], x[s.optimal.knee_index], a.out);
+  const OptimumWithInterval& o2 = s.interval;
+  fmt::print(
+      "optimal R_w/2R over {} grid phase(s): {:.3g}{} (tolerance; interval {:.3g}-{:.3g}), {:.3g} "
+      "(knee; interval {:.3g}-{:.3g}) -> {}\n",
+      a.phases, x[s.optimal.tolerance_index], o2.censored ? " or larger (every window passed)" : "",
+      o2.tolerance.lo, o2.tolerance.hi, x[s.optimal.knee_index], o2.knee.lo, o2.knee.hi, a.out);
 }
 
 }  // namespace
@@ -180,6 +219,8 @@ void add_measure_commands(CLI::App& app) {
   m->add_option("--window", ma->window, "window radius R_w (m)");
   m->add_option("--window-ratio", ma->ratio, "window size R_w/2R (R: mean particle radius)");
   m->add_option("--spacing", ma->spacing, "window spacing (m); default 2 R_w");
+  m->add_option("--phase", ma->phase, "grid phase fx fy in [0, 1): shift of the grid in spacings")
+      ->expected(2);
   m->callback([ma] { run_measure(*ma); });
 
   auto ia = std::make_shared<InvertArgs>();
@@ -187,6 +228,12 @@ void add_measure_commands(CLI::App& app) {
   add_common(i, *ia);
   i->add_option("--ratios", ia->ratios, "R_w/2R values (default 0.5 0.6 ... 1.6)");
   i->add_option("--tolerance", ia->tolerance, "optimal window: error tolerance");
+  i->add_option("--phases", ia->phases,
+                "grid phases per window size (the error is their mean; 1: the centred grid)")
+      ->check(CLI::PositiveNumber);
+  i->add_option("--spacing-factor", ia->spacing_factor,
+                "window spacing / R_w (2: tangent circles; below 2 the windows overlap)")
+      ->check(CLI::PositiveNumber);
   i->add_option("--threshold", ia->threshold, "binarisation: matrix (median - margin) or otsu");
   i->add_option("--threshold-margin", ia->threshold_margin, "margin below the matrix value");
   i->callback([ia] { run_invert(*ia); });

@@ -3,6 +3,8 @@
 // call the library; bad values throw demdfn::Error (printed by main, exit code 1).
 #include <fmt/core.h>
 
+#include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -35,13 +37,25 @@ ConfigValue numbers_value(const std::vector<double>& v) {
   return ConfigValue::array(std::move(items));
 }
 
+// --loading-axis: "x", "y" or a number of degrees (anything else is left to the key's rule).
+ConfigValue axis_value(const std::string& text) {
+  char* end = nullptr;
+  const double degrees = std::strtod(text.c_str(), &end);
+  if (text != "x" && text != "y" && end != text.c_str() && *end == '\0')
+    return ConfigValue::of(degrees);
+  return ConfigValue::of(text);
+}
+
 struct StudyArgs {
   std::string name = "paper", out, config, packing, image, traces;
   std::string flip_y = "auto";
   std::vector<std::string> set, arrangements;
   std::vector<double> lengths, angles, windows, maps, crop;
   std::optional<double> radius, strain_rate;
+  std::optional<std::size_t> grid_phases;
+  std::string loading_axis;
   int jobs = 0;
+  std::size_t realisations = 1;
   bool quick = false, keep_states = false, binary_image = false, quiet = false;
 };
 
@@ -49,6 +63,7 @@ StudySettings settings_from(const StudyArgs& a, const std::vector<StudyKind>& ki
   StudySettings s;
   s.quick = a.quick;
   s.keep_states = a.keep_states;
+  s.realisations = a.realisations;
   s.lengths = a.lengths;
   s.dips = a.angles;
   for (const std::string& name : a.arrangements)
@@ -64,6 +79,13 @@ StudySettings settings_from(const StudyArgs& a, const std::vector<StudyKind>& ki
   if (a.strain_rate)
     s.overrides.push_back(
         ConfigLayer::value("test.strain_rate", ConfigValue::of(*a.strain_rate), "--strain-rate"));
+  if (a.grid_phases)
+    s.overrides.push_back(ConfigLayer::value(
+        "measure.grid_phases", ConfigValue::of(static_cast<std::int64_t>(*a.grid_phases)),
+        "--grid-phases"));
+  if (!a.loading_axis.empty())
+    s.overrides.push_back(
+        ConfigLayer::value("test.loading_axis", axis_value(a.loading_axis), "--loading-axis"));
   if (!a.windows.empty()) {
     std::vector<double> w = a.windows;
     std::sort(w.begin(), w.end());
@@ -117,6 +139,16 @@ void add_study(CLI::App& app) {
   c->add_option("--map-windows", a->maps, "window sizes R_w/2R whose coordination maps are drawn")
       ->delimiter(',');
   c->add_option("--strain-rate", a->strain_rate, "axial strain rate of the test (1/s)");
+  c->add_option("--realisations", a->realisations,
+                "crack studies: packings per crack configuration (random packings: seeds "
+                "packing.seed, +1, ...); their error draws are pooled")
+      ->check(CLI::PositiveNumber);
+  c->add_option("--loading-axis", a->loading_axis,
+                "load along x, y (default) or an angle in degrees from x (shorthand for --set "
+                "test.loading_axis=...); the projection figure tests the paper's claim with it");
+  c->add_option("--grid-phases", a->grid_phases,
+                "grids per window size (shorthand for --set measure.grid_phases=K)")
+      ->check(CLI::PositiveNumber);
   c->add_option("--image", a->image,
                 "case 1: a picture of fractures (default: demdfn's example image)");
   c->add_flag("--binary-image", a->binary_image, "case 1: the picture is a binary fracture map");

@@ -148,6 +148,14 @@ void check_test(const KeyChecker& c, const Config& config) {
   c.require(t.fit_from < t.fit_to, "test.fit_from", [&] {
     return fmt::format("expected fit_from < fit_to = {}, got {}", t.fit_to, t.fit_from);
   });
+  const bool axis_aligned = t.loading_axis_deg == 0.0 || t.loading_axis_deg == 90.0;
+  c.require(!(t.kind == Kind::tension && t.grip_lateral_free && !axis_aligned), "test.loading_axis",
+            [&] {
+              return fmt::format(
+                  "lateral-free grips hold the disks along x or y only; loading axis {} deg needs "
+                  "test.grip_lateral_free = false",
+                  t.loading_axis_deg);
+            });
   const bool disc = config.sample.shape == SampleParams::Shape::disc;
   if (t.kind == Kind::brazilian)
     c.require(disc, "test.type", [] {
@@ -181,6 +189,20 @@ void check_test(const KeyChecker& c, const Config& config) {
     names.push_back(st.name);
   }
   check_names(c, names, "stage");
+}
+
+void check_measure(const KeyChecker& c, const MeasureParams& m) {
+  c.require(m.grid_phases >= 1 && m.grid_phases <= 4096, "measure.grid_phases", [&] {
+    return fmt::format("expected an integer from 1 to 4096 (grids per window size), got {}",
+                       m.grid_phases);
+  });
+  c.require(!(m.layout == MeasureParams::Layout::hexagonal &&
+              m.extraction == MeasureParams::Extraction::skeleton),
+            "measure.layout", [] {
+              return std::string(
+                  "skeleton extraction thins a square raster: use layout = \"square\" with "
+                  "extraction = \"skeleton\"");
+            });
 }
 
 // A kind = "image" entry's values by the image pipeline's rules, and that its image is a file.
@@ -259,6 +281,7 @@ void check_config_rules(const KeyChecker& c, const Config& config) {
     return std::string("density scaling needs the target time step: set solver.time_step");
   });
   check_test(c, config);
+  check_measure(c, config.measure);
   c.require(config.measure.window_ratios.empty() || config.test.kind != TestParams::Kind::none,
             "measure.window_ratios", [] {
               return std::string(

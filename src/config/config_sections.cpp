@@ -371,6 +371,30 @@ Section<OutputParams> output_section() {
   return sec;
 }
 
+// "x" (0 degrees), "y" (90 degrees) or a number of degrees from x.
+Key<TestParams> loading_axis_key() {
+  using S = TestParams;
+  Key<S> k = number_key<S>(
+      "loading_axis", &S::loading_axis_deg, D::range(0.0, 180.0, false, false),
+      {.unit = "degrees from x",
+       .doc = "or `\"x\"` (0), `\"y\"` (90); lateral-free tension grips need 0 or 90 "
+              "(`docs/lab_tests.md`)",
+       .note = "degrees from x (90: y); TOML also \"x\" | \"y\"",
+       .what = "degrees from x"});
+  k.read = [](S& s, const ConfigValue& v, KeyReader& r) {
+    if (v.type == ConfigValue::Type::string) {
+      if (v.string != "x" && v.string != "y")
+        r.fail(v, "loading_axis",
+               fmt::format("expected \"x\", \"y\" or an angle in degrees from x, got \"{}\"",
+                           v.string));
+      s.loading_axis_deg = v.string == "x" ? 0.0 : 90.0;
+      return;
+    }
+    s.loading_axis_deg = r.number(v, "loading_axis");
+  };
+  return k;
+}
+
 Section<TestParams> test_section() {
   using S = TestParams;
   Section<S> sec{"test"};
@@ -412,6 +436,7 @@ Section<TestParams> test_section() {
                     .doc = "steps between rows of the stress–strain curve",
                     .note = "steps between curve rows"},
                    1, "steps"),
+      loading_axis_key(),
       number_key<S>(
           "fit_from", &S::fit_from, D::range(0.0, 1.0, false, false),
           {.unit = fraction, .doc = "< `fit_to`: the modulus fit range", .note = fraction}),
@@ -448,8 +473,9 @@ Section<MeasureParams> measure_section() {
   Section<S> sec{"measure"};
   sec.title = "— coordination-number measurements at every measurement stage";
   sec.doc =
-      "Each stage folder then holds `maps/coordination_rw<ratio>.{csv,png,vti}` and, with "
-      "fractures, `window_sweep.{csv,png,json}` (`docs/coordination.md`).";
+      "Each stage folder then holds `maps/coordination_rw<ratio>.{csv,png,vti}` (no VTI for a "
+      "hexagonal layout) and, with fractures, `window_sweep.{csv,png,json}` and "
+      "`window_sweep_draws.csv` (`docs/coordination.md`).";
   std::vector<CountRule> rules;
   for (const std::string& n : count_rule_names()) rules.push_back(*count_rule_from_name(n));
   sec.keys = {
@@ -492,6 +518,21 @@ Section<MeasureParams> measure_section() {
                      .doc = "the optimal-window tolerance criterion",
                      .note = "optimal-window criterion",
                      .what = "relative length error"}),
+      count_key<S>("grid_phases", &S::grid_phases,
+                   {.doc = "1 to 4096: grids per window size in the sweep, shifted by "
+                           "sub-spacing offsets; the error is their mean (1: the centred grid "
+                           "alone)",
+                    .note = "grids per window size; the error is their mean"}),
+      choice_key<S>("layout", &S::layout, std::vector{S::Layout::square, S::Layout::hexagonal},
+                    [](S::Layout l) { return name_of(l); },
+                    {.doc = "window centres; skeleton extraction needs `\"square\"`"}),
+      choice_key<S>("length_estimator", &S::length_estimator,
+                    std::vector{S::LengthEstimator::deficit_profile, S::LengthEstimator::extent,
+                                S::LengthEstimator::centres},
+                    [](S::LengthEstimator e) { return name_of(e); },
+                    {.doc = "`\"deficit-profile\"`: ends from the deficit profile along each "
+                            "crack; `\"extent\"`: the cells' extent plus one spacing (earlier "
+                            "versions); `\"centres\"`: the extent alone"}),
   };
   return sec;
 }

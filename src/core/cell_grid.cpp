@@ -59,20 +59,7 @@ std::size_t CellGrid::cell_of(double px, double py, std::uint32_t& row) const {
 void CellGrid::query_disc(std::span<const double> x, std::span<const double> y, double px,
                           double py, double radius, std::vector<std::uint32_t>& out) const {
   out.clear();
-  const auto lo_x = static_cast<std::int64_t>(std::floor((px - radius - x0_) / cell_));
-  const auto hi_x = static_cast<std::int64_t>(std::floor((px + radius - x0_) / cell_));
-  const auto lo_y = static_cast<std::int64_t>(std::floor((py - radius - y0_) / cell_));
-  const auto hi_y = static_cast<std::int64_t>(std::floor((py + radius - y0_) / cell_));
-  const double r2 = radius * radius;
-  for (std::int64_t cy = std::max<std::int64_t>(lo_y, 0); cy <= std::min(hi_y, ny_ - 1); ++cy)
-    for (std::int64_t cx = std::max<std::int64_t>(lo_x, 0); cx <= std::min(hi_x, nx_ - 1); ++cx) {
-      const std::size_t cell = static_cast<std::size_t>(cy * nx_ + cx);
-      for (std::uint32_t s = start_[cell]; s < start_[cell + 1]; ++s) {
-        const std::uint32_t k = order_[s];
-        const double dx = x[k] - px, dy = y[k] - py;
-        if (dx * dx + dy * dy <= r2) out.push_back(k);
-      }
-    }
+  for_each_in_disc(x, y, px, py, radius, [&out](std::uint32_t k) { out.push_back(k); });
   std::sort(out.begin(), out.end());
 }
 

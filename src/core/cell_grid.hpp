@@ -2,6 +2,7 @@
 // centres are closer than a cut-off (contact detection, bond creation, measurements).
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -24,6 +25,12 @@ class CellGrid {
   // Indices of points within `radius` of (px, py), in increasing index order.
   void query_disc(std::span<const double> x, std::span<const double> y, double px, double py,
                   double radius, std::vector<std::uint32_t>& out) const;
+
+  // Calls visit(k) for every point within `radius` of (px, py), in cell order (for sums that
+  // do not depend on the order, without collecting the indices).
+  template <class Visit>
+  void for_each_in_disc(std::span<const double> x, std::span<const double> y, double px,
+                        double py, double radius, Visit visit) const;
 
   double cell_size() const { return cell_; }
 
@@ -67,6 +74,25 @@ void CellGrid::for_each_pair(std::span<const double> x, std::span<const double> 
         std::swap(partners[m], partners[m - 1]);
     for (std::uint32_t b : partners) visit(a, b);
   }
+}
+
+template <class Visit>
+void CellGrid::for_each_in_disc(std::span<const double> x, std::span<const double> y, double px,
+                                double py, double radius, Visit visit) const {
+  const auto lo_x = static_cast<std::int64_t>(std::floor((px - radius - x0_) / cell_));
+  const auto hi_x = static_cast<std::int64_t>(std::floor((px + radius - x0_) / cell_));
+  const auto lo_y = static_cast<std::int64_t>(std::floor((py - radius - y0_) / cell_));
+  const auto hi_y = static_cast<std::int64_t>(std::floor((py + radius - y0_) / cell_));
+  const double r2 = radius * radius;
+  for (std::int64_t cy = std::max<std::int64_t>(lo_y, 0); cy <= std::min(hi_y, ny_ - 1); ++cy)
+    for (std::int64_t cx = std::max<std::int64_t>(lo_x, 0); cx <= std::min(hi_x, nx_ - 1); ++cx) {
+      const std::size_t cell = static_cast<std::size_t>(cy * nx_ + cx);
+      for (std::uint32_t s = start_[cell]; s < start_[cell + 1]; ++s) {
+        const std::uint32_t k = order_[s];
+        const double dx = x[k] - px, dy = y[k] - py;
+        if (dx * dx + dy * dy <= r2) visit(k);
+      }
+    }
 }
 
 }  // namespace demdfn

@@ -8,6 +8,25 @@
 
 namespace demdfn {
 
+const char* to_string(LengthEstimator estimator) {
+  switch (estimator) {
+    case LengthEstimator::centres_plus_spacing:
+      return "extent";
+    case LengthEstimator::centres:
+      return "centres";
+    case LengthEstimator::deficit_profile:
+      return "deficit-profile";
+  }
+  return "?";
+}
+
+std::optional<LengthEstimator> length_estimator_from_name(std::string_view name) {
+  for (LengthEstimator e : {LengthEstimator::centres_plus_spacing, LengthEstimator::centres,
+                            LengthEstimator::deficit_profile})
+    if (name == to_string(e)) return e;
+  return std::nullopt;
+}
+
 ExtractedCrack describe_component(const std::vector<std::size_t>& cells,
                                   const RasterGeometry& raster, std::size_t index,
                                   LengthEstimator estimator) {
@@ -15,7 +34,7 @@ ExtractedCrack describe_component(const std::vector<std::size_t>& cells,
   c.index = index;
   c.cells = cells;
   const double n = static_cast<double>(cells.size());
-  c.area = n * raster.spacing * raster.spacing;
+  c.area = n * raster.cell_area();
   if (cells.empty()) return c;
   double mx = 0.0, my = 0.0;
   for (std::size_t k : cells) {
@@ -43,7 +62,7 @@ ExtractedCrack describe_component(const std::vector<std::size_t>& cells,
     lo = std::min(lo, t);
     hi = std::max(hi, t);
   }
-  const double end = estimator == LengthEstimator::centres ? 0.0 : raster.spacing;
+  const double end = estimator == LengthEstimator::centres ? 0.0 : raster.spacing;  // extent
   c.length = hi - lo + end;
   double deg = a * 180.0 / std::numbers::pi;
   if (deg < 0.0) deg += 180.0;
@@ -58,7 +77,7 @@ ExtractedCrack describe_component(const std::vector<std::size_t>& cells,
 std::vector<ExtractedCrack> extract_cracks(const std::vector<std::uint8_t>& cracked,
                                            const RasterGeometry& raster, std::size_t min_cells,
                                            LengthEstimator estimator) {
-  const Components comp = label_components(cracked, raster.nx, raster.ny);
+  const Components comp = label_components(cracked, raster);
   std::vector<ExtractedCrack> out;
   for (std::size_t k = 0; k < comp.count(); ++k)
     if (comp.cells[k].size() >= min_cells)

@@ -13,6 +13,8 @@
 //   area         number of cells * spacing^2.
 #pragma once
 #include <cstddef>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "core/vec2.hpp"
@@ -30,7 +32,12 @@ struct ExtractedCrack {
   double area = 0.0;  // m^2
 };
 
-enum class LengthEstimator { centres_plus_spacing, centres };
+// centres_plus_spacing and centres are computed from the cells alone; deficit_profile starts
+// from centres_plus_spacing and re-estimates the ends from the windows' coordination deficits
+// (crack_ends.hpp, applied by invert_map, which has the map).
+enum class LengthEstimator { centres_plus_spacing, centres, deficit_profile };
+const char* to_string(LengthEstimator estimator);
+std::optional<LengthEstimator> length_estimator_from_name(std::string_view name);
 
 ExtractedCrack describe_component(
     const std::vector<std::size_t>& cells, const RasterGeometry& raster, std::size_t index = 0,

@@ -3,14 +3,15 @@
 namespace demdfn {
 
 StageMeasurement measure_stage(const WindowMeasurer& measurer, const Domain& sample,
-                               const WindowSize& size, const FractureSet* truth,
-                               const InversionOptions* inversion) {
+                               const WindowLayoutOptions& layout_options,
+                               const StageParts& parts) {
   StageMeasurement m;
-  const WindowLayout layout = grid_layout(sample, {size.radius, size.spacing, size.margin});
-  m.map = measure_map(measurer, layout);
-  if (truth == nullptr) return m;
-  m.mauldon = mauldon_on_windows(*truth, layout, sample);
-  if (inversion != nullptr) m.inversion = invert_map(m.map, *truth, *inversion);
+  const WindowLayout layout = grid_layout(sample, layout_options);
+  m.map = measure_map(measurer, layout, parts.content);
+  if (parts.truth == nullptr) return m;
+  if (parts.mauldon) m.mauldon = mauldon_on_windows(*parts.truth, layout, sample);
+  if (parts.inversion != nullptr)
+    m.inversion = invert_map(m.map, *parts.truth, *parts.inversion, &measurer);
   return m;
 }
 

@@ -10,7 +10,7 @@
 namespace demdfn {
 
 // 2: smooth-joint law, joint planes and fracture aperture series.
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 struct CheckpointHeader {
   std::uint32_t version = kCheckpointVersion;

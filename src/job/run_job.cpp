@@ -10,6 +10,7 @@
 
 #include "config/config_parser.hpp"
 #include "config/config_writer.hpp"
+#include "core/cpu_time.hpp"
 #include "core/error.hpp"
 #include "core/instruction_set.hpp"
 #include "core/parallel.hpp"
@@ -197,8 +198,15 @@ struct Job {
                         {"axial_strain", row.axial_strain},
                         {"axial_stress_pa", row.axial_stress},
                         {"cracks", state.cracks.size()}};
-    write_json(dir / "stage.json", j);
+    // What the stage's measurements cost (the maps and the window sweep), reported beside
+    // their results: thread CPU time does not count other models running meanwhile.
+    const auto wall0 = std::chrono::steady_clock::now();
+    const double cpu0 = thread_cpu_seconds();
     measure_stage(dir, state, stage.name);
+    j["measure_cpu_seconds"] = thread_cpu_seconds() - cpu0;
+    j["measure_wall_seconds"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    write_json(dir / "stage.json", j);
   }
 
   // The stage's contact state: particle and bond tables, VTK files and the binary state that
@@ -321,12 +329,17 @@ struct Job {
       write_curve_png(out / "stress_strain.png", *lab);
       summary["test"] = test_summary(*lab);
       const CurveResults r = lab->results();
+      // Only what the record supports: no strength before a peak, no Poisson ratio outside
+      // (-1, 0.5) (test.peak_reached, test.poisson_ratio_note say why).
       summary["youngs_modulus_pa"] = r.youngs_modulus;
-      summary["poisson_ratio"] = r.poisson_ratio;
-      summary["peak_stress_pa"] = r.peak_stress;
-      summary["strain_at_peak"] = r.strain_at_peak;
+      summary["poisson_ratio"] = r.poisson_valid ? nlohmann::json(r.poisson_ratio) : nlohmann::json();
+      summary["test"]["poisson_ratio_fitted"] = r.poisson_ratio;
+      summary["test"]["max_stress_pa"] = r.peak_stress;
+      summary["peak_stress_pa"] = r.peak_reached ? nlohmann::json(r.peak_stress) : nlohmann::json();
+      summary["strain_at_peak"] = r.peak_reached ? nlohmann::json(r.strain_at_peak) : nlohmann::json();
       if (config.test.kind == TestParams::Kind::brazilian)
-        summary["tensile_strength_pa"] = lab->tensile_strength();
+        summary["tensile_strength_pa"] =
+            r.peak_reached ? nlohmann::json(lab->tensile_strength()) : nlohmann::json();
     }
     summary["config"] = kConfigFile;
     summary["time_step"] = {{"automatic", build.automatic_time_step},

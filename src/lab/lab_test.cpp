@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
+#include "core/cell_grid.hpp"
 #include "core/error.hpp"
 #include "io/binary_stream.hpp"
 #include "solver/model_builder.hpp"
@@ -14,29 +16,6 @@ namespace demdfn {
 namespace {
 
 using Kind = TestParams::Kind;
-
-// Fraction of the segment (x0, y0)-(x1, y1) inside the box [bx0, bx1] x [by0, by1]
-// (Liang-Barsky clipping).
-double segment_fraction_in_box(double x0, double y0, double x1, double y1, double bx0, double by0,
-                               double bx1, double by1) {
-  double t0 = 0.0, t1 = 1.0;
-  const double dx = x1 - x0, dy = y1 - y0;
-  const double p[4] = {-dx, dx, -dy, dy};
-  const double q[4] = {x0 - bx0, bx1 - x0, y0 - by0, by1 - y0};
-  for (int k = 0; k < 4; ++k) {
-    if (p[k] == 0.0) {
-      if (q[k] < 0.0) return 0.0;
-      continue;
-    }
-    const double t = q[k] / p[k];
-    if (p[k] < 0.0)
-      t0 = std::max(t0, t);
-    else
-      t1 = std::min(t1, t);
-    if (t0 > t1) return 0.0;
-  }
-  return t1 - t0;
-}
 
 // The most steps the peak stage replays from the state kept before the peak (LabTest::
 // before_peak_): a copy of the model costs about as much as 2 to 3 steps.
@@ -61,7 +40,92 @@ void load_optional_model(BinaryReader& in, std::unique_ptr<Model>& m) {
   m->load(in);
 }
 
+// A grip band: the disks with axial coordinate in [s_lo, s_hi], held along the axis (and
+// across it unless lateral_free), as apply_grips holds a band along y.
+void add_band_grip(Model& m, const LabGeometry& g, const std::string& name, double s_lo,
+                   double s_hi, bool lateral_free) {
+  auto& P = m.particles;
+  const std::uint8_t axial_fix = g.axis.x == 0.0 ? kFixY : kFixX;
+  Grip grip;
+  grip.name = name;
+  std::size_t members = 0;
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    if (P.fixed[p]) continue;  // a disk belongs to the first band that holds it
+    const double s = g.axial_of({P.x[p], P.y[p]});
+    if (s < s_lo || s > s_hi) continue;
+    P.fixed[p] = lateral_free ? axial_fix : kFixAll;
+    P.group[p] = static_cast<std::int32_t>(m.grips.size());
+    if (!lateral_free) {
+      P.vx[p] = 0.0;
+      P.vy[p] = 0.0;
+      P.omega[p] = 0.0;
+    } else {
+      (axial_fix == kFixY ? P.vy[p] : P.vx[p]) = 0.0;
+    }
+    ++members;
+  }
+  if (members == 0)
+    throw Error(fmt::format("lab test: grip '{}' holds no particle (axial band [{}, {}] m)", name,
+                            s_lo, s_hi));
+  m.grips.push_back(grip);
+}
+
+// The band's disks move at v along the axis (only along it when the band is lateral-free).
+void drive_band(Model& m, const std::vector<std::uint32_t>& band, const LabGeometry& g, double v) {
+  const Vec2 u = g.along(v);
+  for (std::uint32_t p : band) {
+    if (m.particles.fixed[p] & kFixX) m.particles.vx[p] = u.x;
+    if (m.particles.fixed[p] & kFixY) m.particles.vy[p] = u.y;
+  }
+}
+
+// Clips a convex polygon to the half-plane (x - o) . e <= t (Sutherland-Hodgman).
+std::vector<Vec2> clip(const std::vector<Vec2>& poly, Vec2 o, Vec2 e, double t) {
+  std::vector<Vec2> out;
+  for (std::size_t k = 0; k < poly.size(); ++k) {
+    const Vec2 a = poly[k], b = poly[(k + 1) % poly.size()];
+    const double da = dot(a - o, e) - t, db = dot(b - o, e) - t;
+    if (da <= 0.0) out.push_back(a);
+    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) out.push_back(a + (da / (da - db)) * (b - a));
+  }
+  return out;
+}
+
 }  // namespace
+
+Vec2 loading_axis_vector(double degrees) {
+  if (degrees == 90.0) return {0.0, 1.0};
+  if (degrees == 0.0) return {1.0, 0.0};
+  const double a = degrees * std::numbers::pi / 180.0;
+  return {std::cos(a), std::sin(a)};
+}
+
+RadicalCell radical_cell(const std::vector<Vec2>& c, const std::vector<double>& r, std::size_t k,
+                         const std::vector<std::uint32_t>& neighbours, double reach) {
+  const Vec2 o = c[k];
+  std::vector<Vec2> poly{{o.x - reach, o.y - reach},
+                         {o.x + reach, o.y - reach},
+                         {o.x + reach, o.y + reach},
+                         {o.x - reach, o.y + reach}};
+  for (std::uint32_t j : neighbours) {
+    if (j == k) continue;
+    const Vec2 d = c[j] - o;
+    const double dist = norm(d);
+    if (!(dist > 0.0)) continue;
+    // Points of equal power: (x - o) . e = (d^2 + r_k^2 - r_j^2) / (2 d).
+    poly = clip(poly, o, (1.0 / dist) * d,
+                (dist * dist + r[k] * r[k] - r[j] * r[j]) / (2.0 * dist));
+    if (poly.size() < 3) return {};
+  }
+  RadicalCell cell;
+  for (std::size_t q = 0; q < poly.size(); ++q) {
+    const Vec2 a = poly[q], b = poly[(q + 1) % poly.size()];
+    cell.area += a.x * b.y - a.y * b.x;
+    cell.farthest = std::max(cell.farthest, norm(a - o));
+  }
+  cell.area = 0.5 * std::abs(cell.area);
+  return cell;
+}
 
 LabTest::LabTest(const TestParams& test, std::vector<StageParams> stages, double thickness)
     : test_(test),
@@ -77,28 +141,32 @@ void LabTest::set_up(Model& m) {
   const auto& P = m.particles;
   if (P.size() == 0) throw Error("lab test: the model has no particles");
   LabGeometry& g = geometry_;
-  g.x_min = g.y_min = 1e300;
-  g.x_max = g.y_max = -1e300;
+  g.axis = loading_axis_vector(test_.loading_axis_deg);
+  if (test_.kind == Kind::tension && test_.grip_lateral_free && g.axis.x != 0.0 && g.axis.y != 0.0)
+    throw Error(fmt::format(
+        "lab test: lateral-free grips hold the disks along x or y only; loading axis {} deg "
+        "needs test.grip_lateral_free = false",
+        test_.loading_axis_deg));
+  g.q_min = g.s_min = 1e300;
+  g.q_max = g.s_max = -1e300;
   for (std::size_t p = 0; p < P.size(); ++p) {
-    g.x_min = std::min(g.x_min, P.x[p] - P.radius[p]);
-    g.x_max = std::max(g.x_max, P.x[p] + P.radius[p]);
-    g.y_min = std::min(g.y_min, P.y[p] - P.radius[p]);
-    g.y_max = std::max(g.y_max, P.y[p] + P.radius[p]);
+    const Vec2 c{P.x[p], P.y[p]};
+    g.q_min = std::min(g.q_min, g.lateral_of(c) - P.radius[p]);
+    g.q_max = std::max(g.q_max, g.lateral_of(c) + P.radius[p]);
+    g.s_min = std::min(g.s_min, g.axial_of(c) - P.radius[p]);
+    g.s_max = std::max(g.s_max, g.axial_of(c) + P.radius[p]);
   }
-  g.width = g.x_max - g.x_min;
-  const double height = g.y_max - g.y_min;
+  g.width = g.q_max - g.q_min;
+  const double height = g.s_max - g.s_min;
   if (test_.kind == Kind::tension) {
     const double band = test_.grip_thickness * 2.0 * m.mean_radius();
     if (2.0 * band >= height)
       throw Error(fmt::format(
-          "lab test: grip bands of {} m each leave no free length in a sample {} m high "
+          "lab test: grip bands of {} m each leave no free length in a sample {} m long "
           "(lower test.grip_thickness)",
           band, height));
-    GripParams bottom{
-        "bottom", -1e300, 1e300, g.y_min - 1.0, g.y_min + band, {}, test_.grip_lateral_free};
-    GripParams top{
-        "top", -1e300, 1e300, g.y_max - band, g.y_max + 1.0, {}, test_.grip_lateral_free};
-    apply_grips(m, {bottom, top});
+    add_band_grip(m, g, "bottom", g.s_min - 1.0, g.s_min + band, test_.grip_lateral_free);
+    add_band_grip(m, g, "top", g.s_max - band, g.s_max + 1.0, test_.grip_lateral_free);
     for (std::size_t p = 0; p < P.size(); ++p) {
       if (P.group[p] == 0) bottom_band_.push_back(static_cast<std::uint32_t>(p));
       if (P.group[p] == 1) top_band_.push_back(static_cast<std::uint32_t>(p));
@@ -109,11 +177,11 @@ void LabTest::set_up(Model& m) {
     const double margin = 0.5 * g.width;
     Wall bottom, top;
     bottom.name = "bottom_platen";
-    bottom.p1 = {g.x_min - margin, g.y_min};
-    bottom.p2 = {g.x_max + margin, g.y_min};
+    bottom.p1 = g.point(g.s_min, g.q_min - margin);
+    bottom.p2 = g.point(g.s_min, g.q_max + margin);
     top.name = "top_platen";
-    top.p1 = {g.x_max + margin, g.y_max};
-    top.p2 = {g.x_min - margin, g.y_max};
+    top.p1 = g.point(g.s_max, g.q_max + margin);
+    top.p2 = g.point(g.s_max, g.q_min - margin);
     bottom.friction = top.friction = test_.platen_friction;
     m.walls = {bottom, top};
     g.gauge_length = height;
@@ -121,25 +189,56 @@ void LabTest::set_up(Model& m) {
   g.platen_speed =
       test_.platen_velocity ? *test_.platen_velocity : 0.5 * test_.strain_rate * g.gauge_length;
   // Central gauge region: the middle half in each direction.
-  g.gauge_x0 = g.x_min + 0.25 * g.width;
-  g.gauge_x1 = g.x_max - 0.25 * g.width;
-  g.gauge_y0 = g.y_min + 0.25 * height;
-  g.gauge_y1 = g.y_max - 0.25 * height;
+  g.gauge_q0 = g.q_min + 0.25 * g.width;
+  g.gauge_q1 = g.q_max - 0.25 * g.width;
+  g.gauge_s0 = g.s_min + 0.25 * height;
+  g.gauge_s1 = g.s_max - 0.25 * height;
   in_gauge_.assign(P.size(), 0);
-  for (std::size_t p = 0; p < P.size(); ++p)
-    if (P.x[p] > g.gauge_x0 && P.x[p] < g.gauge_x1 && P.y[p] > g.gauge_y0 && P.y[p] < g.gauge_y1) {
+  for (std::size_t p = 0; p < P.size(); ++p) {
+    const Vec2 c{P.x[p], P.y[p]};
+    const double q = g.lateral_of(c), s = g.axial_of(c);
+    if (q > g.gauge_q0 && q < g.gauge_q1 && s > g.gauge_s0 && s < g.gauge_s1) {
       gauge_.push_back(static_cast<std::uint32_t>(p));
       in_gauge_[p] = 1;
     }
-  const double sample_area = test_.kind == Kind::brazilian
-                                 ? 0.25 * 3.14159265358979323846 * g.width * g.width
-                                 : g.width * height;
-  area_per_disk_ = sample_area / static_cast<double>(P.size());
+  }
+  keep_closed_gauge_cells(m);
   x0_ = P.x;
   y0_ = P.y;
   start_step_ = m.step_count;
   m.request_rebuild();
   drive(m);
+}
+
+// The area the gauge disks stand for: their radical Voronoi cells among the disks within
+// 2 (r + r_max). A disk surrounded by neighbours has its cell's corners within 0.9 (r + r_max)
+// of its centre (hexagonal lattice: 1.15 r of 1.8 r; square: 1.41 r); a disk on the edge of the
+// packing has a cell open to the outside or reaching past that (a recessed disk of a
+// hexagonal edge: 2 r), and leaves the gauge region (the middle of a rectangle loaded at an
+// angle reaches its corners).
+void LabTest::keep_closed_gauge_cells(const Model& m) {
+  const auto& P = m.particles;
+  double r_max = 0.0;
+  for (double r : P.radius) r_max = std::max(r_max, r);
+  CellGrid grid;
+  grid.build(P.x, P.y, 4.0 * r_max);
+  std::vector<Vec2> centres(P.size());
+  for (std::size_t p = 0; p < P.size(); ++p) centres[p] = {P.x[p], P.y[p]};
+  const std::vector<double> radii(P.radius.begin(), P.radius.end());
+  std::vector<std::uint32_t> near, kept;
+  geometry_.gauge_area = 0.0;
+  for (std::uint32_t p : gauge_) {
+    const double reach = 2.0 * (P.radius[p] + r_max);
+    grid.query_disc(P.x, P.y, P.x[p], P.y[p], reach, near);
+    const RadicalCell cell = radical_cell(centres, radii, p, near, reach);
+    if (!(cell.area > 0.0) || cell.farthest > 0.9 * (P.radius[p] + r_max)) {
+      in_gauge_[p] = 0;
+      continue;
+    }
+    geometry_.gauge_area += cell.area;
+    kept.push_back(p);
+  }
+  gauge_ = std::move(kept);
 }
 
 std::uint64_t LabTest::loading_steps(const Model& m) const {
@@ -156,19 +255,24 @@ void LabTest::drive(Model& m) const {
                                                 static_cast<double>(test_.ramp_steps));
     speed = ramp * geometry_.platen_speed;
   }
+  const LabGeometry& g = geometry_;
   if (test_.kind == Kind::tension) {
-    m.grips[0].vy = -speed;
-    m.grips[1].vy = speed;
-    for (std::uint32_t p : bottom_band_) m.particles.vy[p] = -speed;
-    for (std::uint32_t p : top_band_) m.particles.vy[p] = speed;
+    const Vec2 down = g.along(-speed), up = g.along(speed);
+    m.grips[0].vx = down.x;
+    m.grips[0].vy = down.y;
+    m.grips[1].vx = up.x;
+    m.grips[1].vy = up.y;
+    drive_band(m, bottom_band_, g, -speed);
+    drive_band(m, top_band_, g, speed);
   } else {
-    m.walls[0].velocity = {0.0, speed};
-    m.walls[1].velocity = {0.0, -speed};
+    m.walls[0].velocity = g.along(speed);
+    m.walls[1].velocity = g.along(-speed);
   }
 }
 
 CurveRow LabTest::measure(const Model& m) const {
   const auto& P = m.particles;
+  const LabGeometry& g = geometry_;
   CurveRow row;
   row.step = m.step_count;
   row.time = m.time;
@@ -176,58 +280,56 @@ CurveRow LabTest::measure(const Model& m) const {
   double opening = 0.0;  // increase of the distance between the loading ends
   if (test_.kind == Kind::tension) {
     const std::uint32_t b = bottom_band_.front(), t = top_band_.front();
-    opening = (P.y[t] - y0_[t]) - (P.y[b] - y0_[b]);
-    row.force_top = -m.grips[1].force_y;    // the sample pulls the top band down
-    row.force_bottom = m.grips[0].force_y;  // and the bottom band up
+    opening = (g.axial_of({P.x[t], P.y[t]}) - g.axial_of({x0_[t], y0_[t]})) -
+              (g.axial_of({P.x[b], P.y[b]}) - g.axial_of({x0_[b], y0_[b]}));
+    // The sample pulls the top band back and the bottom band forward.
+    row.force_top = -g.axial_of({m.grips[1].force_x, m.grips[1].force_y});
+    row.force_bottom = g.axial_of({m.grips[0].force_x, m.grips[0].force_y});
   } else {
-    opening = (m.walls[1].p1.y - geometry_.y_max) - (m.walls[0].p1.y - geometry_.y_min);
-    row.force_top = m.walls[1].force.y;      // disks push the top platen up
-    row.force_bottom = -m.walls[0].force.y;  // and the bottom platen down
+    opening = (g.axial_of(m.walls[1].p1) - g.s_max) - (g.axial_of(m.walls[0].p1) - g.s_min);
+    row.force_top = g.axial_of(m.walls[1].force);      // disks push the top platen out
+    row.force_bottom = -g.axial_of(m.walls[0].force);  // and the bottom one
   }
-  row.axial_strain = sign * opening / geometry_.gauge_length;
+  row.axial_strain = sign * opening / g.gauge_length;
   const double force = 0.5 * (row.force_top + row.force_bottom);
   row.axial_stress = test_.kind == Kind::brazilian
-                         ? brazilian_tensile_strength(force, geometry_.width, thickness_)
-                         : force / (geometry_.width * thickness_);
-  std::vector<double> x0, ux, y0, uy;
+                         ? brazilian_tensile_strength(force, g.width, thickness_)
+                         : force / (g.width * thickness_);
+  std::vector<double> q0, uq, s0, us;
   for (std::uint32_t p : gauge_) {
-    x0.push_back(x0_[p]);
-    ux.push_back(P.x[p] - x0_[p]);
-    y0.push_back(y0_[p]);
-    uy.push_back(P.y[p] - y0_[p]);
+    const Vec2 ref{x0_[p], y0_[p]}, u{P.x[p] - x0_[p], P.y[p] - y0_[p]};
+    q0.push_back(g.lateral_of(ref));
+    uq.push_back(g.lateral_of(u));
+    s0.push_back(g.axial_of(ref));
+    us.push_back(g.axial_of(u));
   }
-  row.gauge_axial_strain = sign * fitted_slope(y0, uy);
-  row.gauge_axial_stress = sign * gauge_stress_yy(m);
-  row.gauge_lateral_strain = sign * fitted_slope(x0, ux);
+  row.gauge_axial_strain = sign * fitted_slope(s0, us);
+  row.gauge_axial_stress = sign * gauge_axial_stress(m);
+  row.gauge_lateral_strain = sign * fitted_slope(q0, uq);
   for (const CrackEvent& c : m.cracks)
     (c.mode == BondState::broken_shear ? row.broken_shear : row.broken_tension)++;
   return row;
 }
 
-double LabTest::gauge_stress_yy(const Model& m) const {
-  // Love formula over the gauge box, tension positive: sigma_yy = (1/A) sum f_y l_y w, with
-  // f the pair force on i, l = x_j - x_i and w the fraction of the branch segment inside the
-  // box (exact for a homogeneous lattice whatever the box's position).
+double LabTest::gauge_axial_stress(const Model& m) const {
+  // Love formula over the gauge disks, tension positive: sigma_aa = (1 / (A t)) sum over bonds
+  // and touching contacts of w (f . a)(l . a), f the pair force on i, l = x_j - x_i, w one
+  // half for each end that is a gauge disk, A the area of the gauge disks' cells. Every disk
+  // carries its own share and its own cell, so the result does not depend on where the rows
+  // of a lattice fall against the gauge region's edges.
   const auto& P = m.particles;
   const LabGeometry& g = geometry_;
   double sum = 0.0;
-  // A segment wholly outside the box by more than this has no fraction in it (the clipping
-  // then gives none, far above its rounding) and is skipped without clipping: same sum.
-  const double margin = 1e-9 * (g.gauge_x1 - g.gauge_x0 + g.gauge_y1 - g.gauge_y0);
   auto add = [&](std::int32_t i, std::int32_t j, const PairForce& f) {
-    const double xi = P.x[i], yi = P.y[i], xj = P.x[j], yj = P.y[j];
-    if (std::max(xi, xj) < g.gauge_x0 - margin || std::min(xi, xj) > g.gauge_x1 + margin ||
-        std::max(yi, yj) < g.gauge_y0 - margin || std::min(yi, yj) > g.gauge_y1 + margin)
-      return;
-    const double w =
-        segment_fraction_in_box(xi, yi, xj, yj, g.gauge_x0, g.gauge_y0, g.gauge_x1, g.gauge_y1);
-    if (w > 0.0) sum += w * f.fy * (yj - yi);
+    const int ends = in_gauge_[static_cast<std::size_t>(i)] + in_gauge_[static_cast<std::size_t>(j)];
+    if (ends == 0) return;
+    sum += 0.5 * ends * g.axial_of({f.fx, f.fy}) * g.axial_of({P.x[j] - P.x[i], P.y[j] - P.y[i]});
   };
   for (std::size_t k = 0; k < m.bonds.size(); ++k)
     if (m.bonds.state[k] == BondState::intact) add(m.bonds.i[k], m.bonds.j[k], m.bonds.force[k]);
   for (std::size_t k = 0; k < m.contacts.size(); ++k)
     if (m.contacts.fn[k] > 0.0) add(m.contacts.i[k], m.contacts.j[k], m.contacts.force[k]);
-  const double area = (g.gauge_x1 - g.gauge_x0) * (g.gauge_y1 - g.gauge_y0) * thickness_;
+  const double area = g.gauge_area * thickness_;
   return area > 0.0 ? sum / area : 0.0;
 }
 
@@ -330,7 +432,7 @@ void LabTest::save(BinaryWriter& out) const {
   out.value(geometry_);
   out.vector(x0_), out.vector(y0_), out.vector(bottom_band_), out.vector(top_band_),
       out.vector(gauge_);
-  out.vector(in_gauge_), out.value(area_per_disk_);
+  out.vector(in_gauge_);
   out.value(start_step_);
   out.vector(rows_);
   out.value(peak_stress_), out.value(peak_row_), out.value(initial_taken_);
@@ -344,7 +446,7 @@ void LabTest::load(BinaryReader& in) {
     throw Error("checkpoint: the stage list does not match the config");
   in.value(geometry_);
   in.vector(x0_), in.vector(y0_), in.vector(bottom_band_), in.vector(top_band_), in.vector(gauge_);
-  in.vector(in_gauge_), in.value(area_per_disk_);
+  in.vector(in_gauge_);
   in.value(start_step_);
   in.vector(rows_);
   in.value(peak_stress_), in.value(peak_row_), in.value(initial_taken_);

@@ -1,14 +1,18 @@
 // Laboratory test protocols on a built model: uniaxial tension (grip bands), uniaxial
-// compression (two platens) and the Brazilian disc (a disc between two flat platens), all
-// loaded along y. The protocol adds its platens or grips, drives them (with an optional rest
-// period and a linear ramp of the loading speed), records the stress-strain curve, decides
-// when to stop and when measurement stages are reached. Conventions (docs/lab_tests.md):
-// strains and stresses are signed in the loading sense (compression: shortening and
-// compressive stress positive); the Brazilian "stress" is sigma_t = 2F / (pi D t).
+// compression (two platens) and the Brazilian disc (a disc between two flat platens), loaded
+// along an axis a (test.loading_axis: x, y (the default) or any angle from x). The protocol
+// adds its platens or grips, drives them (with an optional rest period and a linear ramp of
+// the loading speed), records the stress-strain curve, decides when to stop and when
+// measurement stages are reached. Positions are read in the test's frame: the axial
+// coordinate s = p . a and the lateral one q = p . n, n = (a_y, -a_x) (for loading along y,
+// s = y and q = x). Conventions (docs/lab_tests.md): strains and stresses are signed in the
+// loading sense (compression: shortening and compressive stress positive); the Brazilian
+// "stress" is sigma_t = 2F / (pi D t).
 #pragma once
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,13 +25,40 @@ namespace demdfn {
 class BinaryWriter;
 class BinaryReader;
 
+// The loading axis as a unit vector; exact for the axes x and y (so that loading along y
+// computes what it computed before axes could be chosen).
+Vec2 loading_axis_vector(double degrees);
+
 struct LabGeometry {
-  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // extent of the disks at set-up
-  double width = 0;         // sample width (rectangle) or diameter (disc), m
+  Vec2 axis{0.0, 1.0};                  // a, the loading direction
+  double q_min = 0, q_max = 0;          // lateral extent of the disks at set-up
+  double s_min = 0, s_max = 0;          // axial extent of the disks at set-up
+  double width = 0;         // sample width across the axis (rectangle) or diameter (disc), m
   double gauge_length = 0;  // length over which the platen strain is measured, m
   double platen_speed = 0;  // full speed of each platen or grip, m/s
-  double gauge_x0 = 0, gauge_x1 = 0, gauge_y0 = 0, gauge_y1 = 0;  // central gauge region
+  double gauge_q0 = 0, gauge_q1 = 0, gauge_s0 = 0, gauge_s1 = 0;  // central gauge region
+  double gauge_area = 0;  // m^2: the gauge disks' cells (radical Voronoi cells at set-up)
+  Vec2 lateral() const { return {axis.y, -axis.x}; }
+  double axial_of(Vec2 p) const { return p.x * axis.x + p.y * axis.y; }
+  double lateral_of(Vec2 p) const { return p.x * axis.y + p.y * -axis.x; }
+  Vec2 point(double s, double q) const {  // the point at axial s, lateral q
+    return {s * axis.x + q * axis.y, s * axis.y + q * -axis.x};
+  }
+  Vec2 along(double v) const {  // v a, with exact zeros
+    return {axis.x == 0.0 ? 0.0 : v * axis.x, axis.y == 0.0 ? 0.0 : v * axis.y};
+  }
 };
+
+// The radical Voronoi (Laguerre) cell of disk k among its neighbours (the plane's
+// tessellation by power distance; in a regular packing the lattice cell), clipped to the square
+// of side 2 reach around the disk: its area and the distance of its farthest corner from the
+// disk's centre (a cell open to the outside, on the edge of a packing, reaches the square).
+struct RadicalCell {
+  double area = 0.0, farthest = 0.0;
+};
+RadicalCell radical_cell(const std::vector<Vec2>& centres, const std::vector<double>& radii,
+                         std::size_t k, const std::vector<std::uint32_t>& neighbours,
+                         double reach);
 
 // Called when a stage is reached, with the stage, the model in that state and the curve row.
 using StageCallback = std::function<void(const StageParams&, const Model&, const CurveRow&)>;
@@ -65,7 +96,8 @@ class LabTest {
  private:
   void drive(Model& model) const;  // platen velocities for the coming step
   CurveRow measure(const Model& model) const;
-  double gauge_stress_yy(const Model& model) const;
+  double gauge_axial_stress(const Model& model) const;
+  void keep_closed_gauge_cells(const Model& model);
   void record(Model& model, const StageCallback& on_stage);
   void replay_to(Model& model, std::uint64_t step) const;  // steps and drives, as the run
   std::uint64_t loading_steps(const Model& model) const;
@@ -83,7 +115,6 @@ class LabTest {
   std::vector<std::uint32_t> bottom_band_, top_band_;  // tension: the grips' disks
   std::vector<std::uint32_t> gauge_;                   // disks in the gauge region
   std::vector<std::uint8_t> in_gauge_;                 // per disk: 1 when in the gauge region
-  double area_per_disk_ = 0.0;    // sample area / disks: the gauge area is members x this
   std::uint64_t start_step_ = 0;  // step at which the test was set up
   std::vector<CurveRow> rows_;
   double peak_stress_ = 0.0;

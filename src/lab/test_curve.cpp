@@ -1,5 +1,7 @@
 #include "lab/test_curve.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -21,6 +23,8 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) 
   return sxx > 0.0 ? sxy / sxx : 0.0;
 }
 
+bool poisson_ratio_valid(double nu) { return std::isfinite(nu) && nu > -1.0 && nu < 0.5; }
+
 CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, double fit_to) {
   CurveResults r;
   for (std::size_t k = 0; k < rows.size(); ++k)
@@ -33,9 +37,12 @@ CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, d
     r.has_peak = false;
     return r;
   }
+  for (std::size_t k = r.peak_row + 1; k < rows.size() && !r.peak_reached; ++k)
+    r.peak_reached = rows[k].axial_stress <= (1.0 - kPeakDrop) * r.peak_stress;
   r.strain_at_peak = rows[r.peak_row].axial_strain;
   r.peak_step = rows[r.peak_row].step;
   std::vector<double> gauge, platen, stress, gauge_stress, lateral;
+  std::size_t fit_first = rows.size(), fit_last = rows.size();
   double peak_force = 0.0;
   for (std::size_t k = 0; k <= r.peak_row; ++k)
     peak_force = std::max(peak_force, 0.5 * (rows[k].force_top + rows[k].force_bottom));
@@ -47,6 +54,8 @@ CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, d
           std::max(r.max_force_mismatch, std::abs(row.force_top - row.force_bottom) / mean_force);
     if (row.axial_stress < fit_from * r.peak_stress || row.axial_stress > fit_to * r.peak_stress)
       continue;
+    if (stress.empty()) fit_first = k;
+    fit_last = k;
     gauge.push_back(row.gauge_axial_strain);
     platen.push_back(row.axial_strain);
     stress.push_back(row.axial_stress);
@@ -57,6 +66,24 @@ CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, d
   r.youngs_modulus = fitted_slope(gauge, gauge_stress);
   r.youngs_modulus_platens = fitted_slope(platen, stress);
   r.poisson_ratio = -fitted_slope(gauge, lateral);
+  r.poisson_valid = poisson_ratio_valid(r.poisson_ratio);
+  if (!r.poisson_valid) {
+    const std::uint64_t breaks_at_start =
+        fit_first < rows.size() ? rows[fit_first].broken_tension + rows[fit_first].broken_shear : 0;
+    const std::uint64_t breaks_at_end =
+        fit_last < rows.size() ? rows[fit_last].broken_tension + rows[fit_last].broken_shear : 0;
+    if (r.fit_points < 3)
+      r.poisson_note = fmt::format("{} row(s) in the fit range: too few for a slope", r.fit_points);
+    else if (breaks_at_end > breaks_at_start)
+      r.poisson_note = fmt::format(
+          "{} bond(s) broke within the fit range: the lateral strain is not elastic",
+          breaks_at_end - breaks_at_start);
+    else
+      r.poisson_note =
+          "no bond broke within the fit range, but the gauge region's lateral strain is not an "
+          "elastic response of the lattice (fractures opening or sliding in the gauge region)";
+    r.poisson_note = fmt::format("nu = {:.3g} outside (-1, 0.5): {}", r.poisson_ratio, r.poisson_note);
+  }
   return r;
 }
 

@@ -3,6 +3,7 @@
 // check, and the Brazilian tensile strength. Pure functions on the rows: testable alone.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace demdfn {
@@ -24,7 +25,11 @@ struct CurveRow {
 };
 
 struct CurveResults {
-  bool has_peak = false;
+  bool has_peak = false;  // some row carries a positive stress
+  // The highest stress was followed by a fall of at least kPeakDrop of it before the record
+  // ended: a strength. Otherwise the test stopped while the stress was still rising (or
+  // level) and the highest stress is no peak.
+  bool peak_reached = false;
   double peak_stress = 0.0;     // Pa
   double strain_at_peak = 0.0;  // platen strain
   std::uint64_t peak_step = 0;
@@ -32,9 +37,18 @@ struct CurveResults {
   double youngs_modulus = 0.0;          // Pa, gauge stress vs gauge axial strain over the fit range
   double youngs_modulus_platens = 0.0;  // Pa, platen stress vs platen strain, same range
   double poisson_ratio = 0.0;           // -d(lateral)/d(axial) over the fit range, gauge strains
+  // A Poisson ratio outside (-1, 0.5) is no elastic constant of this material (the lattice's
+  // own is at most 1/3): flagged invalid, with the cause found in the record.
+  bool poisson_valid = false;
+  std::string poisson_note;  // why it is invalid (empty when valid)
   std::size_t fit_points = 0;
   double max_force_mismatch = 0.0;  // before the peak, where the force exceeds 10 % of its peak
 };
+
+inline constexpr double kPeakDrop = 0.05;
+
+// Whether a Poisson ratio lies in (-1, 0.5).
+bool poisson_ratio_valid(double nu);
 
 // Least-squares slope of y(x); 0 when fewer than two distinct x.
 double fitted_slope(const std::vector<double>& x, const std::vector<double>& y);

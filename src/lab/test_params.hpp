@@ -25,6 +25,9 @@ struct TestParams {
   double post_peak_fraction = 0.0;     // stop when the stress falls below this fraction of the peak
   std::uint64_t record_interval = 20;  // steps between rows of the stress-strain curve
   double fit_from = 0.1, fit_to = 0.5;  // modulus fit range, fractions of the peak stress
+  // Loading axis, degrees counter-clockwise from x, in [0, 180): 90 (y, the default) or 0 (x)
+  // for a rectangle's faces, any angle for a disc; TOML also "x" or "y".
+  double loading_axis_deg = 90.0;
 
   bool operator==(const TestParams&) const = default;
 };

@@ -24,13 +24,15 @@ std::vector<std::uint8_t> CoordinationMap::usable(bool include_cut) const {
   return u;
 }
 
-CoordinationMap measure_map(const WindowMeasurer& measurer, const WindowLayout& layout) {
+CoordinationMap measure_map(const WindowMeasurer& measurer, const WindowLayout& layout,
+                            MapContent content) {
   CoordinationMap map;
   map.layout = layout;
   map.windows.resize(layout.size());
   map.flags = layout.flags;
   for (std::size_t k = 0; k < layout.size(); ++k) {
-    map.windows[k] = measurer.measure(layout.circle(k));
+    map.windows[k] = content == MapContent::full ? measurer.measure(layout.circle(k))
+                                                 : measurer.measure_value(layout.circle(k));
     if (!map.windows[k].defined) map.flags[k] |= kWindowEmpty;
   }
   return map;

@@ -27,9 +27,14 @@ struct CoordinationMap {
   std::vector<std::uint8_t> usable(bool include_cut = false) const;
 };
 
+// What a map measures per window: everything (values, porosity, stress), or the values and
+// members alone (WindowMeasurer::measure_value), as crack detection needs.
+enum class MapContent { full, values };
+
 CoordinationMap measure_map(const StateView& model, const WindowLayout& layout,
                             const WindowOptions& options = {});
-CoordinationMap measure_map(const WindowMeasurer& measurer, const WindowLayout& layout);
+CoordinationMap measure_map(const WindowMeasurer& measurer, const WindowLayout& layout,
+                            MapContent content = MapContent::full);
 
 // Mauldon estimates of the true DFN on the map's windows; windows whose circle is not inside
 // `area` get n = m = 0 and NaN estimates.

@@ -79,6 +79,21 @@ std::vector<std::uint32_t> WindowMeasurer::members(const WindowCircle& circle) c
   return out;
 }
 
+WindowMeasurement WindowMeasurer::measure_value(const WindowCircle& circle) const {
+  if (!(circle.radius > 0.0)) throw Error("measurement window: radius must be positive");
+  WindowMeasurement m;
+  m.circle = circle;
+  const ParticleStore& p = model_.particles;
+  if (p.size() > 0)
+    grid_.for_each_in_disc(p.x, p.y, circle.centre.x, circle.centre.y, circle.radius,
+                           [&](std::uint32_t k) { m.tally.add(counts_[k]); });
+  const auto v = m.tally.value(options_.form);
+  m.defined = v.has_value();
+  m.value = v.value_or(std::numeric_limits<double>::quiet_NaN());
+  m.solid_area = m.porosity = std::numeric_limits<double>::quiet_NaN();
+  return m;
+}
+
 WindowMeasurement WindowMeasurer::measure(const WindowCircle& circle) const {
   if (!(circle.radius > 0.0)) throw Error("measurement window: radius must be positive");
   WindowMeasurement m;

@@ -61,6 +61,9 @@ class WindowMeasurer {
  public:
   WindowMeasurer(const StateView& model, const WindowOptions& options = {});
   WindowMeasurement measure(const WindowCircle& circle) const;
+  // The members' tally and the value only (porosity and solid area NaN, stress zero): what
+  // crack detection reads, at a fraction of the cost.
+  WindowMeasurement measure_value(const WindowCircle& circle) const;
   // Indices of the member particles, increasing.
   std::vector<std::uint32_t> members(const WindowCircle& circle) const;
   const std::vector<std::int32_t>& counts() const { return counts_; }

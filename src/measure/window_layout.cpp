@@ -1,31 +1,82 @@
-// Regular orthogonal grids of measurement windows.
+// Square and hexagonal grids of measurement windows, shifted by grid phases.
 #include "measure/window_layout.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include <fmt/core.h>
+
 #include "core/error.hpp"
 
 namespace demdfn {
+
+const char* to_string(LayoutKind kind) {
+  return kind == LayoutKind::hexagonal ? "hexagonal" : "square";
+}
+
+std::optional<LayoutKind> layout_kind_from_name(std::string_view name) {
+  if (name == "square") return LayoutKind::square;
+  if (name == "hexagonal") return LayoutKind::hexagonal;
+  return std::nullopt;
+}
+
+namespace {
+
+double radical_inverse(std::size_t index, std::size_t base) {
+  double value = 0.0, scale = 1.0 / static_cast<double>(base);
+  for (; index > 0; index /= base, scale /= static_cast<double>(base))
+    value += static_cast<double>(index % base) * scale;
+  return value;
+}
+
+bool is_fraction(double f) { return f >= 0.0 && f < 1.0; }
+
+}  // namespace
+
+std::vector<Vec2> grid_phases(std::size_t count) {
+  std::vector<Vec2> out;
+  for (std::size_t k = 0; k < count; ++k) out.push_back({radical_inverse(k, 2), radical_inverse(k, 3)});
+  return out;
+}
 
 WindowLayout grid_layout(const Domain& sample, const WindowLayoutOptions& options) {
   if (!(options.radius > 0.0)) throw Error("window layout: radius must be positive");
   const double spacing = options.spacing > 0.0 ? options.spacing : 2.0 * options.radius;
   if (!(spacing > 0.0) || !std::isfinite(spacing))
     throw Error("window layout: spacing must be positive");
+  if (!is_fraction(options.phase.x) || !is_fraction(options.phase.y))
+    throw Error(fmt::format("window layout: grid phase ({}, {}) is outside [0, 1)^2",
+                            options.phase.x, options.phase.y));
+  const bool hex = options.kind == LayoutKind::hexagonal;
   const Box box = sample.bounds();
   WindowLayout l;
+  l.kind = options.kind;
+  l.phase = options.phase;
   l.spacing = spacing;
+  l.row_spacing = hex ? 0.5 * std::sqrt(3.0) * spacing : spacing;
+  l.row_shift = hex ? 0.5 * spacing : 0.0;
   l.radius = options.radius;
   l.nx = std::max(1, static_cast<int>(std::ceil(box.width() / spacing - 1e-9)));
-  l.ny = std::max(1, static_cast<int>(std::ceil(box.height() / spacing - 1e-9)));
+  l.ny = std::max(1, static_cast<int>(std::ceil(box.height() / l.row_spacing - 1e-9)));
   l.x0 = 0.5 * (box.x0 + box.x1) - 0.5 * (l.nx - 1) * spacing;
-  l.y0 = 0.5 * (box.y0 + box.y1) - 0.5 * (l.ny - 1) * spacing;
+  l.y0 = 0.5 * (box.y0 + box.y1) - 0.5 * (l.ny - 1) * l.row_spacing;
+  // A shifted grid gains a column (row) on the low side; the added row keeps the rows of the
+  // centred grid shifted as they were.
+  if (options.phase.x > 0.0) {
+    l.x0 += (options.phase.x - 1.0) * spacing;
+    ++l.nx;
+  }
+  if (options.phase.y > 0.0) {
+    l.y0 += (options.phase.y - 1.0) * l.row_spacing;
+    ++l.ny;
+    l.shifted_parity = 0;
+  }
+  l.sample = sample;
+  l.margin = options.margin;
   l.flags.assign(l.size(), 0);
   for (std::size_t k = 0; k < l.size(); ++k)
-    if (!sample.contains_disc(l.centre(k), options.radius + options.margin))
-      l.flags[k] |= kWindowCut;
+    if (!l.inside(l.centre(k))) l.flags[k] |= kWindowCut;
   return l;
 }
 

@@ -1,9 +1,13 @@
 // Coordination maps as CSV, PNG (plot::FieldMap) and VTI.
 #include "output/map_outputs.hpp"
 
+#include <fmt/core.h>
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "core/error.hpp"
 #include "io/csv_writer.hpp"
 #include "io/vtk_writer.hpp"
 #include "plot/field_map.hpp"
@@ -46,19 +50,44 @@ void write_map_csv(const std::filesystem::path& path, const CoordinationMap& map
   csv.close();
 }
 
+namespace {
+
+// The map's picture raster: one cell per window on a square layout; on a hexagonal one, two
+// half-width cells per window with the shifted rows offset by one (a brick pattern).
+plot::FieldMap field_of(const CoordinationMap& map) {
+  const WindowLayout& l = map.layout;
+  const std::vector<std::uint8_t> use = map.usable();
+  const auto value = [&](std::size_t k) { return use[k] ? map.windows[k].value : kNaN; };
+  const double hx = 0.5 * l.spacing, hy = 0.5 * l.row_spacing;
+  if (l.kind == LayoutKind::square) {
+    plot::FieldMap fm(l.nx, l.ny, l.x0 - hx, l.x0 + (l.nx - 1) * l.spacing + hx, l.y0 - hy,
+                      l.y0 + (l.ny - 1) * l.row_spacing + hy);
+    for (std::size_t k = 0; k < map.windows.size(); ++k) fm.values[k] = value(k);
+    return fm;
+  }
+  const int cols = 2 * l.nx + 1;
+  plot::FieldMap fm(cols, l.ny, l.x0 - hx, l.x0 - hx + cols * hx, l.y0 - hy,
+                    l.y0 + (l.ny - 1) * l.row_spacing + hy);
+  std::fill(fm.values.begin(), fm.values.end(), kNaN);
+  for (int j = 0; j < l.ny; ++j)
+    for (int i = 0; i < l.nx; ++i) {
+      const std::size_t k = static_cast<std::size_t>(j) * l.nx + i;
+      const int c = 2 * i + (j % 2 == l.shifted_parity ? 1 : 0);
+      fm.values[static_cast<std::size_t>(j) * cols + c] = value(k);
+      fm.values[static_cast<std::size_t>(j) * cols + c + 1] = value(k);
+    }
+  return fm;
+}
+
+}  // namespace
+
 void write_map_png(const std::filesystem::path& path, const CoordinationMap& map,
                    const FractureSet* truth, const std::string& title) {
-  const WindowLayout& l = map.layout;
-  const double h = 0.5 * l.spacing;
-  plot::FieldMap fm(l.nx, l.ny, l.x0 - h, l.x0 + (l.nx - 1) * l.spacing + h, l.y0 - h,
-                    l.y0 + (l.ny - 1) * l.spacing + h);
+  plot::FieldMap fm = field_of(map);
   fm.title = title.empty() ? "coordination map" : title;
   fm.x_axis = plot::Axis{"x (mm)", 1e3};
   fm.y_axis = plot::Axis{"y (mm)", 1e3};
   fm.color.label = "coordination number";
-  const std::vector<std::uint8_t> use = map.usable();
-  for (std::size_t k = 0; k < map.windows.size(); ++k)
-    fm.values[k] = use[k] ? map.windows[k].value : kNaN;
   if (truth && truth->size() > 0) {
     plot::Polyline proto;
     for (const Fracture& f : truth->fractures) {
@@ -78,6 +107,8 @@ void write_map_png(const std::filesystem::path& path, const CoordinationMap& map
 
 void write_map_vti(const std::filesystem::path& path, const CoordinationMap& map) {
   const WindowLayout& l = map.layout;
+  if (l.kind != LayoutKind::square)
+    throw Error(fmt::format("{}: VTK image data needs a square window layout", path.string()));
   VtkImage img(static_cast<std::size_t>(l.nx), static_cast<std::size_t>(l.ny), l.x0, l.y0,
                l.spacing, l.spacing);
   std::vector<double> value = map.values(), porosity(map.windows.size());
@@ -97,5 +128,6 @@ void write_map_vti(const std::filesystem::path& path, const CoordinationMap& map
   img.point_data.add("porosity", std::move(porosity));
   img.write(path);
 }
+
 
 }  // namespace demdfn

@@ -2,6 +2,7 @@
 // (measure/, inversion/): a coordination map per window size and, when the run has fractures,
 // the crack inversion and window sweep against them.
 #pragma once
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -25,10 +26,23 @@ struct MeasureParams {
   enum class Extraction { components, skeleton };
   Extraction extraction = Extraction::components;
   double tolerance = 0.05;  // optimal-window criterion (docs/coordination.md)
+  // Grid phases per window size in the sweep: the error of a size is the mean over K grids
+  // shifted by sub-spacing offsets (docs/coordination.md); 1: the centred grid alone.
+  std::uint64_t grid_phases = 16;
+  // Window centres on a square grid (rows and columns spacing apart) or a hexagonal one.
+  enum class Layout { square, hexagonal };
+  Layout layout = Layout::square;
+  // Crack length: ends from the coordination deficit profile along the crack, or the extent
+  // of its cracked windows plus one spacing (the estimator of earlier versions), or the extent
+  // alone (inversion/crack_extraction.hpp, crack_ends.hpp).
+  enum class LengthEstimator { deficit_profile, extent, centres };
+  LengthEstimator length_estimator = LengthEstimator::deficit_profile;
 
   bool operator==(const MeasureParams&) const = default;
 };
 
 std::string_view name_of(MeasureParams::Extraction extraction);
+std::string_view name_of(MeasureParams::Layout layout);
+std::string_view name_of(MeasureParams::LengthEstimator estimator);
 
 }  // namespace demdfn

@@ -86,12 +86,23 @@ Layout make_layout(const LinePlot& plot, int width, int height) {
     if (s.x.size() != s.y.size())
       throw Error(fmt::format("line plot series '{}': {} x values but {} y values", s.name,
                               s.x.size(), s.y.size()));
+  for (const Band& b : plot.bands)
+    if (b.x.size() != b.lo.size() || b.x.size() != b.hi.size())
+      throw Error(fmt::format("line plot band: {} x values but {} lower and {} upper values",
+                              b.x.size(), b.lo.size(), b.hi.size()));
   Span xs, ys;
   // On a log axis only positive values are drawn, so only they set the limits.
   const auto drawn = [&](double x, double y) {
     return std::isfinite(x) && std::isfinite(y) && (!plot.x_axis.log || x > 0.0) &&
            (!plot.y_axis.log || y > 0.0);
   };
+  for (const Band& b : plot.bands)
+    for (std::size_t k = 0; k < b.x.size(); ++k)
+      if (drawn(b.x[k], b.lo[k]) && drawn(b.x[k], b.hi[k])) {
+        xs.add(b.x[k]);
+        ys.add(b.lo[k]);
+        ys.add(b.hi[k]);
+      }
   for (const Series& s : plot.series)
     for (std::size_t k = 0; k < s.x.size(); ++k)
       if (drawn(s.x[k], s.y[k])) {
@@ -182,6 +193,17 @@ void LinePlot::save_png(const std::string& path, int width, int height) const {
   for (const auto& r : horizontal_lines) {
     const double py = f.to_pixel(0, r.value).y;
     c.polyline({{f.plot.x0, py}, {f.plot.x1, py}}, r.color, ref_w, r.dashed);
+  }
+  for (const Band& b : bands) {
+    std::vector<std::vector<Pixel>> quads;
+    for (std::size_t k = 0; k + 1 < b.x.size(); ++k) {
+      const double v[] = {b.x[k], b.lo[k], b.hi[k], b.x[k + 1], b.lo[k + 1], b.hi[k + 1]};
+      if (!std::all_of(std::begin(v), std::end(v), [](double q) { return std::isfinite(q); }))
+        continue;
+      quads.push_back({f.to_pixel(b.x[k], b.lo[k]), f.to_pixel(b.x[k + 1], b.lo[k + 1]),
+                       f.to_pixel(b.x[k + 1], b.hi[k + 1]), f.to_pixel(b.x[k], b.hi[k])});
+    }
+    c.translucent_polygons(quads, palette_color(b.color), b.alpha);
   }
   for (std::size_t k = 0; k < series.size(); ++k) {
     const Series& s = series[k];

@@ -23,6 +23,14 @@ struct Series {
   double marker_size = 8.0;  // marker height, same units
 };
 
+// A shaded band between two curves lo(x) <= hi(x) (a spread around a series), drawn under
+// the series; NaN breaks it.
+struct Band {
+  std::vector<double> x{}, lo{}, hi{};
+  int color = 0;  // palette index
+  double alpha = 0.18;
+};
+
 // A horizontal or vertical line across the plot at a value, with an optional label.
 struct ReferenceLine {
   double value = 0.0;
@@ -44,6 +52,7 @@ struct LinePlot {
   std::string title{};
   Axis x_axis, y_axis;
   std::vector<Series> series{};
+  std::vector<Band> bands{};
   std::vector<ReferenceLine> vertical_lines{}, horizontal_lines{};
   std::vector<Annotation> annotations{};
   LegendPlace legend = LegendPlace::best;
@@ -52,6 +61,10 @@ struct LinePlot {
   // Appends a series and returns it for further settings.
   Series& add(std::string name, std::vector<double> x, std::vector<double> y,
               LineStyle style = LineStyle::line);
+  void add_band(std::vector<double> x, std::vector<double> lo, std::vector<double> hi,
+                int color) {
+    bands.push_back({std::move(x), std::move(lo), std::move(hi), color});
+  }
   void add_vertical_line(double x, std::string label = {}) {
     vertical_lines.push_back({x, std::move(label)});
   }
@@ -67,7 +80,7 @@ struct LinePlot {
   Pixel pixel_of(double x, double y, int width, int height) const;
 
   // Writes the figure; throws demdfn::Error naming the path when it cannot be written, or when
-  // a series has x and y of different lengths.
+  // a series or band has lists of different lengths.
   void save_png(const std::string& path, int width = 1200, int height = 800) const;
 };
 

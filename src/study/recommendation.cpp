@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
+#include <numbers>
 
 #include "core/error.hpp"
 #include "dfn/text_input.hpp"
@@ -66,6 +68,15 @@ std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text,
     r.knee_ratio = num("optimal_ratio_knee");
     r.error_smallest = num("error_smallest");
     r.error_at_optimal = num("error_at_optimal");
+    // Columns of tables with error statistics; older tables have none.
+    const auto optional_num = [&](const char* name, double otherwise) {
+      return column.count(name) ? num(name) : otherwise;
+    };
+    r.optimal_lo = optional_num("optimal_ratio_lo", r.optimal_ratio);
+    r.optimal_hi = optional_num("optimal_ratio_hi", r.optimal_ratio);
+    r.censored = optional_num("optimal_censored", 0.0) != 0.0;
+    r.windows_at_optimal = optional_num("windows_at_optimal", std::nan(""));
+    r.member_visits_at_optimal = optional_num("member_visits_at_optimal", std::nan(""));
     rows.push_back(std::move(r));
   }
   return rows;
@@ -115,6 +126,9 @@ Recommendation recommend_window(const std::vector<OptimalWindowRow>& table,
     if (x <= group.front().length_ratio || x >= group.back().length_ratio) {
       const OptimalWindowRow& end = x <= group.front().length_ratio ? group.front() : group.back();
       e.ratio = end.optimal_ratio;
+      e.ratio_lo = end.optimal_lo;
+      e.ratio_hi = end.optimal_hi;
+      e.censored = end.censored;
       e.extrapolated = std::abs(x - end.length_ratio) > 1e-9 * end.length_ratio;
       e.evidence = {end};
     } else {
@@ -123,6 +137,9 @@ Recommendation recommend_window(const std::vector<OptimalWindowRow>& table,
       const OptimalWindowRow &a = group[k - 1], &b = group[k];
       const double t = (x - a.length_ratio) / (b.length_ratio - a.length_ratio);
       e.ratio = a.optimal_ratio + t * (b.optimal_ratio - a.optimal_ratio);
+      e.ratio_lo = a.optimal_lo + t * (b.optimal_lo - a.optimal_lo);
+      e.ratio_hi = a.optimal_hi + t * (b.optimal_hi - a.optimal_hi);
+      e.censored = a.censored || b.censored;
       e.evidence = {a, b};
     }
     rec.dips.push_back(std::move(e));
@@ -133,6 +150,9 @@ Recommendation recommend_window(const std::vector<OptimalWindowRow>& table,
           return std::abs(a.dip_deg - *q.dip_deg) < std::abs(b.dip_deg - *q.dip_deg);
         });
     rec.window_ratio = nearest->ratio;
+    rec.window_ratio_lo = nearest->ratio_lo;
+    rec.window_ratio_hi = nearest->ratio_hi;
+    rec.censored = nearest->censored;
     rec.basis =
         fmt::format("the {} results at dip {:g} deg (nearest to {:g} deg), interpolated in L/2R",
                     q.arrangement, nearest->dip_deg, *q.dip_deg);
@@ -141,6 +161,14 @@ Recommendation recommend_window(const std::vector<OptimalWindowRow>& table,
         std::min_element(rec.dips.begin(), rec.dips.end(),
                          [](const auto& a, const auto& b) { return a.ratio < b.ratio; });
     rec.window_ratio = low->ratio;
+    rec.censored = low->censored;
+    // The interval of the smallest of several values: from the smallest lower end to the
+    // smallest upper end.
+    rec.window_ratio_lo = rec.window_ratio_hi = std::numeric_limits<double>::infinity();
+    for (const DipEstimate& d : rec.dips) {
+      rec.window_ratio_lo = std::min(rec.window_ratio_lo, d.ratio_lo);
+      rec.window_ratio_hi = std::min(rec.window_ratio_hi, d.ratio_hi);
+    }
     rec.basis = fmt::format(
         "the smallest over the {} dip angles of the {} results (dip {:g} deg), interpolated in "
         "L/2R: within tolerance for any orientation",
@@ -162,6 +190,8 @@ nlohmann::json to_json(const Recommendation& r) {
                     {"error_at_optimal", row.error_at_optimal}});
     dips.push_back({{"dip_deg", d.dip_deg},
                     {"ratio", d.ratio},
+                    {"ratio_interval", {d.ratio_lo, d.ratio_hi}},
+                    {"censored", d.censored},
                     {"extrapolated", d.extrapolated},
                     {"evidence", ev}});
   }
@@ -171,6 +201,9 @@ nlohmann::json to_json(const Recommendation& r) {
           {"L_over_2R", r.length_ratio},
           {"stage", r.stage},
           {"window_ratio", r.window_ratio},
+          {"window_ratio_interval", {r.window_ratio_lo, r.window_ratio_hi}},
+          {"censored", r.censored},
+          {"windows_per_square_metre", 1.0 / (4.0 * r.window_radius * r.window_radius)},
           {"window_radius_m", r.window_radius},
           {"window_spacing_m", 2.0 * r.window_radius},
           {"basis", r.basis},
@@ -178,21 +211,39 @@ nlohmann::json to_json(const Recommendation& r) {
 }
 
 std::string describe(const Recommendation& r) {
+  // A tangent grid has one window per (2 R_w)^2; a window of R_w/2R = x holds about
+  // pi x^2 * 4 R^2 / (2 sqrt(3) R^2) = 3.63 x^2 disks of a hexagonal packing.
+  const double per_cm2 = 1e-4 / (4.0 * r.window_radius * r.window_radius);
+  const double members = std::numbers::pi * 4.0 * r.window_ratio * r.window_ratio /
+                         (2.0 * std::sqrt(3.0));
   std::string out = fmt::format(
-      "recommended window: R_w/2R = {:.2f}, R_w = {:.4g} m (windows {:.4g} m apart on a tangent "
-      "grid)\n"
+      "recommended window: R_w/2R = {:.2f}{} (interval {:.2f}-{:.2f}), R_w = {:.4g} m (windows "
+      "{:.4g} m apart on a tangent grid)\n"
+      "cost of a map: {:.3g} windows per cm^2 of sample, about {:.1f} disks in each (hexagonal "
+      "packing), so {:.3g} member visits per cm^2\n"
       "for R = {:.4g} m, L = {:.4g} m (L/2R = {:.1f}), {} arrangement, stage '{}'\n"
-      "basis: {}\n"
-      "evidence (optimal R_w/2R by dip angle):\n",
-      r.window_ratio, r.window_radius, 2.0 * r.window_radius, r.query.particle_radius,
-      r.query.crack_length, r.length_ratio, r.query.arrangement, r.stage, r.basis);
+      "basis: {}\n",
+      r.window_ratio, r.censored ? " or larger" : "", r.window_ratio_lo, r.window_ratio_hi,
+      r.window_radius, 2.0 * r.window_radius, per_cm2, members, per_cm2 * members,
+      r.query.particle_radius, r.query.crack_length, r.length_ratio, r.query.arrangement, r.stage,
+      r.basis);
+  if (r.censored)
+    out +=
+        "censored: in the study the largest window swept kept the error within tolerance, so "
+        "the optimum is this size or larger\n";
+  out += "evidence (optimal R_w/2R by dip angle):\n";
   for (const DipEstimate& d : r.dips) {
     std::string rows;
     for (const OptimalWindowRow& e : d.evidence)
-      rows += fmt::format("{}{} (L/2R {:.0f}: {:.2f}, error {:.3f} -> {:.3f})",
+      rows += fmt::format("{}{} (L/2R {:.0f}: {:.2f}{} [{:.2f}-{:.2f}], error {:.3f} -> {:.3f}{})",
                           rows.empty() ? "" : "; ", e.model, e.length_ratio, e.optimal_ratio,
-                          e.error_smallest, e.error_at_optimal);
-    out += fmt::format("  dip {:>4g} deg: {:.2f}{}  from {}\n", d.dip_deg, d.ratio,
+                          e.censored ? "+" : "", e.optimal_lo, e.optimal_hi, e.error_smallest,
+                          e.error_at_optimal,
+                          std::isfinite(e.windows_at_optimal)
+                              ? fmt::format(", {:.0f} windows", e.windows_at_optimal)
+                              : std::string());
+    out += fmt::format("  dip {:>4g} deg: {:.2f} [{:.2f}-{:.2f}]{}  from {}\n", d.dip_deg, d.ratio,
+                       d.ratio_lo, d.ratio_hi,
                        d.extrapolated ? " (outside the studied L/2R: nearest value)" : "", rows);
   }
   return out;

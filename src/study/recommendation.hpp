@@ -19,6 +19,12 @@ struct OptimalWindowRow {
   std::string model, arrangement, stage;
   double length = 0.0, dip_deg = 0.0, radius = 0.0, length_ratio = 0.0;
   double optimal_ratio = 0.0, knee_ratio = 0.0, error_smallest = 0.0, error_at_optimal = 0.0;
+  // The optimum's bootstrap interval (tables without it: the optimum itself), whether it was
+  // censored (the largest window swept), and the cost of one map at the optimum in the study's
+  // sample (NaN when the table does not say).
+  double optimal_lo = 0.0, optimal_hi = 0.0;
+  bool censored = false;
+  double windows_at_optimal = 0.0, member_visits_at_optimal = 0.0;
 };
 
 // Reads an optimal_windows.csv (file name in messages as `source`). Throws demdfn::Error naming
@@ -41,6 +47,8 @@ struct RecommendationQuery {
 struct DipEstimate {
   double dip_deg = 0.0;
   double ratio = 0.0;                      // interpolated optimal R_w/2R
+  double ratio_lo = 0.0, ratio_hi = 0.0;   // its interval, interpolated alike
+  bool censored = false;                   // an evidence row's optimum is censored
   bool extrapolated = false;               // L/2R outside this dip's rows: the nearest end's value
   std::vector<OptimalWindowRow> evidence;  // the rows interpolated between
 };
@@ -49,6 +57,8 @@ struct Recommendation {
   RecommendationQuery query;
   double length_ratio = 0.0;   // L/2R
   double window_ratio = 0.0;   // recommended R_w/2R
+  double window_ratio_lo = 0.0, window_ratio_hi = 0.0;  // its interval
+  bool censored = false;       // "at least": the evidence's optimum is the largest window swept
   double window_radius = 0.0;  // R_w, m
   std::string stage;
   std::vector<DipEstimate> dips;  // every dip considered

@@ -90,8 +90,9 @@ StudyRunResult run_studies(const std::vector<StudyKind>& kinds, const StudySetti
         status.begin() + static_cast<long>(offset + p.models.size()));
     offset += p.models.size();
     o.results = collect_results(p, mine);
-    write_study_tables(p, o.results);
-    o.figures = write_study_figures(p, o.results, 0);
+    o.pooled = pool_realisations(o.results, p.base.measure.tolerance);
+    write_study_tables(p, o.results, o.pooled);
+    o.figures = write_study_figures(p, o.pooled, 0);
     if (p.kind == StudyKind::case_1 || p.kind == StudyKind::case_2) o.guideline = case_guideline(p);
     o.wall_seconds = result.wall_seconds;
     write_study_report(o);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "plot/line_plot.hpp"
@@ -14,6 +15,8 @@ namespace demdfn {
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<std::string> arrangements_of(const std::vector<ModelResult>& results) {
   std::vector<std::string> out;
@@ -51,14 +54,20 @@ StudyFigure error_figure(const StudyPlan& plan, const std::vector<ModelResult>& 
   lp.x_axis.label = "window size R_w / 2R";
   lp.y_axis.label = "relative crack length error |L_est - L| / L";
   lp.y_axis.min = 0.0;
+  int colour = 0;
+  std::size_t draws = 1;
   for (const ModelResult& r : results) {
     if (!r.available || r.model->arrangement != arrangement ||
         std::abs(r.model->dip_deg - dip) > 1e-9)
       continue;
     const SweepCurve& c = r.curves[stage];
+    draws = std::max(draws, c.draws.empty() ? std::size_t{1} : c.draws.front().size());
+    if (draws > 1) lp.add_band(c.ratios, c.error_p10, c.error_p90, colour);
     lp.add(fmt::format("L = {:g} mm (L/2R = {:.0f})", 1e3 * r.model->length, r.length_ratio()),
-           c.ratios, c.errors, plot::LineStyle::line_and_markers);
+           c.ratios, c.errors, plot::LineStyle::line_and_markers)
+        .color = colour++;
   }
+  if (draws > 1) lp.title += fmt::format(": mean of {} maps, band 10-90 %", draws);
   const PaperReference& ref = reference_of(arrangement);
   lp.add_horizontal_line(ref.error_level,
                          fmt::format("paper: errors around {:g} for R_w/2R < 1", ref.error_level));
@@ -86,17 +95,38 @@ StudyFigure optimal_figure(const StudyPlan& plan, const std::vector<ModelResult>
   const auto markers = {plot::Marker::circle, plot::Marker::square, plot::Marker::triangle,
                         plot::Marker::diamond};
   std::size_t index = 0;
-  for (double dip : distinct(mine, [](const ModelResult& r) { return r.model->dip_deg; })) {
-    std::vector<double> x, y;
+  const std::vector<double> dips =
+      distinct(mine, [](const ModelResult& r) { return r.model->dip_deg; });
+  std::vector<double> cx, cy;  // censored optima
+  for (double dip : dips) {
+    // The dips side by side around each L/2R, so that their intervals do not hide each other.
+    const double shift =
+        0.35 * (static_cast<double>(index) - 0.5 * (static_cast<double>(dips.size()) - 1.0));
+    std::vector<double> x, y, ix, iy;
     for (const ModelResult& r : mine)
       if (std::abs(r.model->dip_deg - dip) < 1e-9) {
-        x.push_back(r.length_ratio());
-        y.push_back(r.curves[stage].optimal_tolerance);
+        const SweepCurve& c = r.curves[stage];
+        x.push_back(r.length_ratio() + shift);
+        y.push_back(c.optimal_tolerance);
+        ix.insert(ix.end(), {x.back(), x.back(), kNaN});
+        iy.insert(iy.end(), {c.tolerance_interval.lo, c.tolerance_interval.hi, kNaN});
+        if (c.censored) cx.push_back(x.back()), cy.push_back(y.back());
       }
+    const int colour = static_cast<int>(index);
+    lp.add("", ix, iy, plot::LineStyle::line).color = colour;
     plot::Series& s =
         lp.add(fmt::format("dip {:g} deg", dip), x, y, plot::LineStyle::line_and_markers);
+    s.color = colour;
     s.marker = *(markers.begin() + static_cast<long>(index++ % markers.size()));
   }
+  if (!cx.empty()) {
+    plot::Series& s = lp.add("at the largest window: the optimum is this or larger", cx, cy,
+                             plot::LineStyle::markers);
+    s.marker = plot::Marker::triangle;
+    s.color = 7;
+    s.marker_size = 14.0;
+  }
+  lp.title += " with bootstrap intervals (90 %)";
   const PaperReference& ref = reference_of(arrangement);
   lp.add_horizontal_line(ref.optimal_min,
                          fmt::format("paper range {:g}-{:g}", ref.optimal_min, ref.optimal_max));
@@ -112,6 +142,42 @@ StudyFigure optimal_figure(const StudyPlan& plan, const std::vector<ModelResult>
       fmt::format(
           "Optimal R_w/2R (tolerance criterion) versus L/2R per dip angle, {} (paper: Figure {}).",
           nice_arrangement(arrangement), arrangement == "single" ? "8" : "11")};
+}
+
+// The optimum against the crack's projection on the window grid's x axis and across the
+// loading axis (the same with the load along y), for the paper's claim (study_results.hpp).
+StudyFigure projection_figure(const StudyPlan& plan, const std::vector<ModelResult>& results,
+                              std::size_t stage, const std::string& arrangement) {
+  const double axis = plan.base.test.loading_axis_deg;
+  plot::LinePlot lp;
+  lp.title = fmt::format("{}: optimal window against the crack's projection (load at {:g} deg, "
+                         "stage '{}')",
+                         nice_arrangement(arrangement), axis, plan.stage_names[stage]);
+  lp.x_axis.label = "projected crack size / 2R";
+  lp.y_axis.label = "optimal window size R_w / 2R";
+  std::vector<double> gx, ax, y;
+  for (const ModelResult& r : results)
+    if (r.available && r.model->arrangement == arrangement) {
+      gx.push_back(grid_projection(r));
+      ax.push_back(projection_across(r, axis));
+      y.push_back(r.curves[stage].optimal_tolerance);
+    }
+  const ProjectionTest t = projection_test(results, stage, axis, arrangement);
+  lp.add(fmt::format("on the grid's x axis, L |cos dip| (Spearman {:.2f})", t.rho_grid), gx, y,
+         plot::LineStyle::markers)
+      .marker = plot::Marker::circle;
+  plot::Series& s = lp.add(
+      fmt::format("across the load, L |sin(dip - {:g})| (Spearman {:.2f})", axis, t.rho_across_load),
+      ax, y, plot::LineStyle::markers);
+  s.marker = plot::Marker::triangle;
+  s.marker_size = 10.0;
+  lp.legend = plot::LegendPlace::outside_right;
+  const std::string file = fmt::format("figures/optimal_projection_{}.png", arrangement);
+  lp.save_png((plan.dir / file).string(), 1400, 800);
+  return {file, fmt::format("Optimal R_w/2R against the crack's projection on the window grid "
+                            "and across the loading axis ({:g} deg), {} (the paper's claim about "
+                            "Figure 8; --loading-axis turns the load).",
+                            axis, nice_arrangement(arrangement))};
 }
 
 std::vector<StudyFigure> case_figures(const StudyPlan& plan,
@@ -132,7 +198,12 @@ std::vector<StudyFigure> case_figures(const StudyPlan& plan,
   lp.x_axis.label = "window size R_w / 2R";
   lp.y_axis.label = "relative DFN length error";
   lp.y_axis.min = 0.0;
-  lp.add("DFN length error", c.ratios, c.errors, plot::LineStyle::line_and_markers);
+  const std::size_t draws = c.draws.empty() ? 1 : c.draws.front().size();
+  if (draws > 1) lp.add_band(c.ratios, c.error_p10, c.error_p90, 0);
+  lp.add(draws > 1 ? fmt::format("DFN length error, mean of {} maps (band: 10-90 %)", draws)
+                   : std::string("DFN length error"),
+         c.ratios, c.errors, plot::LineStyle::line_and_markers)
+      .color = 0;
   lp.annotate(c.optimal_tolerance, c.error_at(c.optimal_tolerance),
               fmt::format("optimal: {:.1f}", c.optimal_tolerance));
   const PaperReference& ref = plan.kind == StudyKind::case_1 ? paper_case_1() : paper_case_2();
@@ -172,6 +243,7 @@ std::vector<StudyFigure> write_study_figures(const StudyPlan& plan,
     for (double dip : distinct(available, [](const ModelResult& r) { return r.model->dip_deg; }))
       figures.push_back(error_figure(plan, available, stage, arrangement, dip));
     figures.push_back(optimal_figure(plan, available, stage, arrangement));
+    figures.push_back(projection_figure(plan, available, stage, arrangement));
   }
   return figures;
 }

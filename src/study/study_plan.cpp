@@ -66,35 +66,47 @@ void plan_crack_models(StudyPlan& plan, const StudySettings& s) {
     for (DoubleArrangement a : s.arrangements.empty() ? all : s.arrangements)
       arrangements.push_back(to_string(a));
   }
+  const std::size_t realisations = std::max<std::size_t>(1, s.realisations);
+  if (realisations > 1 && plan.base.packing.kind != PackingParams::Kind::polydisperse)
+    throw Error(fmt::format(
+        "--realisations {}: a {} packing is the same for every seed; realisations need a random "
+        "packing (--packing polydisperse)",
+        realisations,
+        plan.base.packing.kind == PackingParams::Kind::square ? "square" : "hexagonal"));
   for (const std::string& arrangement : arrangements)
     for (double length : lengths)
-      for (double dip : dips) {
-        StudyModel m;
-        m.arrangement = arrangement;
-        m.length = length;
-        m.dip_deg = dip;
-        m.name = fmt::format("{}_L{}_dip{:g}", arrangement, millimetres(length), dip);
-        m.folder = plan.dir / "models" / m.name;
-        DfnSpec entry;
-        if (arrangement == "single") {
-          entry.kind = DfnSpec::Kind::single;
-          entry.single.length = length;
-          entry.single.dip_deg = dip;
-        } else {
-          entry.kind = DfnSpec::Kind::double_cracks;
-          entry.double_cracks.arrangement = parse_double_arrangement(arrangement);
-          entry.double_cracks.length = length;
-          entry.double_cracks.dip_deg = dip;
+      for (double dip : dips)
+        for (std::size_t k = 0; k < realisations; ++k) {
+          StudyModel m;
+          m.arrangement = arrangement;
+          m.length = length;
+          m.dip_deg = dip;
+          m.group = fmt::format("{}_L{}_dip{:g}", arrangement, millimetres(length), dip);
+          m.realisation = k;
+          m.name = realisations > 1 ? fmt::format("{}_r{}", m.group, k) : m.group;
+          m.folder = plan.dir / "models" / m.name;
+          DfnSpec entry;
+          if (arrangement == "single") {
+            entry.kind = DfnSpec::Kind::single;
+            entry.single.length = length;
+            entry.single.dip_deg = dip;
+          } else {
+            entry.kind = DfnSpec::Kind::double_cracks;
+            entry.double_cracks.arrangement = parse_double_arrangement(arrangement);
+            entry.double_cracks.length = length;
+            entry.double_cracks.dip_deg = dip;
+          }
+          Config base = plan.base;
+          if (realisations > 1) base.packing.seed = plan.base.packing.seed + k;
+          m.config = model_config(base, s.keep_states, entry, m.folder);
+          plan.models.push_back(std::move(m));
         }
-        m.config = model_config(plan.base, s.keep_states, entry, m.folder);
-        plan.models.push_back(std::move(m));
-      }
 }
 
 void plan_case_model(StudyPlan& plan, const StudySettings& s) {
   StudyModel m;
   m.arrangement = name_of(plan.kind);
-  m.name = plan.kind == StudyKind::case_1 ? "case1" : "case2";
+  m.name = m.group = plan.kind == StudyKind::case_1 ? "case1" : "case2";
   m.folder = plan.dir / "models" / m.name;
   Config base = plan.base;
   if (plan.kind == StudyKind::case_1) {

@@ -27,6 +27,9 @@ struct StudySettings {
   std::vector<ConfigLayer> overrides;  // the --config file, shortcuts, each --set, in order
   CaseSource case_1, case_2;
   bool keep_states = false;  // full model folders (state files) instead of lean ones
+  // Crack studies: packing realisations per crack configuration (a random packing's seeds
+  // packing.seed, +1, ...); their error draws are pooled. 1: one packing.
+  std::size_t realisations = 1;
 };
 
 // Crack-study defaults: L = 20..50 mm (quick: 15 and 25 mm in the 50 mm sample), dips 0..45
@@ -36,6 +39,8 @@ std::vector<double> preset_dips(StudyKind kind, bool quick);
 
 struct StudyModel {
   std::string name;         // folder under models/, e.g. "single_L30_dip15"
+  std::string group;        // the crack configuration: name without the realisation ("_r2")
+  std::size_t realisation = 0;  // packing realisation (seed packing.seed + realisation)
   std::string arrangement;  // "single", "distant", "collinear", "stacked", "case-1", "case-2"
   double length = 0.0;      // m (crack studies)
   double dip_deg = 0.0;

@@ -14,7 +14,8 @@ namespace demdfn {
 
 struct StudyOutcome {
   const StudyPlan* plan = nullptr;
-  std::vector<ModelResult> results;
+  std::vector<ModelResult> results;  // per model
+  std::vector<ModelResult> pooled;   // per crack configuration (realisations pooled)
   std::vector<StudyFigure> figures;
   std::optional<Recommendation> guideline;  // case studies: the window recommend() gives
   double wall_seconds = 0.0;

@@ -239,6 +239,20 @@ void Canvas::polygon(const std::vector<Pixel>& pts, Rgb c) {
   cv::fillConvexPoly(t, p, bgr(c), cv::LINE_AA, kShift);
 }
 
+void Canvas::translucent_polygons(const std::vector<std::vector<Pixel>>& polygons, Rgb c,
+                                  double alpha) {
+  cv::Mat t = target();
+  cv::Mat filled = t.clone();
+  for (const std::vector<Pixel>& pts : polygons) {
+    std::vector<cv::Point> p;
+    for (const Pixel& q : pts)
+      if (finite(q)) p.push_back(to_cv(q));
+    if (p.size() == pts.size() && p.size() >= 3)
+      cv::fillConvexPoly(filled, p, bgr(c), cv::LINE_AA, kShift);
+  }
+  cv::addWeighted(filled, alpha, t, 1.0 - alpha, 0.0, t);
+}
+
 void Canvas::marker(Marker m, Pixel at, double size, Rgb fill, Rgb edge, double edge_width) {
   if (!finite(at)) return;
   const double h = 0.5 * size;

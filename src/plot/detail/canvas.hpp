@@ -62,6 +62,8 @@ class Canvas {
   void circle(Pixel centre, double radius, Rgb c, double width);
   void disk(Pixel centre, double radius, Rgb c);
   void polygon(const std::vector<Pixel>& pts, Rgb c);  // filled, convex
+  // Convex polygons filled with c at opacity alpha, blended once (overlaps do not darken).
+  void translucent_polygons(const std::vector<std::vector<Pixel>>& polygons, Rgb c, double alpha);
   void marker(Marker m, Pixel centre, double size, Rgb fill, Rgb edge, double edge_width);
 
   void text(const std::string& text, Pixel at, HAlign h, VAlign v, const Font& font, Rgb c);
