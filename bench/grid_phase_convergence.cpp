@@ -25,8 +25,8 @@
 #include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
-#include "output/measure_params.hpp"
 #include "io/csv_writer.hpp"
+#include "output/measure_params.hpp"
 #include "solver/model.hpp"
 
 namespace fs = std::filesystem;
@@ -102,8 +102,10 @@ int main(int argc, char** argv) {
   }
   const std::vector<Case> cases = load_cases(argv[1]);
   if (cases.empty()) {
-    fmt::print(stderr, "{}: no crack model with stages/initial/state.bin (run the study with "
-                       "--keep-states)\n", argv[1]);
+    fmt::print(stderr,
+               "{}: no crack model with stages/initial/state.bin (run the study with "
+               "--keep-states)\n",
+               argv[1]);
     return 1;
   }
   const std::size_t reference = argc > 3 ? std::stoul(argv[3]) : 128;
@@ -112,7 +114,8 @@ int main(int argc, char** argv) {
   if (ks.empty()) ks = {1, 2, 4, 8, 12, 16, 24, 32, 64};
 
   std::vector<SweepResult> ref;
-  for (const Case& c : cases) ref.push_back(run_window_sweep(c.model, c.sample, c.truth, options_for(c, reference)));
+  for (const Case& c : cases)
+    ref.push_back(run_window_sweep(c.model, c.sample, c.truth, options_for(c, reference)));
 
   CsvWriter csv(argv[2], {"phases", "models", "curve_difference_median", "curve_difference_p90",
                           "same_optimum_share", "interval_width_median", "cpu_seconds_per_sweep"});
@@ -136,10 +139,11 @@ int main(int argc, char** argv) {
     csv.row(k, cases.size(), quantile(diff, 0.5), quantile(diff, 0.9),
             static_cast<double>(same) / static_cast<double>(cases.size()), quantile(width, 0.5),
             cpu / static_cast<double>(cases.size()));
-    fmt::print("K = {:3}: curve difference median {:.4f}, 90 % {:.4f}; same optimum {}/{}; "
-               "interval width median {:.2f}; {:.3f} s per sweep\n",
-               k, quantile(diff, 0.5), quantile(diff, 0.9), same, cases.size(),
-               quantile(width, 0.5), cpu / static_cast<double>(cases.size()));
+    fmt::print(
+        "K = {:3}: curve difference median {:.4f}, 90 % {:.4f}; same optimum {}/{}; "
+        "interval width median {:.2f}; {:.3f} s per sweep\n",
+        k, quantile(diff, 0.5), quantile(diff, 0.9), same, cases.size(), quantile(width, 0.5),
+        cpu / static_cast<double>(cases.size()));
   }
   csv.close();
 
@@ -152,8 +156,9 @@ int main(int argc, char** argv) {
     run_window_sweep(c.model, c.sample, c.truth, options_for(c, k_default));
     current += thread_cpu_seconds() - t0;
   }
-  fmt::print("sweep CPU over {} models: earlier sweep (1 grid, full windows, extent) {:.2f} s; "
-             "default (K = {}, values, deficit profile) {:.2f} s; ratio {:.2f}\n",
-             cases.size(), legacy, k_default, current, current / legacy);
+  fmt::print(
+      "sweep CPU over {} models: earlier sweep (1 grid, full windows, extent) {:.2f} s; "
+      "default (K = {}, values, deficit profile) {:.2f} s; ratio {:.2f}\n",
+      cases.size(), legacy, k_default, current, current / legacy);
   return 0;
 }

@@ -746,9 +746,9 @@ TEST(ConfigError, GridPhasesLayoutEstimatorAndLoadingAxis) {
   EXPECT_THAT(parse_error("[measure]\ngrid_phases = 0\n"),
               names(2, "measure.grid_phases",
                     "expected an integer from 1 to 4096 (grids per window size), got 0"));
-  EXPECT_THAT(parse_error("[measure]\nlayout = \"triangular\"\n"),
-              names(2, "measure.layout",
-                    "expected one of \"square\", \"hexagonal\", got \"triangular\""));
+  EXPECT_THAT(
+      parse_error("[measure]\nlayout = \"triangular\"\n"),
+      names(2, "measure.layout", "expected one of \"square\", \"hexagonal\", got \"triangular\""));
   EXPECT_THAT(parse_error("[measure]\nlength_estimator = \"ends\"\n"),
               names(2, "measure.length_estimator",
                     "expected one of \"deficit-profile\", \"extent\", \"centres\", got \"ends\""));

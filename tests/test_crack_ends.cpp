@@ -29,7 +29,9 @@ struct ErrorTally {
   double sum = 0.0, abs_sum = 0.0, square_sum = 0.0;
   int resolved = 0, maps = 0;
   double bias() const { return sum / resolved; }
-  double spread() const { return std::sqrt(std::max(0.0, square_sum / resolved - bias() * bias())); }
+  double spread() const {
+    return std::sqrt(std::max(0.0, square_sum / resolved - bias() * bias()));
+  }
 };
 
 TEST(CrackEnds, StraightCracksAtEveryDipAndWindowSize) {
@@ -72,10 +74,11 @@ TEST(CrackEnds, StraightCracksAtEveryDipAndWindowSize) {
     for (std::size_t k = 0; k < ratios.size(); ++k) {
       const ErrorTally& d = deficit[k];
       const ErrorTally& x = extent[k];
-      std::printf("dip %2.0f R_w/2R %.1f: deficit profile bias %+.4f, spread %.4f, mean |error| "
-                  "%.4f (%d of %d maps resolved); extent bias %+.4f, spread %.4f\n",
-                  dip, ratios[k], d.bias(), d.spread(), d.abs_sum / d.resolved, d.resolved,
-                  d.maps, x.bias(), x.spread());
+      std::printf(
+          "dip %2.0f R_w/2R %.1f: deficit profile bias %+.4f, spread %.4f, mean |error| "
+          "%.4f (%d of %d maps resolved); extent bias %+.4f, spread %.4f\n",
+          dip, ratios[k], d.bias(), d.spread(), d.abs_sum / d.resolved, d.resolved, d.maps,
+          x.bias(), x.spread());
       // Resolved in most maps from R_w/2R = 0.6 up; at 0.5 a window holds about one disk and
       // inclined cracks fall apart into pieces (split), on some grids or on all.
       if (ratios[k] < 0.55 && d.resolved == 0) continue;

@@ -58,14 +58,17 @@ TEST(GridPhases, PhaseZeroIsTheCentredGridAndPhasesShiftEveryCentre) {
       const WindowLayout l = grid_layout(sample, o);
       // The lattice is the centred one translated by the phase (modulo the spacing), and it
       // still covers the sample's box: every point of it lies within one spacing of a centre.
-      const double dx = std::remainder(l.centre(0).x - centred.centre(0).x - f.x * spacing, spacing);
-      const double dy = std::remainder(l.centre(0).y - centred.centre(0).y - f.y * spacing, spacing);
+      const double dx =
+          std::remainder(l.centre(0).x - centred.centre(0).x - f.x * spacing, spacing);
+      const double dy =
+          std::remainder(l.centre(0).y - centred.centre(0).y - f.y * spacing, spacing);
       EXPECT_NEAR(dx, 0.0, 1e-12) << spacing;
       EXPECT_NEAR(dy, 0.0, 1e-12) << spacing;
       for (double x = 0.0; x <= 0.031; x += 0.0007)
         for (double y = 0.0; y <= 0.017; y += 0.0007) {
           double best = 1e9;
-          for (std::size_t k = 0; k < l.size(); ++k) best = std::min(best, norm(l.centre(k) - Vec2{x, y}));
+          for (std::size_t k = 0; k < l.size(); ++k)
+            best = std::min(best, norm(l.centre(k) - Vec2{x, y}));
           EXPECT_LE(best, std::sqrt(0.5) * spacing + 1e-12);
         }
     }

@@ -94,8 +94,7 @@ TEST(GaugeStress, RadicalCellsOfLatticesAndOfUnequalDisks) {
   const std::vector<double> radii{1.0, 2.0, 2.0, 2.0, 2.0};
   EXPECT_NEAR(radical_cell(five, radii, 0, {1, 2, 3, 4}, 5.0).area, 3.25 * 3.25, 1e-12);
   // Without the neighbour below, the cell is open: it reaches the clipping square.
-  EXPECT_NEAR(radical_cell(five, radii, 0, {1, 2, 3}, 5.0).farthest, std::hypot(1.625, 5.0),
-              1e-12);
+  EXPECT_NEAR(radical_cell(five, radii, 0, {1, 2, 3}, 5.0).farthest, std::hypot(1.625, 5.0), 1e-12);
 }
 
 TEST(LoadingAxis, PlatensAndGripsAcrossTheAxis) {

@@ -81,7 +81,12 @@ void expect_single_cracks_found(const fs::path& dir) {
     // The inserted crack is matched with a small length error, and every crack read from the
     // map lies on it: within 1.5 mm of its line and within its extent (it was put through the
     // middle of the 50 mm sample). A dipping crack may come out in pieces along its line.
-    EXPECT_LT(smallest["dfn_relative_length_error"].get<double>(), 0.2) << model;
+    // At R_w/2R = 0.5 a window holds about one disk and a dipping crack falls apart into
+    // pieces on some grid phases (mean error about 0.2); from 0.8 up it is resolved, and the
+    // deficit-profile estimator reads its length to a few per cent (mean over 16 phases).
+    EXPECT_LT(smallest["dfn_relative_length_error"].get<double>(), dip == 0.0 ? 0.1 : 0.3) << model;
+    ASSERT_NEAR(sweep["points"][1]["ratio"].get<double>(), 0.8, 1e-9);
+    EXPECT_LT(sweep["points"][1]["dfn_relative_length_error"].get<double>(), 0.05) << model;
     EXPECT_EQ(smallest["missed_fracture_ids"].size(), 0u) << model;
     EXPECT_EQ(smallest["false_positive_cracks"].size(), 0u) << model;
     const double length = smallest["true_total_length_m"].get<double>();

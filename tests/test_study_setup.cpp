@@ -245,8 +245,8 @@ TEST(Recommendation, IntervalsInterpolateAndCensoringCarriesOver) {
   EXPECT_NE(text.find("or larger (interval 0.78-0.85)"), std::string::npos) << text;
   EXPECT_NE(text.find("windows per cm^2"), std::string::npos) << text;
   // A table without those columns: the optimum is its own interval.
-  const Recommendation old = recommend_window(parse_optimal_windows(kTable, "t.csv"),
-                                              {0.5e-3, 0.025, "single", {}, {}});
+  const Recommendation old =
+      recommend_window(parse_optimal_windows(kTable, "t.csv"), {0.5e-3, 0.025, "single", {}, {}});
   EXPECT_NEAR(old.window_ratio_lo, 0.8, 1e-12);
   EXPECT_NEAR(old.window_ratio_hi, 0.8, 1e-12);
   EXPECT_FALSE(old.censored);

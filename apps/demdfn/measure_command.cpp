@@ -85,9 +85,10 @@ InversionOptions inversion_options(const CommonArgs& a, const Model& m) {
   io.skeleton = a.skeleton;
   const auto e = length_estimator_from_name(a.estimator);
   if (!e)
-    throw Error(fmt::format("--estimator: unknown estimator '{}'; expected deficit-profile, "
-                            "extent or centres",
-                            a.estimator));
+    throw Error(
+        fmt::format("--estimator: unknown estimator '{}'; expected deficit-profile, "
+                    "extent or centres",
+                    a.estimator));
   io.length = *e;
   io.particle_radius = m.mean_radius();
   return io;

@@ -29,8 +29,8 @@ class CellGrid {
   // Calls visit(k) for every point within `radius` of (px, py), in cell order (for sums that
   // do not depend on the order, without collecting the indices).
   template <class Visit>
-  void for_each_in_disc(std::span<const double> x, std::span<const double> y, double px,
-                        double py, double radius, Visit visit) const;
+  void for_each_in_disc(std::span<const double> x, std::span<const double> y, double px, double py,
+                        double radius, Visit visit) const;
 
   double cell_size() const { return cell_; }
 

@@ -17,9 +17,9 @@
 // Both ends follow from the profile's two tails, linear in the deficits (the scatter of single
 // windows moves an end both ways alike), P being the mean of the profile inside the crack. A
 // tail ends where the profile, averaged over a window diameter, first reaches zero, or at its
-// lowest point when it never does (another crack within a window's reach). A crack whose profile has no window
-// wholly inside it (shorter than about 2 (R_w + sqrt(3) R)) uses the profile's largest value
-// as P and underestimates.
+// lowest point when it never does (another crack within a window's reach). A crack whose profile
+// has no window wholly inside it (shorter than about 2 (R_w + sqrt(3) R)) uses the profile's
+// largest value as P and underestimates.
 //
 // Only the ends, the length and the orientation of a crack change; its cells, and therefore
 // the matching and the merged / split / missed counts, stay those of the component.
@@ -38,7 +38,7 @@ using DeficitProbe = std::function<double(Vec2)>;
 // The map's windows as the estimator sees them (for the axes of the cracks).
 struct DeficitField {
   RasterGeometry raster;
-  double radius = 0.0;          // R_w, m
+  double radius = 0.0;           // R_w, m
   double band_half_width = 0.0;  // m: removed links' ends lie within this of the crack line
   std::vector<double> deficit;   // per window: N (m - v); 0 where unusable
 };

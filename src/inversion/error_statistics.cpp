@@ -43,7 +43,9 @@ ErrorStatistics error_statistics(const std::vector<double>& draws) {
   s.mean = mean_of(v);
   double ss = 0.0;
   for (double x : v) ss += (x - s.mean) * (x - s.mean);
-  s.std = v.empty() ? kNaN : v.size() == 1 ? 0.0 : std::sqrt(ss / static_cast<double>(v.size() - 1));
+  s.std = v.empty()       ? kNaN
+          : v.size() == 1 ? 0.0
+                          : std::sqrt(ss / static_cast<double>(v.size() - 1));
   s.p10 = quantile(v, 0.1);
   s.p90 = quantile(v, 0.9);
   return s;
@@ -52,8 +54,7 @@ ErrorStatistics error_statistics(const std::vector<double>& draws) {
 OptimumWithInterval optimum_with_interval(const std::vector<double>& x,
                                           const std::vector<std::vector<double>>& draws,
                                           double tolerance, const BootstrapOptions& options) {
-  if (draws.size() != x.size())
-    throw Error("optimal window: need the draws of every window size");
+  if (draws.size() != x.size()) throw Error("optimal window: need the draws of every window size");
   std::vector<std::vector<double>> kept;
   std::vector<double> mean;
   for (const std::vector<double>& d : draws) {

@@ -15,7 +15,7 @@
 namespace demdfn {
 
 struct ErrorStatistics {
-  std::size_t count = 0;  // finite draws
+  std::size_t count = 0;                               // finite draws
   double mean = 0.0, std = 0.0, p10 = 0.0, p90 = 0.0;  // NaN without finite draws
 };
 
@@ -27,8 +27,8 @@ ErrorStatistics error_statistics(const std::vector<double>& draws);
 
 struct BootstrapOptions {
   std::size_t replicates = 400;
-  double level = 0.9;       // central fraction of the replicate optima
-  std::uint64_t seed = 1;   // fixed: the interval is part of a deterministic result
+  double level = 0.9;      // central fraction of the replicate optima
+  std::uint64_t seed = 1;  // fixed: the interval is part of a deterministic result
 };
 
 struct OptimumInterval {
@@ -36,7 +36,7 @@ struct OptimumInterval {
 };
 
 struct OptimumWithInterval {
-  OptimalWindow mean_curve;      // both criteria on the mean curve
+  OptimalWindow mean_curve;  // both criteria on the mean curve
   OptimumInterval tolerance, knee;
   bool censored = false;  // the tolerance optimum is the largest window tested
 };

@@ -26,8 +26,8 @@ DeficitField deficit_field(const CoordinationMap& map, double matrix_value,
   f.deficit.assign(map.windows.size(), 0.0);
   for (std::size_t k = 0; k < map.windows.size(); ++k)
     if (usable[k] && map.windows[k].defined)
-      f.deficit[k] = static_cast<double>(map.windows[k].members()) *
-                     (matrix_value - map.windows[k].value);
+      f.deficit[k] =
+          static_cast<double>(map.windows[k].members()) * (matrix_value - map.windows[k].value);
   return f;
 }
 
@@ -45,7 +45,8 @@ MapInversion invert_map(const CoordinationMap& map, const FractureSet& truth,
   std::vector<ExtractedCrack> cracks;
   if (options.skeleton) {
     if (inv.raster.hexagonal())
-      throw Error("crack extraction: the skeleton needs a square window layout, not a hexagonal one");
+      throw Error(
+          "crack extraction: the skeleton needs a square window layout, not a hexagonal one");
     SkeletonOptions so = options.skeleton_options;
     so.length = cells_estimator;
     cracks = skeleton_cracks(inv.binary.cracked, inv.raster, so);

@@ -3,8 +3,7 @@
 namespace demdfn {
 
 StageMeasurement measure_stage(const WindowMeasurer& measurer, const Domain& sample,
-                               const WindowLayoutOptions& layout_options,
-                               const StageParts& parts) {
+                               const WindowLayoutOptions& layout_options, const StageParts& parts) {
   StageMeasurement m;
   const WindowLayout layout = grid_layout(sample, layout_options);
   m.map = measure_map(measurer, layout, parts.content);

@@ -103,8 +103,8 @@ SweepResult run_window_sweep(const StateView& model, const Domain& sample, const
       lo.kind = options.layout;
       lo.phase = phases[k];
       // The Mauldon estimators of the true DFN are pooled over the first phase's windows.
-      StageMeasurement m = measure_stage(measurer, sample, lo,
-                                         {&truth, &inversion, MapContent::values, k == 0});
+      StageMeasurement m =
+          measure_stage(measurer, sample, lo, {&truth, &inversion, MapContent::values, k == 0});
       p.draws.push_back(draw_of(m.map, *m.inversion, phases[k]));
       if (k == 0) {
         p.windows = m.map.layout.size();

@@ -66,7 +66,7 @@ struct SweepResult {
   double mean_radius = 0.0;
   SweepOptions options;  // what the sweep ran with
   std::vector<double> ratios() const;
-  std::vector<double> errors() const;  // the mean curve
+  std::vector<double> errors() const;              // the mean curve
   std::vector<std::vector<double>> draws() const;  // per window size, every draw's error
 };
 

@@ -332,11 +332,13 @@ struct Job {
       // Only what the record supports: no strength before a peak, no Poisson ratio outside
       // (-1, 0.5) (test.peak_reached, test.poisson_ratio_note say why).
       summary["youngs_modulus_pa"] = r.youngs_modulus;
-      summary["poisson_ratio"] = r.poisson_valid ? nlohmann::json(r.poisson_ratio) : nlohmann::json();
+      summary["poisson_ratio"] =
+          r.poisson_valid ? nlohmann::json(r.poisson_ratio) : nlohmann::json();
       summary["test"]["poisson_ratio_fitted"] = r.poisson_ratio;
       summary["test"]["max_stress_pa"] = r.peak_stress;
       summary["peak_stress_pa"] = r.peak_reached ? nlohmann::json(r.peak_stress) : nlohmann::json();
-      summary["strain_at_peak"] = r.peak_reached ? nlohmann::json(r.strain_at_peak) : nlohmann::json();
+      summary["strain_at_peak"] =
+          r.peak_reached ? nlohmann::json(r.strain_at_peak) : nlohmann::json();
       if (config.test.kind == TestParams::Kind::brazilian)
         summary["tensile_strength_pa"] =
             r.peak_reached ? nlohmann::json(lab->tensile_strength()) : nlohmann::json();

@@ -86,7 +86,8 @@ std::vector<Vec2> clip(const std::vector<Vec2>& poly, Vec2 o, Vec2 e, double t) 
     const Vec2 a = poly[k], b = poly[(k + 1) % poly.size()];
     const double da = dot(a - o, e) - t, db = dot(b - o, e) - t;
     if (da <= 0.0) out.push_back(a);
-    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0)) out.push_back(a + (da / (da - db)) * (b - a));
+    if ((da < 0.0 && db > 0.0) || (da > 0.0 && db < 0.0))
+      out.push_back(a + (da / (da - db)) * (b - a));
   }
   return out;
 }
@@ -113,8 +114,8 @@ RadicalCell radical_cell(const std::vector<Vec2>& c, const std::vector<double>& 
     const double dist = norm(d);
     if (!(dist > 0.0)) continue;
     // Points of equal power: (x - o) . e = (d^2 + r_k^2 - r_j^2) / (2 d).
-    poly = clip(poly, o, (1.0 / dist) * d,
-                (dist * dist + r[k] * r[k] - r[j] * r[j]) / (2.0 * dist));
+    poly =
+        clip(poly, o, (1.0 / dist) * d, (dist * dist + r[k] * r[k] - r[j] * r[j]) / (2.0 * dist));
     if (poly.size() < 3) return {};
   }
   RadicalCell cell;
@@ -321,7 +322,8 @@ double LabTest::gauge_axial_stress(const Model& m) const {
   const LabGeometry& g = geometry_;
   double sum = 0.0;
   auto add = [&](std::int32_t i, std::int32_t j, const PairForce& f) {
-    const int ends = in_gauge_[static_cast<std::size_t>(i)] + in_gauge_[static_cast<std::size_t>(j)];
+    const int ends =
+        in_gauge_[static_cast<std::size_t>(i)] + in_gauge_[static_cast<std::size_t>(j)];
     if (ends == 0) return;
     sum += 0.5 * ends * g.axial_of({f.fx, f.fy}) * g.axial_of({P.x[j] - P.x[i], P.y[j] - P.y[i]});
   };

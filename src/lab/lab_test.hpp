@@ -30,12 +30,12 @@ class BinaryReader;
 Vec2 loading_axis_vector(double degrees);
 
 struct LabGeometry {
-  Vec2 axis{0.0, 1.0};                  // a, the loading direction
-  double q_min = 0, q_max = 0;          // lateral extent of the disks at set-up
-  double s_min = 0, s_max = 0;          // axial extent of the disks at set-up
-  double width = 0;         // sample width across the axis (rectangle) or diameter (disc), m
-  double gauge_length = 0;  // length over which the platen strain is measured, m
-  double platen_speed = 0;  // full speed of each platen or grip, m/s
+  Vec2 axis{0.0, 1.0};          // a, the loading direction
+  double q_min = 0, q_max = 0;  // lateral extent of the disks at set-up
+  double s_min = 0, s_max = 0;  // axial extent of the disks at set-up
+  double width = 0;             // sample width across the axis (rectangle) or diameter (disc), m
+  double gauge_length = 0;      // length over which the platen strain is measured, m
+  double platen_speed = 0;      // full speed of each platen or grip, m/s
   double gauge_q0 = 0, gauge_q1 = 0, gauge_s0 = 0, gauge_s1 = 0;  // central gauge region
   double gauge_area = 0;  // m^2: the gauge disks' cells (radical Voronoi cells at set-up)
   Vec2 lateral() const { return {axis.y, -axis.x}; }
@@ -57,8 +57,7 @@ struct RadicalCell {
   double area = 0.0, farthest = 0.0;
 };
 RadicalCell radical_cell(const std::vector<Vec2>& centres, const std::vector<double>& radii,
-                         std::size_t k, const std::vector<std::uint32_t>& neighbours,
-                         double reach);
+                         std::size_t k, const std::vector<std::uint32_t>& neighbours, double reach);
 
 // Called when a stage is reached, with the stage, the model in that state and the curve row.
 using StageCallback = std::function<void(const StageParams&, const Model&, const CurveRow&)>;
@@ -115,7 +114,7 @@ class LabTest {
   std::vector<std::uint32_t> bottom_band_, top_band_;  // tension: the grips' disks
   std::vector<std::uint32_t> gauge_;                   // disks in the gauge region
   std::vector<std::uint8_t> in_gauge_;                 // per disk: 1 when in the gauge region
-  std::uint64_t start_step_ = 0;  // step at which the test was set up
+  std::uint64_t start_step_ = 0;                       // step at which the test was set up
   std::vector<CurveRow> rows_;
   double peak_stress_ = 0.0;
   std::unique_ptr<Model> initial_;  // state when loading starts (for pre-peak replays)

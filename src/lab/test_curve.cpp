@@ -23,7 +23,9 @@ double fitted_slope(const std::vector<double>& x, const std::vector<double>& y) 
   return sxx > 0.0 ? sxy / sxx : 0.0;
 }
 
-bool poisson_ratio_valid(double nu) { return std::isfinite(nu) && nu > -1.0 && nu < 0.5; }
+bool poisson_ratio_valid(double nu) {
+  return std::isfinite(nu) && nu > -1.0 && nu < 0.5;
+}
 
 CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, double fit_to) {
   CurveResults r;
@@ -75,14 +77,15 @@ CurveResults analyse_curve(const std::vector<CurveRow>& rows, double fit_from, d
     if (r.fit_points < 3)
       r.poisson_note = fmt::format("{} row(s) in the fit range: too few for a slope", r.fit_points);
     else if (breaks_at_end > breaks_at_start)
-      r.poisson_note = fmt::format(
-          "{} bond(s) broke within the fit range: the lateral strain is not elastic",
-          breaks_at_end - breaks_at_start);
+      r.poisson_note =
+          fmt::format("{} bond(s) broke within the fit range: the lateral strain is not elastic",
+                      breaks_at_end - breaks_at_start);
     else
       r.poisson_note =
           "no bond broke within the fit range, but the gauge region's lateral strain is not an "
           "elastic response of the lattice (fractures opening or sliding in the gauge region)";
-    r.poisson_note = fmt::format("nu = {:.3g} outside (-1, 0.5): {}", r.poisson_ratio, r.poisson_note);
+    r.poisson_note =
+        fmt::format("nu = {:.3g} outside (-1, 0.5): {}", r.poisson_ratio, r.poisson_note);
   }
   return r;
 }

@@ -1,11 +1,11 @@
 // Square and hexagonal grids of measurement windows, shifted by grid phases.
 #include "measure/window_layout.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/core.h>
 
 #include "core/error.hpp"
 
@@ -30,13 +30,16 @@ double radical_inverse(std::size_t index, std::size_t base) {
   return value;
 }
 
-bool is_fraction(double f) { return f >= 0.0 && f < 1.0; }
+bool is_fraction(double f) {
+  return f >= 0.0 && f < 1.0;
+}
 
 }  // namespace
 
 std::vector<Vec2> grid_phases(std::size_t count) {
   std::vector<Vec2> out;
-  for (std::size_t k = 0; k < count; ++k) out.push_back({radical_inverse(k, 2), radical_inverse(k, 3)});
+  for (std::size_t k = 0; k < count; ++k)
+    out.push_back({radical_inverse(k, 2), radical_inverse(k, 3)});
   return out;
 }
 

@@ -49,8 +49,8 @@ struct WindowLayout {
   double radius = 0.0;
   LayoutKind kind = LayoutKind::square;
   Vec2 phase{0.0, 0.0};
-  Domain sample;        // the windows' flags were set against this domain
-  double margin = 0.0;  // and this margin
+  Domain sample;                    // the windows' flags were set against this domain
+  double margin = 0.0;              // and this margin
   std::vector<std::uint8_t> flags;  // per window, row-major j * nx + i
   // Whether a disc of this layout's radius centred at c keeps the margin inside the sample
   // (an unflagged window's condition).

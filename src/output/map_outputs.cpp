@@ -129,5 +129,4 @@ void write_map_vti(const std::filesystem::path& path, const CoordinationMap& map
   img.write(path);
 }
 
-
 }  // namespace demdfn

@@ -29,7 +29,8 @@ void write_stage_measurements(const std::filesystem::path& dir, const StateView&
     layout.spacing = mc.spacing_factor * layout.radius;
     layout.margin = mc.margin * 2.0 * mean_r;
     layout.kind = layout_kind;
-    const StageMeasurement m = measure_stage(measurer, sample, layout, {truth ? &fractures : nullptr});
+    const StageMeasurement m =
+        measure_stage(measurer, sample, layout, {truth ? &fractures : nullptr});
     const std::string stem = fmt::format("coordination_rw{:.2f}", ratio);
     write_map_csv(maps / (stem + ".csv"), m.map, truth ? &m.mauldon : nullptr);
     write_map_png(maps / (stem + ".png"), m.map, truth ? &fractures : nullptr,

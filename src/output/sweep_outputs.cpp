@@ -15,11 +15,30 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }
 
 void write_sweep_csv(const std::filesystem::path& path, const SweepResult& sweep) {
-  CsvWriter csv(path, {"ratio", "radius_m", "windows", "cracked", "cracks", "merged", "missed",
-                       "false_positives", "dfn_error", "mean_crack_error", "first_difference",
-                       "mauldon_windows", "mauldon_n", "mauldon_m", "mauldon_mean_length_m",
-                       "mauldon_p21", "mauldon_p20", "draws", "dfn_error_std", "dfn_error_p10",
-                       "dfn_error_p90", "mean_windows", "mean_member_visits", "map_cpu_seconds"});
+  CsvWriter csv(path, {"ratio",
+                       "radius_m",
+                       "windows",
+                       "cracked",
+                       "cracks",
+                       "merged",
+                       "missed",
+                       "false_positives",
+                       "dfn_error",
+                       "mean_crack_error",
+                       "first_difference",
+                       "mauldon_windows",
+                       "mauldon_n",
+                       "mauldon_m",
+                       "mauldon_mean_length_m",
+                       "mauldon_p21",
+                       "mauldon_p20",
+                       "draws",
+                       "dfn_error_std",
+                       "dfn_error_p10",
+                       "dfn_error_p90",
+                       "mean_windows",
+                       "mean_member_visits",
+                       "map_cpu_seconds"});
   for (std::size_t k = 0; k < sweep.points.size(); ++k) {
     const SweepPoint& p = sweep.points[k];
     const InversionResult& r = p.inversion.result;
@@ -35,9 +54,9 @@ void write_sweep_csv(const std::filesystem::path& path, const SweepResult& sweep
 }
 
 void write_sweep_draws_csv(const std::filesystem::path& path, const SweepResult& sweep) {
-  CsvWriter csv(path, {"ratio", "draw", "phase_x", "phase_y", "windows", "cracked", "cracks",
-                       "merged", "missed", "false_positives", "member_visits",
-                       "estimated_length_m", "dfn_error"});
+  CsvWriter csv(path,
+                {"ratio", "draw", "phase_x", "phase_y", "windows", "cracked", "cracks", "merged",
+                 "missed", "false_positives", "member_visits", "estimated_length_m", "dfn_error"});
   for (const SweepPoint& p : sweep.points)
     for (std::size_t k = 0; k < p.draws.size(); ++k) {
       const SweepDraw& d = p.draws[k];
@@ -150,6 +169,5 @@ nlohmann::json sweep_json(const SweepResult& sweep) {
           {"optimal_ratio_tolerance_censored", o.censored},
           {"bootstrap", {{"replicates", so.bootstrap.replicates}, {"level", so.bootstrap.level}}}};
 }
-
 
 }  // namespace demdfn

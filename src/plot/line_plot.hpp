@@ -61,8 +61,7 @@ struct LinePlot {
   // Appends a series and returns it for further settings.
   Series& add(std::string name, std::vector<double> x, std::vector<double> y,
               LineStyle style = LineStyle::line);
-  void add_band(std::vector<double> x, std::vector<double> lo, std::vector<double> hi,
-                int color) {
+  void add_band(std::vector<double> x, std::vector<double> lo, std::vector<double> hi, int color) {
     bands.push_back({std::move(x), std::move(lo), std::move(hi), color});
   }
   void add_vertical_line(double x, std::string label = {}) {

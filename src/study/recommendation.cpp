@@ -214,8 +214,8 @@ std::string describe(const Recommendation& r) {
   // A tangent grid has one window per (2 R_w)^2; a window of R_w/2R = x holds about
   // pi x^2 * 4 R^2 / (2 sqrt(3) R^2) = 3.63 x^2 disks of a hexagonal packing.
   const double per_cm2 = 1e-4 / (4.0 * r.window_radius * r.window_radius);
-  const double members = std::numbers::pi * 4.0 * r.window_ratio * r.window_ratio /
-                         (2.0 * std::sqrt(3.0));
+  const double members =
+      std::numbers::pi * 4.0 * r.window_ratio * r.window_ratio / (2.0 * std::sqrt(3.0));
   std::string out = fmt::format(
       "recommended window: R_w/2R = {:.2f}{} (interval {:.2f}-{:.2f}), R_w = {:.4g} m (windows "
       "{:.4g} m apart on a tangent grid)\n"

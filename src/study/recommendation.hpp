@@ -55,8 +55,8 @@ struct DipEstimate {
 
 struct Recommendation {
   RecommendationQuery query;
-  double length_ratio = 0.0;   // L/2R
-  double window_ratio = 0.0;   // recommended R_w/2R
+  double length_ratio = 0.0;                            // L/2R
+  double window_ratio = 0.0;                            // recommended R_w/2R
   double window_ratio_lo = 0.0, window_ratio_hi = 0.0;  // its interval
   bool censored = false;       // "at least": the evidence's optimum is the largest window swept
   double window_radius = 0.0;  // R_w, m

@@ -150,9 +150,10 @@ StudyFigure projection_figure(const StudyPlan& plan, const std::vector<ModelResu
                               std::size_t stage, const std::string& arrangement) {
   const double axis = plan.base.test.loading_axis_deg;
   plot::LinePlot lp;
-  lp.title = fmt::format("{}: optimal window against the crack's projection (load at {:g} deg, "
-                         "stage '{}')",
-                         nice_arrangement(arrangement), axis, plan.stage_names[stage]);
+  lp.title = fmt::format(
+      "{}: optimal window against the crack's projection (load at {:g} deg, "
+      "stage '{}')",
+      nice_arrangement(arrangement), axis, plan.stage_names[stage]);
   lp.x_axis.label = "projected crack size / 2R";
   lp.y_axis.label = "optimal window size R_w / 2R";
   std::vector<double> gx, ax, y;
@@ -166,9 +167,9 @@ StudyFigure projection_figure(const StudyPlan& plan, const std::vector<ModelResu
   lp.add(fmt::format("on the grid's x axis, L |cos dip| (Spearman {:.2f})", t.rho_grid), gx, y,
          plot::LineStyle::markers)
       .marker = plot::Marker::circle;
-  plot::Series& s = lp.add(
-      fmt::format("across the load, L |sin(dip - {:g})| (Spearman {:.2f})", axis, t.rho_across_load),
-      ax, y, plot::LineStyle::markers);
+  plot::Series& s = lp.add(fmt::format("across the load, L |sin(dip - {:g})| (Spearman {:.2f})",
+                                       axis, t.rho_across_load),
+                           ax, y, plot::LineStyle::markers);
   s.marker = plot::Marker::triangle;
   s.marker_size = 10.0;
   lp.legend = plot::LegendPlace::outside_right;

@@ -38,11 +38,11 @@ std::vector<double> preset_lengths(StudyKind kind, bool quick);
 std::vector<double> preset_dips(StudyKind kind, bool quick);
 
 struct StudyModel {
-  std::string name;         // folder under models/, e.g. "single_L30_dip15"
-  std::string group;        // the crack configuration: name without the realisation ("_r2")
+  std::string name;             // folder under models/, e.g. "single_L30_dip15"
+  std::string group;            // the crack configuration: name without the realisation ("_r2")
   std::size_t realisation = 0;  // packing realisation (seed packing.seed + realisation)
-  std::string arrangement;  // "single", "distant", "collinear", "stacked", "case-1", "case-2"
-  double length = 0.0;      // m (crack studies)
+  std::string arrangement;      // "single", "distant", "collinear", "stacked", "case-1", "case-2"
+  double length = 0.0;          // m (crack studies)
   double dip_deg = 0.0;
   Config config;
   std::filesystem::path folder;

@@ -53,8 +53,8 @@ std::string range_verdict(double lo, double hi, double a, double b, double error
 std::string error_verdict(double median, double p90, double level) {
   if (!std::isfinite(median)) return "no result";
   if (median > 2.0 * level)
-    return fmt::format("differs: the median {:.3f} is {:.1f} times the paper's level {:g}",
-                       median, median / level, level);
+    return fmt::format("differs: the median {:.3f} is {:.1f} times the paper's level {:g}", median,
+                       median / level, level);
   if (p90 > 3.0 * level)
     return fmt::format(
         "partly agrees: the median {:.3f} is within twice the paper's level {:g}, but one in ten "
@@ -78,9 +78,10 @@ std::string optimum_verdict(const StageStatistics& s, const PaperReference& ref)
   const std::string v = range_verdict(s.uncensored_min, s.uncensored_max, ref.optimal_min,
                                       ref.optimal_max, s.error_at_optimal_median, ref.error_level);
   if (s.censored == 0) return v;
-  return fmt::format("{} ({} of {} models not censored; the other {} have an optimum of {:.1f} or "
-                     "larger)",
-                     v, s.models - s.censored, s.models, s.censored, s.optimal_max);
+  return fmt::format(
+      "{} ({} of {} models not censored; the other {} have an optimum of {:.1f} or "
+      "larger)",
+      v, s.models - s.censored, s.models, s.censored, s.optimal_max);
 }
 
 // Whether the mean curves rise beyond R_w/2R = 1, from their slopes there.
@@ -164,9 +165,9 @@ std::string macro_line(const std::vector<ModelResult>& results, TestParams::Kind
     return v[v.size() / 2];
   };
   const std::string peak_note =
-      no_peak ? fmt::format(" ({} model(s) stopped before a peak: no peak reached, left out)",
-                            no_peak)
-              : std::string();
+      no_peak
+          ? fmt::format(" ({} model(s) stopped before a peak: no peak reached, left out)", no_peak)
+          : std::string();
   if (test == TestParams::Kind::brazilian)
     return sigma_t.empty()
                ? std::string("- Macro response: no peak reached, so no Brazilian strength.\n")
@@ -243,23 +244,23 @@ void crack_comparison(std::string& md, nlohmann::json& summary, const StudyOutco
         a, s.models, num(s.error_median, 3), num(s.error_p90, 3), num(s.error_max, 3),
         ref.error_text, error_verdict(s.error_median, s.error_p90, ref.error_level),
         s.models_merged, range_text(s.optimal_min, s.optimal_max),
-        range_text(s.interval_min, s.interval_max), s.censored,
-        num(s.error_at_optimal_median, 3), range_text(s.knee_min, s.knee_max), ref.optimal_min,
-        ref.optimal_max,
+        range_text(s.interval_min, s.interval_max), s.censored, num(s.error_at_optimal_median, 3),
+        range_text(s.knee_min, s.knee_max), ref.optimal_min, ref.optimal_max,
         optimum_verdict(s, ref), rise_text(s));
   }
   summary["statistics"] = stats;
-  md += "\nThe paper's claim that the optimal window follows the crack's projection on the "
-        "window grid (its x axis, with the load along y), against the projection across the "
-        "load (the same with the load along y; `--loading-axis x` separates them): Spearman "
-        "rank correlation of the optima with each, per stage.\n\n| stage | loading axis | "
-        "models | with L cos(dip) on the grid | with the projection across the load |\n"
-        "|---|---|---|---|---|\n";
+  md +=
+      "\nThe paper's claim that the optimal window follows the crack's projection on the "
+      "window grid (its x axis, with the load along y), against the projection across the "
+      "load (the same with the load along y; `--loading-axis x` separates them): Spearman "
+      "rank correlation of the optima with each, per stage.\n\n| stage | loading axis | "
+      "models | with L cos(dip) on the grid | with the projection across the load |\n"
+      "|---|---|---|---|---|\n";
   nlohmann::json projection = nlohmann::json::object();
   for (std::size_t k = 0; k < plan.stage_names.size(); ++k) {
     const ProjectionTest t = projection_test(o.pooled, k, plan.base.test.loading_axis_deg);
-    md += fmt::format("| {} | {:g} deg | {} | {} | {} |\n", plan.stage_names[k],
-                      t.loading_axis_deg, t.models, num(t.rho_grid, 2), num(t.rho_across_load, 2));
+    md += fmt::format("| {} | {:g} deg | {} | {} | {} |\n", plan.stage_names[k], t.loading_axis_deg,
+                      t.models, num(t.rho_grid, 2), num(t.rho_across_load, 2));
     projection[plan.stage_names[k]] = {{"models", t.models},
                                        {"loading_axis_deg", t.loading_axis_deg},
                                        {"spearman_grid", finite_or_null(t.rho_grid)},
@@ -406,19 +407,18 @@ void models_table(std::string& md, const StudyOutcome& o) {
       continue;
     }
     const SweepCurve& c = r.curves.front();
-    const std::string link = r.realisations > 1
-                                 ? fmt::format("{} ({} realisations)", r.model->group, r.realisations)
-                                 : fmt::format("[{}](models/{}/)", r.model->name, r.model->name);
+    const std::string link =
+        r.realisations > 1 ? fmt::format("{} ({} realisations)", r.model->group, r.realisations)
+                           : fmt::format("[{}](models/{}/)", r.model->name, r.model->name);
     md += fmt::format(
         "| {} | {:.0f} | {:g} | {:.1f}{} ({}) | {} / {} | {} | {} | {} | {} | {:.1f} |\n", link,
         r.model->length > 0 ? r.length_ratio() : 0.0, r.model->dip_deg, c.optimal_tolerance,
         c.censored ? "+" : "", range_text(c.tolerance_interval.lo, c.tolerance_interval.hi),
         num(c.errors.front(), 3), num(c.error_at(c.optimal_tolerance), 3),
         r.has_peak ? num(r.peak_stress * 1e-6, 1) : std::string("no peak reached"),
-        poisson_ratio_valid(r.poisson_ratio) ? num(r.poisson_ratio, 3)
-                                             : "invalid" + (r.poisson_note.empty()
-                                                                ? std::string()
-                                                                : " (" + r.poisson_note + ")"),
+        poisson_ratio_valid(r.poisson_ratio)
+            ? num(r.poisson_ratio, 3)
+            : "invalid" + (r.poisson_note.empty() ? std::string() : " (" + r.poisson_note + ")"),
         r.cracks, name_of(r.status.outcome), r.wall_seconds);
   }
   md += "\n*+*: censored optimum (the largest ratio swept): that size or larger.\n\n";
@@ -500,15 +500,16 @@ void write_paper_report(const fs::path& dir, const std::vector<StudyOutcome>& st
     } else {
       const PaperReference& ref =
           o.plan->kind == StudyKind::case_1 ? paper_case_1() : paper_case_2();
-      headline = s.contains("optimal_ratio")
-                     ? fmt::format("optimal R_w/2R {:.1f}{} (interval {:.1f}-{:.1f}); smallest "
-                                   "mean error at {:.1f}",
-                                   s["optimal_ratio"].get<double>(),
-                                   s["optimal_ratio_censored"].get<bool>() ? " or larger" : "",
-                                   s["optimal_ratio_interval"][0].get<double>(),
-                                   s["optimal_ratio_interval"][1].get<double>(),
-                                   s["best_ratio"].get<double>())
-                     : std::string("no result");
+      headline =
+          s.contains("optimal_ratio")
+              ? fmt::format(
+                    "optimal R_w/2R {:.1f}{} (interval {:.1f}-{:.1f}); smallest "
+                    "mean error at {:.1f}",
+                    s["optimal_ratio"].get<double>(),
+                    s["optimal_ratio_censored"].get<bool>() ? " or larger" : "",
+                    s["optimal_ratio_interval"][0].get<double>(),
+                    s["optimal_ratio_interval"][1].get<double>(), s["best_ratio"].get<double>())
+              : std::string("no result");
       paper = ref.optimal_text;
     }
     md += fmt::format("| {} | {} | {} | {} | [{}/REPORT.md]({}/REPORT.md) |\n", name,

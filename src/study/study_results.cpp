@@ -208,25 +208,25 @@ void write_study_tables(const StudyPlan& plan, const std::vector<ModelResult>& p
                         const std::vector<ModelResult>& pooled) {
   CsvWriter curves(
       plan.dir / "error_curves.csv",
-      {"model", "arrangement", "length_m", "dip_deg", "L_over_2R", "stage", "ratio", "radius_m",
-       "dfn_error", "first_difference", "cracks", "merged", "missed", "false_positives", "draws",
-       "dfn_error_std", "dfn_error_p10", "dfn_error_p90", "windows", "member_visits",
+      {"model",          "arrangement",   "length_m",      "dip_deg",         "L_over_2R",
+       "stage",          "ratio",         "radius_m",      "dfn_error",       "first_difference",
+       "cracks",         "merged",        "missed",        "false_positives", "draws",
+       "dfn_error_std",  "dfn_error_p10", "dfn_error_p90", "windows",         "member_visits",
        "map_cpu_seconds"});
-  CsvWriter draws(plan.dir / "error_draws.csv",
-                  {"model", "realisation", "arrangement", "length_m", "dip_deg", "stage", "ratio",
-                   "draw", "dfn_error"});
+  CsvWriter draws(plan.dir / "error_draws.csv", {"model", "realisation", "arrangement", "length_m",
+                                                 "dip_deg", "stage", "ratio", "draw", "dfn_error"});
   CsvWriter optimal(
       plan.dir / "optimal_windows.csv",
       {"model", "arrangement", "length_m", "dip_deg", "radius_m", "L_over_2R", "stage",
        "optimal_ratio", "optimal_ratio_knee", "error_smallest", "error_at_optimal",
        "optimal_ratio_lo", "optimal_ratio_hi", "optimal_ratio_knee_lo", "optimal_ratio_knee_hi",
        "optimal_censored", "draws", "windows_at_optimal", "member_visits_at_optimal"});
-  CsvWriter models(plan.dir / "models.csv",
-                   {"model", "arrangement", "length_m", "dip_deg", "outcome", "available",
-                    "particles", "removed_links", "joint_particles", "bond_breaks",
-                    "youngs_modulus_pa", "poisson_ratio", "peak_stress_pa", "strain_at_peak",
-                    "tensile_strength_pa", "force_mismatch_before_peak", "wall_seconds",
-                    "measure_cpu_seconds"});
+  CsvWriter models(
+      plan.dir / "models.csv",
+      {"model", "arrangement", "length_m", "dip_deg", "outcome", "available", "particles",
+       "removed_links", "joint_particles", "bond_breaks", "youngs_modulus_pa", "poisson_ratio",
+       "peak_stress_pa", "strain_at_peak", "tensile_strength_pa", "force_mismatch_before_peak",
+       "wall_seconds", "measure_cpu_seconds"});
   for (const ModelResult& r : per_model) {
     const StudyModel& m = *r.model;
     models.row(m.name, m.arrangement, m.length, m.dip_deg, name_of(r.status.outcome),
@@ -249,14 +249,14 @@ void write_study_tables(const StudyPlan& plan, const std::vector<ModelResult>& p
                    c.ratios[k], 2.0 * r.mean_radius * c.ratios[k], c.errors[k],
                    k < c.first_differences.size() ? c.first_differences[k] : kNaN, c.cracks[k],
                    c.merged[k], c.missed[k], c.false_positives[k], c.draws[k].size(),
-                   c.error_std[k], c.error_p10[k], c.error_p90[k], c.windows[k],
-                   c.member_visits[k], c.map_cpu_seconds[k]);
+                   c.error_std[k], c.error_p10[k], c.error_p90[k], c.windows[k], c.member_visits[k],
+                   c.map_cpu_seconds[k]);
       const std::size_t at = index_of(c.ratios, c.optimal_tolerance);
       optimal.row(m.group, m.arrangement, m.length, m.dip_deg, r.mean_radius, r.length_ratio(),
                   c.stage, c.optimal_tolerance, c.optimal_knee, c.errors.front(),
-                  c.error_at(c.optimal_tolerance), c.tolerance_interval.lo,
-                  c.tolerance_interval.hi, c.knee_interval.lo, c.knee_interval.hi,
-                  c.censored ? 1 : 0, c.draws[at].size(), c.windows[at], c.member_visits[at]);
+                  c.error_at(c.optimal_tolerance), c.tolerance_interval.lo, c.tolerance_interval.hi,
+                  c.knee_interval.lo, c.knee_interval.hi, c.censored ? 1 : 0, c.draws[at].size(),
+                  c.windows[at], c.member_visits[at]);
     }
   }
   curves.close();
@@ -280,7 +280,8 @@ std::pair<double, double> slope_beyond(const std::vector<double>& x, const std::
   double mx = 0.0, my = 0.0;
   for (std::size_t k = 0; k < n; ++k) mx += xs[k] / count, my += ys[k] / count;
   double sxx = 0.0, sxy = 0.0;
-  for (std::size_t k = 0; k < n; ++k) sxx += (xs[k] - mx) * (xs[k] - mx), sxy += (xs[k] - mx) * (ys[k] - my);
+  for (std::size_t k = 0; k < n; ++k)
+    sxx += (xs[k] - mx) * (xs[k] - mx), sxy += (xs[k] - mx) * (ys[k] - my);
   const double b = sxy / sxx;
   double ss = 0.0;
   for (std::size_t k = 0; k < n; ++k) {

@@ -16,19 +16,19 @@ namespace demdfn {
 
 struct SweepCurve {
   std::string stage;
-  std::size_t grid_phases = 1;         // maps per window size and realisation
-  std::vector<double> ratios;          // R_w/2R
+  std::size_t grid_phases = 1;             // maps per window size and realisation
+  std::vector<double> ratios;              // R_w/2R
   std::vector<std::vector<double>> draws;  // per ratio: every map's DFN relative length error
-  std::vector<double> errors;          // per ratio: the mean of its draws (the error curve)
+  std::vector<double> errors;              // per ratio: the mean of its draws (the error curve)
   std::vector<double> error_std, error_p10, error_p90;
-  std::vector<double> first_differences;  // of the mean curve
+  std::vector<double> first_differences;                     // of the mean curve
   std::vector<int> cracks, merged, missed, false_positives;  // of the centred grid's map
   // Cost of one map per ratio: windows, member visits (means over the phases), CPU seconds.
   std::vector<double> windows, member_visits, map_cpu_seconds;
   double optimal_tolerance = 0.0, optimal_knee = 0.0;  // R_w/2R by the two criteria (mean curve)
   OptimumInterval tolerance_interval, knee_interval;   // bootstrap over the draws
-  bool censored = false;  // the tolerance optimum is the largest ratio swept
-  double matrix_value = 0.0;  // at the smallest window
+  bool censored = false;                // the tolerance optimum is the largest ratio swept
+  double matrix_value = 0.0;            // at the smallest window
   double error_at(double ratio) const;  // NaN when not swept
   double best_ratio() const;            // R_w/2R of the smallest mean error
   // The mean curve, its spread, first differences and both optima with their intervals,
@@ -48,8 +48,8 @@ struct ModelResult {
   double measure_cpu_seconds = 0.0;  // the stages' coordination measurements
   bool has_peak = true;              // the stress fell after its highest value (a strength)
   std::string poisson_note;          // why the Poisson ratio is invalid (empty: valid)
-  std::vector<SweepCurve> curves;  // one per plan.stage_names entry
-  std::size_t realisations = 1;    // packings pooled into these curves
+  std::vector<SweepCurve> curves;    // one per plan.stage_names entry
+  std::size_t realisations = 1;      // packings pooled into these curves
   double length_ratio() const { return model->length / (2.0 * mean_radius); }  // L/2R
 };
 
@@ -81,7 +81,7 @@ struct StageStatistics {
   double uncensored_min = 0.0, uncensored_max = 0.0;  // optima of the other models (NaN: none)
   double knee_min = 0.0, knee_max = 0.0;
   double error_at_optimal_median = 0.0;  // median over the models
-  std::size_t models_merged = 0;  // models whose cracks merge in a window below R_w/2R = 1
+  std::size_t models_merged = 0;         // models whose cracks merge in a window below R_w/2R = 1
   // Beyond R_w/2R = 1: the least-squares slope of each model's mean curve over the ratios >= 1;
   // how many rise (slope above zero by more than twice its standard error), fall (below by
   // as much), and the median slope (error per unit of R_w/2R).
