@@ -757,9 +757,9 @@ TEST(ConfigError, GridPhasesLayoutEstimatorAndLoadingAxis) {
   EXPECT_THAT(parse_error("[test]\nloading_axis = \"z\"\n"),
               names(2, "test.loading_axis",
                     "expected \"x\", \"y\" or an angle in degrees from x, got \"z\""));
-  EXPECT_THAT(parse_error("[test]\nloading_axis = 200\n"),
-              names(2, "test.loading_axis",
-                    "expected \"x\", \"y\" or an angle in [0, 180) degrees from x, got 200"));
+  EXPECT_THAT(
+      parse_error("[test]\nloading_axis = 200\n"),
+      names(2, "test.loading_axis", "expected a number in [0, 180) (degrees from x), got 200"));
   EXPECT_THAT(parse_error("[test]\ntype = \"tension\"\nloading_axis = 30\n"),
               HasSubstr("test.grip_lateral_free = false"));
 }

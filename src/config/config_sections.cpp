@@ -374,13 +374,13 @@ Section<OutputParams> output_section() {
 // "x" (0 degrees), "y" (90 degrees) or a number of degrees from x.
 Key<TestParams> loading_axis_key() {
   using S = TestParams;
-  Key<S> k = number_key<S>(
-      "loading_axis", &S::loading_axis_deg, D::range(0.0, 180.0, false, false),
-      {.unit = "degrees from x",
-       .doc = "or `\"x\"` (0), `\"y\"` (90); lateral-free tension grips need 0 or 90 "
-              "(`docs/lab_tests.md`)",
-       .note = "degrees from x (90: y); TOML also \"x\" | \"y\"",
-       .what = "degrees from x"});
+  Key<S> k =
+      number_key<S>("loading_axis", &S::loading_axis_deg, D::range(0.0, 180.0, false, false),
+                    {.unit = "degrees from x",
+                     .doc = "or `\"x\"` (0), `\"y\"` (90); lateral-free tension grips need 0 or 90 "
+                            "(`docs/lab_tests.md`)",
+                     .note = "degrees from x (90: y); TOML also \"x\" | \"y\"",
+                     .what = "degrees from x"});
   k.read = [](S& s, const ConfigValue& v, KeyReader& r) {
     if (v.type == ConfigValue::Type::string) {
       if (v.string != "x" && v.string != "y")

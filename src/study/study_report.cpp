@@ -133,8 +133,7 @@ std::string material_lines(const Config& c) {
     stages += fmt::format("{}'{}'", stages.empty() ? "" : ", ", s.name);
   lines += fmt::format(
       "- Windows: R_w/2R = {} on {} grids of spacing {:g} R_w, {} grid phase(s) each (counting "
-      "rule '{}'), at the stages {}.
-",
+      "rule '{}'), at the stages {}.\n",
       ratios, name_of(c.measure.layout), c.measure.spacing_factor, c.measure.grid_phases,
       to_string(c.measure.rule), stages);
   return lines;
