@@ -13,13 +13,19 @@ import subprocess
 import sys
 
 
+# Data the compiler emits beside any code with exception tables (a weak pointer to the C++
+# personality routine, e.g. in sanitizer builds): not code compiled for the instruction set.
+COMPILER_DATA = ("DW.ref.",)
+
+
 def external_symbols(path):
     out = subprocess.run(["nm", "-C", "--defined-only", path], check=True, capture_output=True,
                          text=True).stdout
     for line in out.splitlines():
         parts = line.split(" ", 2)
         if len(parts) == 3 and parts[1].isupper():  # upper case: global or weak
-            yield parts[1], parts[2]
+            if not parts[2].startswith(COMPILER_DATA):
+                yield parts[1], parts[2]
 
 
 def main(argv):
