@@ -11,6 +11,7 @@ option(DEMDFN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 # Off by default: the step kernels of every x86-64 instruction set are in the binary and chosen
 # at run time (see below), so a portable build runs at full speed on any x86-64 machine.
 option(DEMDFN_NATIVE "Compile everything for the building machine's processor (-march=native)" OFF)
+option(DEMDFN_MPI "Build the MPI study runner when MPI (Debian's libopenmpi-dev) is found" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -59,6 +60,8 @@ endif()
 
 # One library holds every component; new source files under src/ are picked up automatically.
 file(GLOB_RECURSE DEMDFN_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+# The MPI study runner is its own library (below), so that MPI's flags reach no other file.
+list(FILTER DEMDFN_SOURCES EXCLUDE REGEX "/study/mpi_queue(_absent)?\\.cpp$")
 # The optimal-window table of the paper study, compiled in for `demdfn recommend`.
 set(DEMDFN_SHIPPED_TABLE ${PROJECT_SOURCE_DIR}/data/optimal_windows.csv)
 file(READ ${DEMDFN_SHIPPED_TABLE} DEMDFN_SHIPPED_TABLE_TEXT)
@@ -92,11 +95,27 @@ target_link_libraries(demdfn_lib
   PRIVATE tomlplusplus::tomlplusplus demdfn_opencv GDAL::GDAL demdfn_warnings)
 target_compile_definitions(demdfn_lib PUBLIC DEMDFN_VERSION="${PROJECT_VERSION}")
 
+# The MPI study runner (study/mpi_queue.cpp) with OpenMPI, or without MPI its stand-in that
+# says so (study/mpi_queue_absent.cpp); only the program links it.
+if(DEMDFN_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C interface only, without the old C++ bindings
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(DEMDFN_MPI AND MPI_CXX_FOUND)
+  add_library(demdfn_mpi STATIC ${PROJECT_SOURCE_DIR}/src/study/mpi_queue.cpp)
+  target_link_libraries(demdfn_mpi PUBLIC demdfn::lib PRIVATE MPI::MPI_CXX demdfn_warnings)
+  message(STATUS "demdfn: MPI study runner, launched with ${MPIEXEC_EXECUTABLE}")
+else()
+  add_library(demdfn_mpi STATIC ${PROJECT_SOURCE_DIR}/src/study/mpi_queue_absent.cpp)
+  target_link_libraries(demdfn_mpi PUBLIC demdfn::lib PRIVATE demdfn_warnings)
+  message(STATUS "demdfn: without the MPI study runner (DEMDFN_MPI=${DEMDFN_MPI}; needs libopenmpi-dev)")
+endif()
+
 # The command-line program: one file per subcommand group, each registering itself in main.cpp.
 file(GLOB DEMDFN_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/demdfn/*.cpp)
 add_executable(demdfn ${DEMDFN_APP_SOURCES})
 target_include_directories(demdfn PRIVATE ${PROJECT_SOURCE_DIR}/apps/demdfn)
-target_link_libraries(demdfn PRIVATE demdfn::lib CLI11::CLI11 demdfn_warnings)
+target_link_libraries(demdfn PRIVATE demdfn::lib demdfn_mpi CLI11::CLI11 demdfn_warnings)
 install(TARGETS demdfn RUNTIME DESTINATION bin)
 
 if(DEMDFN_BUILD_TESTS)

@@ -8,7 +8,7 @@ $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake ninja-build git clang-format \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libomp-dev \
-  libgtest-dev libgmock-dev libbenchmark-dev \
+  libgtest-dev libgmock-dev libbenchmark-dev openmpi-bin libopenmpi-dev \
   libopencv-imgproc-dev libopencv-imgcodecs-dev \
   libgdal-dev gdal-bin \
   python3 python3-vtk9 >/dev/null

@@ -8,6 +8,10 @@ target_compile_definitions(demdfn_tests PRIVATE
   DEMDFN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DEMDFN_BINARY="$<TARGET_FILE:demdfn>"
   DEMDFN_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output")
+# The MPI tests run the program under mpirun; built without MPI, they skip.
+if(DEMDFN_MPI AND MPI_CXX_FOUND)
+  target_compile_definitions(demdfn_tests PRIVATE DEMDFN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 add_dependencies(demdfn_tests demdfn)
 gtest_discover_tests(demdfn_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

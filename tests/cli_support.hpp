@@ -15,8 +15,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CommandResult run_demdfn(const std::string& args) {
-  const std::string cmd = std::string(DEMDFN_BINARY) + " " + args + " 2>&1";
+// Any shell command line (stderr joined to stdout).
+inline CommandResult run_command(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CommandResult r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -25,6 +26,10 @@ inline CommandResult run_demdfn(const std::string& args) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+inline CommandResult run_demdfn(const std::string& args) {
+  return run_command(std::string(DEMDFN_BINARY) + " " + args);
 }
 
 inline std::filesystem::path test_dir(const std::string& name) {

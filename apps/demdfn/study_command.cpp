@@ -15,6 +15,8 @@
 #include "core/error.hpp"
 #include "output/model_summary.hpp"
 #include "stop_signal.hpp"
+#include "study/mpi_launch.hpp"
+#include "study/mpi_queue.hpp"
 #include "study/recommendation.hpp"
 #include "study/study.hpp"
 
@@ -47,16 +49,16 @@ ConfigValue axis_value(const std::string& text) {
 }
 
 struct StudyArgs {
-  std::string name = "paper", out, config, packing, image, traces;
+  std::string name = "paper", out, config, packing, image, traces, shard;
   std::string flip_y = "auto";
   std::vector<std::string> set, arrangements;
   std::vector<double> lengths, angles, windows, maps, crop;
   std::optional<double> radius, strain_rate;
   std::optional<std::size_t> grid_phases;
   std::string loading_axis;
-  int jobs = 0;
+  int jobs = 0, threads_per_rank = 0;
   std::size_t realisations = 1;
-  bool quick = false, keep_states = false, binary_image = false, quiet = false;
+  bool quick = false, keep_states = false, binary_image = false, quiet = false, collect = false;
 };
 
 StudySettings settings_from(const StudyArgs& a, const std::vector<StudyKind>& kinds) {
@@ -107,6 +109,79 @@ StudySettings settings_from(const StudyArgs& a, const std::vector<StudyKind>& ki
   if (a.crop.size() == 4)
     traces_case.crop = std::array<double, 4>{a.crop[0], a.crop[1], a.crop[2], a.crop[3]};
   return s;
+}
+
+std::vector<StudyKind> kinds_of(const std::string& name) {
+  if (name == "paper") return paper_studies();
+  if (const auto k = study_kind_from_name(name)) return {*k};
+  throw Error(fmt::format(
+      "study: unknown study '{}'; expected single-crack, double-crack, case-1, case-2 or paper",
+      name));
+}
+
+// What a finished invocation prints, and its failure (exit code 1) when models failed or,
+// collecting, are missing.
+void report_result(const StudyArgs& a, const StudyRunResult& r, const fs::path& out) {
+  if (r.stopped) {
+    fmt::print(stderr, "stopped; finished models are kept. Continue with the same command.\n");
+    return;
+  }
+  if (!a.shard.empty()) {
+    fmt::print(
+        "study {}: shard {}: {} of {} models ({:.0f} % of the estimated work) in {:.0f} s; "
+        "once every shard is done: demdfn study ... --collect\n",
+        a.name, a.shard, r.shard_models, r.models, 100.0 * r.shard_work_fraction, r.wall_seconds);
+  } else {
+    fmt::print("study {}: {} models in {:.0f} s; report: {}\n", a.name, r.models, r.wall_seconds,
+               (out / "REPORT.md").string());
+  }
+  if (!r.missing.empty()) {
+    std::string names;
+    const std::size_t shown = std::min<std::size_t>(r.missing.size(), 10);
+    for (std::size_t k = 0; k < shown; ++k) names += (k ? ", " : "") + r.missing[k];
+    if (shown < r.missing.size()) names += fmt::format(" and {} more", r.missing.size() - shown);
+    throw Error(fmt::format(
+        "--collect: {} of {} models have no finished run ({}); run their shards (or the study "
+        "without --collect) and collect again",
+        r.missing.size(), r.models, names));
+  }
+  if (r.failed > 0)
+    throw Error(fmt::format("{} model(s) failed; see their log.txt{}", r.failed,
+                            a.shard.empty() ? " and " + (out / "REPORT.md").string() : ""));
+}
+
+void run_study_command(const StudyArgs& a) {
+  const std::vector<StudyKind> kinds = kinds_of(a.name);
+  const fs::path out = a.out.empty() ? fs::path("study-" + a.name) : fs::path(a.out);
+  if (a.collect && !a.shard.empty()) throw Error("study: --collect and --shard exclude each other");
+  StudyRunOptions options;
+  options.jobs = a.jobs;
+  options.progress = !a.quiet;
+  options.stop_requested = install_stop_signal();
+  options.collect = a.collect;
+  if (!a.shard.empty()) options.shard = parse_shard(a.shard);
+  // Without MPI built in, a launch of one process is a plain run; of several, an error.
+  const std::optional<MpiLaunch> launch = mpi_launch();
+  if (!launch || (!mpi_built_in() && !launch->several_processes())) {
+    if (a.threads_per_rank > 0)
+      throw Error("--threads-per-rank: only for a study started by mpirun; use --jobs");
+    report_result(a, run_studies(kinds, settings_from(a, kinds), out, options), out);
+    return;
+  }
+  if (a.jobs > 0)
+    throw Error(
+        "--jobs: under mpirun each rank runs one model at a time; use -n and "
+        "--threads-per-rank");
+  MpiStudySession mpi;
+  MpiQueueOptions mo{a.threads_per_rank, !a.quiet, options.stop_requested};
+  if (mpi.rank() != 0) {
+    mpi.serve(mo);
+    return;
+  }
+  options.runner_label = fmt::format("on {} MPI ranks of {} OpenMP thread(s)", mpi.size(),
+                                     mpi.threads_for(a.threads_per_rank));
+  options.runner = [&](const std::vector<QueuedModel>& models) { return mpi.run(models, mo); };
+  report_result(a, run_studies(kinds, settings_from(a, kinds), out, options), out);
 }
 
 void add_study(CLI::App& app) {
@@ -163,33 +238,17 @@ void add_study(CLI::App& app) {
   c->add_flag("--keep-states", a->keep_states,
               "keep every model's state files (CSV/VTK, stage states)");
   c->add_flag("--quiet,-q", a->quiet, "no progress lines");
-  c->callback([a]() {
-    std::vector<StudyKind> kinds;
-    if (a->name == "paper") {
-      kinds = paper_studies();
-    } else if (const auto k = study_kind_from_name(a->name)) {
-      kinds = {*k};
-    } else {
-      throw Error(fmt::format(
-          "study: unknown study '{}'; expected single-crack, double-crack, case-1, case-2 or paper",
-          a->name));
-    }
-    const fs::path out = a->out.empty() ? fs::path("study-" + a->name) : fs::path(a->out);
-    StudyRunOptions options;
-    options.jobs = a->jobs;
-    options.progress = !a->quiet;
-    options.stop_requested = install_stop_signal();
-    const StudyRunResult r = run_studies(kinds, settings_from(*a, kinds), out, options);
-    if (r.stopped) {
-      fmt::print(stderr, "stopped; finished models are kept. Continue with the same command.\n");
-      return;
-    }
-    fmt::print("study {}: {} models in {:.0f} s; report: {}\n", a->name, r.models, r.wall_seconds,
-               (out / "REPORT.md").string());
-    if (r.failed > 0)
-      throw Error(fmt::format("{} model(s) failed; see their log.txt and {}", r.failed,
-                              (out / "REPORT.md").string()));
-  });
+  c->add_option("--shard", a->shard,
+                "K/N: run only the K-th of N shards of equal estimated work (job arrays); no "
+                "reports (see --collect)");
+  c->add_flag("--collect", a->collect,
+              "run nothing: tables, figures and reports from the model folders (after the "
+              "shards), naming the models still missing");
+  c->add_option("--threads-per-rank", a->threads_per_rank,
+                "under mpirun: OpenMP threads of each rank's model (default: the rank's share of "
+                "its node's cores)")
+      ->check(CLI::PositiveNumber);
+  c->callback([a]() { run_study_command(*a); });
 }
 
 void add_recommend(CLI::App& app) {

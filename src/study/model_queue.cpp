@@ -5,13 +5,14 @@
 
 #include <atomic>
 #include <chrono>
-#include <mutex>
+#include <numeric>
 #include <thread>
 
 #include "config/config_parser.hpp"
 #include "core/error.hpp"
 #include "job/run_job.hpp"
-#include "study/model_cost.hpp"
+#include "study/queue_progress.hpp"
+#include "study/queue_schedule.hpp"
 
 namespace demdfn {
 
@@ -31,14 +32,39 @@ bool same_config(const fs::path& folder, const Config& config) {
   }
 }
 
-ModelStatus run_one(const QueuedModel& m, int threads, const QueueOptions& options) {
+}  // namespace
+
+const char* name_of(ModelOutcome outcome) {
+  switch (outcome) {
+    case ModelOutcome::computed:
+      return "computed";
+    case ModelOutcome::reused:
+      return "already done";
+    case ModelOutcome::resumed:
+      return "resumed";
+    case ModelOutcome::stopped:
+      return "stopped";
+    case ModelOutcome::failed:
+      return "FAILED";
+    case ModelOutcome::missing:
+      return "missing";
+  }
+  return "?";
+}
+
+bool finished_run(const fs::path& folder, const Config& config) {
+  return fs::exists(folder / "summary.json") && same_config(folder, config);
+}
+
+ModelStatus run_queued_model(const QueuedModel& m, int threads,
+                             const std::function<bool()>& stop_requested) {
   const auto start = std::chrono::steady_clock::now();
   ModelStatus status;
   RunJobOptions run;
   run.out = m.folder;
   run.threads = threads;
   run.progress = false;
-  run.stop_requested = options.stop_requested;
+  run.stop_requested = stop_requested;
   try {
     if (finished_run(m.folder, m.config)) {
       status.outcome = ModelOutcome::reused;
@@ -66,35 +92,16 @@ ModelStatus run_one(const QueuedModel& m, int threads, const QueueOptions& optio
   return status;
 }
 
-}  // namespace
-
-const char* name_of(ModelOutcome outcome) {
-  switch (outcome) {
-    case ModelOutcome::computed:
-      return "computed";
-    case ModelOutcome::reused:
-      return "already done";
-    case ModelOutcome::resumed:
-      return "resumed";
-    case ModelOutcome::stopped:
-      return "stopped";
-    case ModelOutcome::failed:
-      return "FAILED";
-  }
-  return "?";
-}
-
-bool finished_run(const fs::path& folder, const Config& config) {
-  return fs::exists(folder / "summary.json") && same_config(folder, config);
+double total_cost(const std::vector<QueuedModel>& models) {
+  return std::accumulate(models.begin(), models.end(), 0.0,
+                         [](double sum, const QueuedModel& m) { return sum + m.cost; });
 }
 
 std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models,
                                          const QueueOptions& options) {
-  std::vector<std::size_t> order(models.size());
-  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return estimated_cost(models[a].config) > estimated_cost(models[b].config);
-  });
+  std::vector<double> costs;
+  for (const QueuedModel& m : models) costs.push_back(m.cost);
+  const std::vector<std::size_t> order = longest_first(costs);
 
   const int cores = std::max(1, omp_get_num_procs());
   const int jobs = std::clamp(options.jobs > 0 ? options.jobs : cores, 1,
@@ -102,9 +109,7 @@ std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models,
   const int threads = jobs > 1 ? 1 : 0;  // one model at a time: all cores on it
   std::vector<ModelStatus> result(models.size());
   std::atomic<std::size_t> next{0};
-  std::mutex print;
-  std::size_t done = 0;
-  const auto start = std::chrono::steady_clock::now();
+  QueueProgress progress(models.size(), total_cost(models), jobs, options.progress);
 
   const auto worker = [&]() {
     for (;;) {
@@ -115,23 +120,15 @@ std::vector<ModelStatus> run_model_queue(const std::vector<QueuedModel>& models,
         result[k].outcome = ModelOutcome::stopped;
         continue;
       }
-      result[k] = run_one(models[k], threads, options);
-      const std::lock_guard<std::mutex> lock(print);
-      ++done;
-      if (!options.progress) continue;
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::string line =
-          fmt::format("[{}/{}] {}: {} in {:.1f} s (elapsed {:.0f} s)", done, models.size(),
-                      models[k].label, name_of(result[k].outcome), result[k].seconds, elapsed);
-      if (!result[k].error.empty()) line += ": " + result[k].error;
-      fmt::print(stderr, "{}\n", line);
+      result[k] = run_queued_model(models[k], threads, options.stop_requested);
+      progress.ended(models[k].label, models[k].cost, result[k]);
     }
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < jobs; ++t) pool.emplace_back(worker);
   worker();
   for (std::thread& t : pool) t.join();
+  progress.finish();
   return result;
 }
 

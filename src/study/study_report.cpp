@@ -393,6 +393,32 @@ void case_comparison(std::string& md, nlohmann::json& summary, const StudyOutcom
   if (o.guideline) summary["guideline"] = to_json(*o.guideline);
 }
 
+// The models without results, first in the report: failed ones with the first line of their
+// error, missing ones (collected before every shard had run) with what is missing.
+void failures_table(std::string& md, nlohmann::json& summary, const StudyOutcome& o) {
+  nlohmann::json list = nlohmann::json::array();
+  std::string rows;
+  for (const ModelResult& r : o.results) {
+    if (r.available) continue;
+    std::string why = r.status.error.empty() ? "missing " + r.missing
+                                             : r.status.error.substr(0, r.status.error.find('\n'));
+    list.push_back(
+        {{"model", r.model->name}, {"outcome", name_of(r.status.outcome)}, {"reason", why}});
+    for (std::size_t at = why.find('|'); at != std::string::npos; at = why.find('|', at + 2))
+      why.replace(at, 1, "\\|");
+    rows += fmt::format("| [{}](models/{}/) | {} | {} |\n", r.model->name, r.model->name,
+                        name_of(r.status.outcome), why);
+  }
+  summary["without_results"] = list;
+  if (rows.empty()) return;
+  md += fmt::format(
+      "## Models without results ({})\n\nEach folder's `log.txt` has the details; rerunning the "
+      "same command runs these models again and reuses the others.\n\n| model | outcome | reason "
+      "|\n|---|---|---|\n",
+      list.size());
+  md += rows + "\n";
+}
+
 void models_table(std::string& md, const StudyOutcome& o) {
   md +=
       "## Models\n\n| model | L/2R | dip (deg) | optimal R_w/2R (interval) | mean error at "
@@ -429,12 +455,14 @@ void write_study_report(StudyOutcome& o) {
   const StudyPlan& plan = *o.plan;
   std::string md =
       fmt::format("# demdfn study {}{}\n\n", name_of(plan.kind), plan.quick ? " (quick)" : "");
+  const std::string missing = count_outcomes(o.results, ModelOutcome::missing);
   md += fmt::format(
-      "{} models ({} computed, {} resumed, {} already done, {} failed) in {:.0f} s.\n\n",
+      "{} models ({} computed, {} resumed, {} already done, {} failed{}) in {:.0f} s.\n\n",
       o.results.size(), count_outcomes(o.results, ModelOutcome::computed),
       count_outcomes(o.results, ModelOutcome::resumed),
       count_outcomes(o.results, ModelOutcome::reused),
-      count_outcomes(o.results, ModelOutcome::failed), o.wall_seconds);
+      count_outcomes(o.results, ModelOutcome::failed),
+      missing == "0" ? std::string() : ", " + missing + " missing", o.wall_seconds);
   md += "## Set-up\n\n" + material_lines(plan.base) + macro_line(o.results, plan.base.test.kind) +
         "- Every value: [base_config.toml](base_config.toml); each model's resolved config is in "
         "its folder.\n\n";
@@ -446,6 +474,8 @@ void write_study_report(StudyOutcome& o) {
   summary["computed"] = std::stoi(count_outcomes(o.results, ModelOutcome::computed));
   summary["reused"] = std::stoi(count_outcomes(o.results, ModelOutcome::reused));
   summary["failed"] = std::stoi(count_outcomes(o.results, ModelOutcome::failed));
+  summary["missing"] = std::stoi(missing);
+  failures_table(md, summary, o);
   if (plan.kind == StudyKind::case_1 || plan.kind == StudyKind::case_2) {
     case_comparison(md, summary, o);
   } else {

@@ -67,6 +67,10 @@ ModelResult read_model(const StudyModel& m, const ModelStatus& status,
   ModelResult r;
   r.model = &m;
   r.status = status;
+  if (status.outcome == ModelOutcome::missing) {  // a folder of another config is not its result
+    r.missing = "a finished run of its config.toml";
+    return r;
+  }
   nlohmann::json s;
   if (!read_json(m.folder / "summary.json", s)) {
     r.missing = "summary.json";
