@@ -12,8 +12,8 @@ bool mpi_built_in() {
 MpiStudySession::MpiStudySession() {
   throw Error(
       "study: started by an MPI launcher with several processes, but this demdfn was built "
-      "without MPI (install libopenmpi-dev and configure with -DDEMDFN_MPI=ON), or run the study "
-      "without mpirun, or as a job array with --shard K/N");
+      "without MPI: rebuild it with libopenmpi-dev installed (CMake -DDEMDFN_MPI=ON), run the "
+      "study without mpirun, or run it as a job array with --shard K/N and --collect");
 }
 
 MpiStudySession::~MpiStudySession() = default;
