@@ -154,10 +154,13 @@ void expect_shards_then_collect_give(const fs::path& reference) {
 }
 
 #ifdef DEMDFN_MPIEXEC
-// The launcher as root in CI: OpenMPI refuses root unless told, for this command only.
+// The launcher as root in CI: OpenMPI refuses root unless told, for this command only; and
+// without single-copy shared memory (process_vm_readv), which a container without ptrace
+// rights refuses, for the models' messages of a few kB.
 std::string mpirun(int ranks) {
   return fmt::format(
-      "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 {} --oversubscribe -n {} {}",
+      "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+      "OMPI_MCA_btl_vader_single_copy_mechanism=none {} --oversubscribe -n {} {}",
       DEMDFN_MPIEXEC, ranks, DEMDFN_BINARY);
 }
 
