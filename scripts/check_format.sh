@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# Checks that every C++ file of src/, apps/, tests/ and bench/ is formatted by the project's
+# Checks that every C++ file of src/, apps/, tests/, bench/ and python/ is formatted by the project's
 # .clang-format (Debian's clang-format). Lists the files that differ and exits 1; format them
 # with: scripts/check_format.sh --fix
 set -euo pipefail
 cd "$(dirname "$0")/.."
-mapfile -t files < <(find src apps tests bench \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) | sort)
+mapfile -t files < <(find src apps tests bench python \( -name '*.cpp' -o -name '*.hpp' -o -name '*.h' \) | sort)
 if [ "${1:-}" = "--fix" ]; then
   clang-format -i "${files[@]}"
   exit 0

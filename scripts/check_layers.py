@@ -3,7 +3,7 @@
 
 Each folder of src/ sits in one layer; a file may include its own folder and the folders of
 lower layers, never a folder of its own layer or of a higher one, so no folder cycle can form.
-apps/, tests/ and bench/ sit above everything. A folder of src/ that is not in LAYERS is an
+apps/, tests/, bench/ and python/ sit above everything. A folder of src/ that is not in LAYERS is an
 error too: a new folder gets its place here (and in ARCHITECTURE.md) when it is made.
 
 Usage: scripts/check_layers.py [--edges] [--root DIR]
@@ -30,7 +30,7 @@ LAYERS = [
     ["job"],                        # one run into a folder
     ["study"],                      # the paper's studies
 ]
-TOP = {"apps", "tests", "bench"}  # may include any folder of src/
+TOP = {"apps", "tests", "bench", "python"}  # may include any folder of src/
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([a-z_0-9]+)/')
 
@@ -44,7 +44,7 @@ def layer_of():
 
 
 def source_files(root):
-    for top in ["src", "apps", "tests", "bench"]:
+    for top in ["src", "apps", "tests", "bench", "python"]:
         base = root / top
         if not base.is_dir():
             continue

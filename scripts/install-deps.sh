@@ -11,4 +11,5 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libgtest-dev libgmock-dev libbenchmark-dev openmpi-bin libopenmpi-dev \
   libopencv-imgproc-dev libopencv-imgcodecs-dev \
   libgdal-dev gdal-bin \
-  python3 python3-vtk9 >/dev/null
+  python3 python3-vtk9 python3-dev pybind11-dev python3-numpy python3-matplotlib \
+  python3-pytest >/dev/null

@@ -15,6 +15,9 @@ for preset in release asan; do
     # The end-to-end study runs (whole studies through the program) are release-only: under
     # the sanitizers they take minutes, and the code they drive is covered by the unit tests.
     # GoldenHashes runs the examples and the quick study through the program for their bits.
+    # The Python module is not built here (DEMDFN_PYTHON off in the asan preset): loading an
+    # ASan-instrumented module needs the ASan runtime preloaded into Python, so the pytest
+    # suite (ctest PythonApi) runs in the release pass only.
     ctest --preset "$preset" -j "$jobs" -E '^(StudyEndToEnd|GoldenHashes)'
   else
     ctest --preset "$preset" -j "$jobs"

@@ -29,7 +29,10 @@ void validate_config(const Config& config, const std::string& source_name) {
 }
 
 Config parse_config(std::string_view toml_text, const std::string& source_name) {
-  const ConfigValue root = read_toml(toml_text, source_name);
+  return config_from_tree(read_toml(toml_text, source_name), source_name);
+}
+
+Config config_from_tree(const ConfigValue& root, const std::string& source_name) {
   Config config;
   config.source = source_name;
   KeyLocations locations;

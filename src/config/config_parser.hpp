@@ -22,6 +22,10 @@ Config load_config_file(const std::string& path);
 // Absent keys get their defaults; the result has passed validate_config.
 Config parse_config(std::string_view toml_text, const std::string& source_name);
 
+// A configuration tree read over the defaults and validated, as parse_config reads a file's:
+// for trees made from other data (a binding's dict); positions are those the tree holds.
+Config config_from_tree(const ConfigValue& root, const std::string& source_name);
+
 // Reads a configuration tree over `config`: the keys it holds replace the config's, an array of
 // tables ([[stage]]) replaces the config's whole list, everything else is kept. Checks types
 // and unknown keys (not the values: validate the result), recording where each key was written

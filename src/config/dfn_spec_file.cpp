@@ -46,7 +46,10 @@ DfnSpec parse_dfn_spec_string(std::string_view toml_text, const std::string& sou
 }
 
 DfnSpecFile parse_dfn_spec_document(std::string_view toml_text, const std::string& source) {
-  const ConfigValue root = read_toml(toml_text, source);
+  return dfn_spec_document(read_toml(toml_text, source), source);
+}
+
+DfnSpecFile dfn_spec_document(const ConfigValue& root, const std::string& source) {
   KeyLocations locations;
   const KeyReader r(source, &locations, &root, "");
   r.reject_unknown({"domain", "dfn"});

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "config/config_value.hpp"
 #include "dfn/dfn_spec.hpp"
 #include "dfn/fracture.hpp"
 
@@ -22,6 +23,8 @@ struct DfnSpecFile {
 DfnSpec parse_dfn_spec_string(std::string_view toml_text, const std::string& source);
 // A whole spec file: optional [domain] and [[dfn]] entries (at least one).
 DfnSpecFile parse_dfn_spec_document(std::string_view toml_text, const std::string& source);
+// The same from a document tree made from other data (a binding's dict).
+DfnSpecFile dfn_spec_document(const ConfigValue& root, const std::string& source);
 DfnSpecFile parse_dfn_spec_file(const std::string& path);
 
 }  // namespace demdfn

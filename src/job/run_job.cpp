@@ -24,6 +24,7 @@
 #include "io/csv_writer.hpp"
 #include "io/vtk_writer.hpp"
 #include "job/image_entries.hpp"
+#include "job/run_state.hpp"
 #include "lab/lab_test.hpp"
 #include "measure/contact_counting.hpp"
 #include "measure/window_layout.hpp"
@@ -95,65 +96,19 @@ std::string profile_line(const StageTimes& t, std::uint64_t steps, double loop_s
       loop_seconds * per, t.total() * per, stages, (loop_seconds - t.total()) * per, steps);
 }
 
-struct Job {
-  Config config;
-  std::string config_text;  // resolved TOML, written to the run folder
-  std::uint64_t config_print =
-      0;  // fingerprint of the resolved values (not of where they came from)
+struct Job : RunState {
+  std::string config_text;         // resolved TOML, written to the run folder
+  std::uint64_t config_print = 0;  // fingerprint of the resolved values (not of their source)
   fs::path out;
-  Model model;
   PvdSeries series;
-  BuildReport build;
-  std::unique_ptr<LabTest> lab;            // when the config has a [test]
-  FractureSet fractures;                   // from the config's [[dfn]] entries
-  CouplingReport coupling;                 // what inserting them removed
   std::vector<ApertureRow> aperture_rows;  // fracture_apertures.csv rows so far
 
-  Job(Config c, fs::path folder) : config(std::move(c)), out(std::move(folder)), series(out) {
+  Job(Config c, fs::path folder) : RunState(std::move(c)), out(std::move(folder)), series(out) {
     config_text = to_toml(config);
-    Config anonymous = config;
-    anonymous.source.clear();
-    config_print = fingerprint(to_toml(anonymous));
-    if (config.test.kind != TestParams::Kind::none)
-      lab = std::make_unique<LabTest>(config.test, config.stages, config.sample.thickness);
+    config_print = config_fingerprint(config);
   }
 
-  Domain sample_domain() const {
-    const SampleParams& s = config.sample;
-    if (s.shape == SampleParams::Shape::disc)
-      return Domain::circle({0.5 * s.diameter, 0.5 * s.diameter}, 0.5 * s.diameter);
-    return Domain::rectangle(0.0, 0.0, s.width, s.height);
-  }
-
-  // Builds the fracture set of the [[dfn]] entries.
-  void build_fracture_set() {
-    fractures = build_fractures(config.dfn, sample_domain(), run_image_builder(out));
-  }
-
-  // Builds the fracture set of the [[dfn]] entries and inserts it into the model.
-  void insert_fractures() {
-    if (config.dfn.empty()) return;
-    build_fracture_set();
-    coupling = couple_fractures(model, fractures, CouplingOptions{});
-  }
-
-  // Builds the model, inserts the fractures and sets up the test (its platens may lower
-  // the critical time step).
-  void build_model_and_test() {
-    model = build_model(config, &build);
-
-    insert_fractures();
-    if (!lab) return;
-    lab->set_up(model);
-    model.rebuild_contacts();
-    if (build.automatic_time_step) {
-      const CriticalStep crit = critical_time_step(model);
-      build.critical_time_step = crit.time_step;
-      build.critical_particle = crit.particle;
-      build.critical_rotational = crit.rotational;
-      model.time_step = config.solver.safety * crit.time_step;
-    }
-  }
+  void build_model_and_test() { build_run(run_image_builder(out)); }
 
   // A row per fracture of fracture_apertures.csv every aperture_interval steps (0: the test's
   // record_interval), and whenever `now` (start and end of the run).
@@ -234,11 +189,7 @@ struct Job {
 
   void save_checkpoint() const {
     BinaryWriter w;
-    model.save(w);
-    w.value(build);
-    if (lab) lab->save(w);
-    w.vector(coupling.fractures);
-    w.vector(coupling.joint_pairs);
+    save(w);
     w.vector(aperture_rows);
     if (!coupling.fractures.empty()) write_aperture_csv(out / kApertureFile, aperture_rows);
     const auto streams = series.streams();
@@ -258,35 +209,11 @@ struct Job {
     write_checkpoint((out / kCheckpointFile).string(), h, w.bytes());
   }
 
-  // The checkpoint keeps the joint pairs, not the report's totals: count them again (a link
-  // crossing two fractures has a joint pair for each, and is one removed link).
-  void restore_coupling_totals() {
-    std::vector<std::int64_t> bonds;
-    std::vector<std::uint64_t> contacts;
-    for (const JointPair& jp : coupling.joint_pairs) {
-      if (jp.bond >= 0)
-        bonds.push_back(jp.bond);
-      else
-        contacts.push_back(Model::pair_key(jp.i, jp.j));
-    }
-    std::sort(bonds.begin(), bonds.end());
-    std::sort(contacts.begin(), contacts.end());
-    coupling.removed_links =
-        static_cast<std::size_t>(std::unique(bonds.begin(), bonds.end()) - bonds.begin());
-    coupling.joint_contact_pairs =
-        static_cast<std::size_t>(std::unique(contacts.begin(), contacts.end()) - contacts.begin());
-  }
-
   void load_checkpoint() {
     const auto bytes = read_checkpoint((out / kCheckpointFile).string(), config_print);
     BinaryReader r(bytes.data(), bytes.size());
-    model.load(r);
-    r.value(build);
-    if (lab) lab->load(r);
-    r.vector(coupling.fractures);
-    r.vector(coupling.joint_pairs);
+    load(r);
     r.vector(aperture_rows);
-    restore_coupling_totals();
     const auto streams = r.value<std::uint64_t>();
     for (std::uint64_t k = 0; k < streams; ++k) {
       std::string stream;
@@ -499,7 +426,7 @@ RunJobResult resume_job(const fs::path& folder, RunJobOptions options) {
   job.load_checkpoint();
   // The checkpoint holds what inserting the fractures did to the model; the fracture set
   // itself (for fractures.csv, the maps and the inversion) is built again from the config.
-  if (!config.dfn.empty()) job.build_fracture_set();
+  if (!config.dfn.empty()) job.build_fracture_set(run_image_builder(folder));
   if (job.model.step_count >= config.solver.steps)
     throw Error(fmt::format("the run in '{}' is already complete (step {})", folder.string(),
                             job.model.step_count));

@@ -6,8 +6,10 @@
 #include <string_view>
 #include <vector>
 
+#include "inversion/window_sweep.hpp"
 #include "measure/contact_counting.hpp"
 #include "measure/coordination.hpp"
+#include "measure/window_layout.hpp"
 
 namespace demdfn {
 
@@ -44,5 +46,10 @@ struct MeasureParams {
 std::string_view name_of(MeasureParams::Extraction extraction);
 std::string_view name_of(MeasureParams::Layout layout);
 std::string_view name_of(MeasureParams::LengthEstimator estimator);
+
+// The window grid of the map of window size `ratio` (R_w / 2R, R the mean radius).
+WindowLayoutOptions map_layout(const MeasureParams& params, double ratio, double mean_radius);
+// The window sweep the parameters ask for (sizes, grids, inversion and optimum criteria).
+SweepOptions sweep_options(const MeasureParams& params, double mean_radius);
 
 }  // namespace demdfn
