@@ -7,6 +7,9 @@
 //
 //   demdfn_grid_phases STUDY_DIR OUT.csv [K_REF [K ...]]
 //
+// The earlier sweep's Mauldon estimates built the traces' index once per window; that is kept
+// here, so that the ratio compares with what earlier versions cost.
+//
 // Writes one row per K: models, median and 90th percentile over the models of the largest
 // difference between the model's mean error curve and the reference's, the share of models
 // whose tolerance optimum is the reference's, the median width of the optimum's bootstrap
@@ -22,6 +25,7 @@
 
 #include "core/cpu_time.hpp"
 #include "dfn/fracture_io.hpp"
+#include "dfn/mauldon.hpp"
 #include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
@@ -87,7 +91,12 @@ double legacy_sweep_seconds(const Case& c) {
     const WindowLayout layout = grid_layout(c.sample, {rw, 2.0 * rw, 2.0 * mean_r});
     const CoordinationMap map = measure_map(measurer, layout, MapContent::full);
     sink += invert_map(map, c.truth, io).result.dfn_error;
-    for (const MauldonEstimate& e : mauldon_on_windows(c.truth, layout, c.sample)) sink += e.p21;
+    // Earlier versions estimated each window on its own (one trace index per window).
+    for (std::size_t k = 0; k < layout.size(); ++k) {
+      const MauldonCircle circle{layout.centre(k), layout.radius};
+      if (c.sample.contains_disc(circle.centre, circle.radius))
+        sink += mauldon_estimate(c.truth, circle, c.sample).p21;
+    }
   }
   const double t = thread_cpu_seconds() - t0;
   return std::isfinite(sink) ? t : t + 0.0;

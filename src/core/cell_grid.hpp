@@ -32,6 +32,16 @@ class CellGrid {
   void for_each_in_disc(std::span<const double> x, std::span<const double> y, double px, double py,
                         double radius, Visit visit) const;
 
+  // Calls visit(first, last) once per row of cells that the disc's bounding box covers, with
+  // [first, last) the positions in order() of the points in that row's covered cells (the
+  // cells of a row are consecutive there). Lets a caller scan its own copy of per-point data
+  // laid out in that order.
+  template <class Visit>
+  void for_each_row_span(double px, double py, double radius, Visit visit) const;
+
+  // Point indices sorted by cell (cells row by row), then by index.
+  std::span<const std::uint32_t> order() const { return order_; }
+
   double cell_size() const { return cell_; }
 
  private:
@@ -77,22 +87,32 @@ void CellGrid::for_each_pair(std::span<const double> x, std::span<const double> 
 }
 
 template <class Visit>
-void CellGrid::for_each_in_disc(std::span<const double> x, std::span<const double> y, double px,
-                                double py, double radius, Visit visit) const {
-  const auto lo_x = static_cast<std::int64_t>(std::floor((px - radius - x0_) / cell_));
-  const auto hi_x = static_cast<std::int64_t>(std::floor((px + radius - x0_) / cell_));
+void CellGrid::for_each_row_span(double px, double py, double radius, Visit visit) const {
+  const auto lo_x =
+      std::max<std::int64_t>(static_cast<std::int64_t>(std::floor((px - radius - x0_) / cell_)), 0);
+  const auto hi_x = std::min<std::int64_t>(
+      static_cast<std::int64_t>(std::floor((px + radius - x0_) / cell_)), nx_ - 1);
   const auto lo_y = static_cast<std::int64_t>(std::floor((py - radius - y0_) / cell_));
   const auto hi_y = static_cast<std::int64_t>(std::floor((py + radius - y0_) / cell_));
+  if (lo_x > hi_x) return;
+  for (std::int64_t cy = std::max<std::int64_t>(lo_y, 0); cy <= std::min(hi_y, ny_ - 1); ++cy) {
+    const auto row = static_cast<std::size_t>(cy * nx_);
+    visit(start_[row + static_cast<std::size_t>(lo_x)],
+          start_[row + static_cast<std::size_t>(hi_x) + 1]);
+  }
+}
+
+template <class Visit>
+void CellGrid::for_each_in_disc(std::span<const double> x, std::span<const double> y, double px,
+                                double py, double radius, Visit visit) const {
   const double r2 = radius * radius;
-  for (std::int64_t cy = std::max<std::int64_t>(lo_y, 0); cy <= std::min(hi_y, ny_ - 1); ++cy)
-    for (std::int64_t cx = std::max<std::int64_t>(lo_x, 0); cx <= std::min(hi_x, nx_ - 1); ++cx) {
-      const std::size_t cell = static_cast<std::size_t>(cy * nx_ + cx);
-      for (std::uint32_t s = start_[cell]; s < start_[cell + 1]; ++s) {
-        const std::uint32_t k = order_[s];
-        const double dx = x[k] - px, dy = y[k] - py;
-        if (dx * dx + dy * dy <= r2) visit(k);
-      }
+  for_each_row_span(px, py, radius, [&](std::uint32_t first, std::uint32_t last) {
+    for (std::uint32_t s = first; s < last; ++s) {
+      const std::uint32_t k = order_[s];
+      const double dx = x[k] - px, dy = y[k] - py;
+      if (dx * dx + dy * dy <= r2) visit(k);
     }
+  });
 }
 
 }  // namespace demdfn

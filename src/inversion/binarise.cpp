@@ -10,28 +10,33 @@
 namespace demdfn {
 
 namespace {
+// The finite values of the usable windows, in map order.
 std::vector<double> usable_values(const std::vector<double>& values,
                                   const std::vector<std::uint8_t>& usable) {
   if (values.size() != usable.size()) throw Error("binarise: values and mask differ in size");
   std::vector<double> v;
   for (std::size_t k = 0; k < values.size(); ++k)
     if (usable[k] && std::isfinite(values[k])) v.push_back(values[k]);
-  std::sort(v.begin(), v.end());
   return v;
 }
 }  // namespace
 
 std::optional<double> matrix_value(const std::vector<double>& values,
                                    const std::vector<std::uint8_t>& usable) {
-  const std::vector<double> v = usable_values(values, usable);
+  std::vector<double> v = usable_values(values, usable);
   if (v.empty()) return std::nullopt;
+  // The median by selection (no full sort: every grid phase of a sweep takes one).
   const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  const auto upper = v.begin() + static_cast<std::ptrdiff_t>(n / 2);
+  std::nth_element(v.begin(), upper, v.end());
+  if (n % 2) return *upper;
+  return 0.5 * (*std::max_element(v.begin(), upper) + *upper);
 }
 
 std::optional<double> otsu_threshold(const std::vector<double>& values,
                                      const std::vector<std::uint8_t>& usable) {
-  const std::vector<double> v = usable_values(values, usable);
+  std::vector<double> v = usable_values(values, usable);
+  std::sort(v.begin(), v.end());
   const std::vector<double> ones(v.size(), 1.0);
   const auto split = otsu_split(v, ones);
   if (!split) return std::nullopt;

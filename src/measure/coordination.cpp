@@ -13,13 +13,6 @@ std::optional<CoordinationForm> coordination_form_from_name(const std::string& n
   return std::nullopt;
 }
 
-void CoordinationTally::add(std::int32_t m) {
-  ++particles;
-  contact_sum += m;
-  if (m == 0) ++no_contact;
-  if (m == 1) ++one_contact;
-}
-
 std::optional<double> CoordinationTally::itasca() const {
   if (particles == 0) return std::nullopt;
   return static_cast<double>(contact_sum) / static_cast<double>(particles);

@@ -26,7 +26,12 @@ struct CoordinationTally {
   std::size_t one_contact = 0;   // N_1
   std::size_t no_contact = 0;    // N_0
 
-  void add(std::int32_t m);
+  void add(std::int32_t m) {  // inline: called once per window member
+    ++particles;
+    contact_sum += m;
+    no_contact += m == 0;
+    one_contact += m == 1;
+  }
   std::optional<double> itasca() const;    // nullopt when N = 0
   std::optional<double> thornton() const;  // nullopt when N - N_1 - N_0 = 0
   std::optional<double> value(CoordinationForm form) const;

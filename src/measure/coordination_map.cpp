@@ -47,15 +47,22 @@ CoordinationMap measure_map(const StateView& model, const WindowLayout& layout,
 std::vector<MauldonEstimate> mauldon_on_windows(const FractureSet& truth,
                                                 const WindowLayout& layout, const Domain& area) {
   std::vector<MauldonEstimate> out(layout.size());
+  // The circles inside the area are estimated in one call, so that the traces' segment index
+  // is built once per layout rather than once per window.
+  std::vector<MauldonCircle> inside;
+  std::vector<std::size_t> slot;
   for (std::size_t k = 0; k < layout.size(); ++k) {
     const MauldonCircle c{layout.centre(k), layout.radius};
     if (area.contains_disc(c.centre, c.radius)) {
-      out[k] = mauldon_estimate(truth, c, area);
+      inside.push_back(c);
+      slot.push_back(k);
     } else {
       out[k].circle = c;
       out[k].p21 = out[k].p20 = out[k].mean_length = kNaN;
     }
   }
+  const std::vector<MauldonEstimate> estimates = mauldon_estimates(truth, inside, area);
+  for (std::size_t q = 0; q < slot.size(); ++q) out[slot[q]] = estimates[q];
   return out;
 }
 

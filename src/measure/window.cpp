@@ -69,6 +69,15 @@ WindowMeasurer::WindowMeasurer(const StateView& model, const WindowOptions& opti
   }
   for (double r : p.radius) max_radius_ = std::max(max_radius_, r);
   grid_.build(p.x, p.y, std::max(2.0 * max_radius_, 1e-300));
+  const auto order = grid_.order();
+  cell_x_.resize(order.size());
+  cell_y_.resize(order.size());
+  cell_counts_.resize(order.size());
+  for (std::size_t s = 0; s < order.size(); ++s) {
+    cell_x_[s] = p.x[order[s]];
+    cell_y_[s] = p.y[order[s]];
+    cell_counts_[s] = counts_[order[s]];
+  }
 }
 
 std::vector<std::uint32_t> WindowMeasurer::members(const WindowCircle& circle) const {
@@ -83,10 +92,14 @@ WindowMeasurement WindowMeasurer::measure_value(const WindowCircle& circle) cons
   if (!(circle.radius > 0.0)) throw Error("measurement window: radius must be positive");
   WindowMeasurement m;
   m.circle = circle;
-  const ParticleStore& p = model_.particles;
-  if (p.size() > 0)
-    grid_.for_each_in_disc(p.x, p.y, circle.centre.x, circle.centre.y, circle.radius,
-                           [&](std::uint32_t k) { m.tally.add(counts_[k]); });
+  const double cx = circle.centre.x, cy = circle.centre.y, r2 = circle.radius * circle.radius;
+  if (!cell_x_.empty())
+    grid_.for_each_row_span(cx, cy, circle.radius, [&](std::uint32_t first, std::uint32_t last) {
+      for (std::uint32_t s = first; s < last; ++s) {
+        const double dx = cell_x_[s] - cx, dy = cell_y_[s] - cy;
+        if (dx * dx + dy * dy <= r2) m.tally.add(cell_counts_[s]);
+      }
+    });
   const auto v = m.tally.value(options_.form);
   m.defined = v.has_value();
   m.value = v.value_or(std::numeric_limits<double>::quiet_NaN());

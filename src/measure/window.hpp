@@ -74,6 +74,10 @@ class WindowMeasurer {
   std::vector<std::int32_t> counts_;
   std::vector<std::array<double, 4>> stress_;  // per particle: sum of f ⊗ branch shares, N m
   CellGrid grid_;
+  // Centres and counts in the grid's cell order, so that a value-only window scans memory in
+  // order rather than through the index.
+  std::vector<double> cell_x_, cell_y_;
+  std::vector<std::int32_t> cell_counts_;
   double max_radius_ = 0.0;
 };
 
