@@ -11,6 +11,8 @@ option(DEMDFN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 # Off by default: the step kernels of every x86-64 instruction set are in the binary and chosen
 # at run time (see below), so a portable build runs at full speed on any x86-64 machine.
 option(DEMDFN_NATIVE "Compile everything for the building machine's processor (-march=native)" OFF)
+# The libFuzzer program of the readers (fuzz/; clang only, with the fuzz preset: scripts/fuzz.sh).
+option(DEMDFN_FUZZ "Build the libFuzzer targets (clang, -fsanitize=fuzzer)" OFF)
 option(DEMDFN_MPI "Build the MPI study runner when MPI (Debian's libopenmpi-dev) is found" ON)
 option(DEMDFN_PYTHON "Build the Python module (python/: import demdfn)" ${DEMDFN_TOP_LEVEL})
 
@@ -128,6 +130,13 @@ add_executable(demdfn ${DEMDFN_APP_SOURCES})
 target_include_directories(demdfn PRIVATE ${PROJECT_SOURCE_DIR}/apps/demdfn)
 target_link_libraries(demdfn PRIVATE demdfn::lib demdfn_mpi CLI11::CLI11 demdfn_warnings)
 install(TARGETS demdfn RUNTIME DESTINATION bin)
+
+if(DEMDFN_FUZZ)
+  add_executable(demdfn_fuzz fuzz/libfuzzer_main.cpp fuzz/fuzz_targets.cpp)
+  target_link_libraries(demdfn_fuzz PRIVATE demdfn::lib demdfn_opencv)
+  target_compile_options(demdfn_fuzz PRIVATE -fsanitize=fuzzer)
+  target_link_options(demdfn_fuzz PRIVATE -fsanitize=fuzzer)
+endif()
 
 if(DEMDFN_BUILD_TESTS)
   enable_testing()

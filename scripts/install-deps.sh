@@ -6,7 +6,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
-  build-essential cmake ninja-build git clang-format \
+  build-essential cmake ninja-build git clang-format clang libclang-rt-dev \
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libomp-dev \
   libgtest-dev libgmock-dev libbenchmark-dev openmpi-bin libopenmpi-dev \
   libopencv-imgproc-dev libopencv-imgcodecs-dev \

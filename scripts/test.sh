@@ -23,3 +23,10 @@ for preset in release asan; do
     ctest --preset "$preset" -j "$jobs"
   fi
 done
+# libFuzzer on the readers' fuzz targets (fuzz/; clang): opt-in with DEMDFN_LIBFUZZER=1, since
+# it builds the library once more with clang. Both passes above already run the same targets
+# on their seed corpora, the kept regressions and bounded random mutations of the seeds
+# (tests/test_fuzz_targets.cpp, DEMDFN_FUZZ_SECONDS per target).
+if [ "${DEMDFN_LIBFUZZER:-0}" = 1 ]; then
+  bash scripts/fuzz.sh "${DEMDFN_LIBFUZZER_SECONDS:-10}"
+fi

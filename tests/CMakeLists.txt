@@ -1,7 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 file(GLOB_RECURSE DEMDFN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(demdfn_tests ${DEMDFN_TEST_SOURCES})
+# The fuzz targets run in the suite too (test_fuzz_targets.cpp).
+add_executable(demdfn_tests ${DEMDFN_TEST_SOURCES} ${PROJECT_SOURCE_DIR}/fuzz/fuzz_targets.cpp)
+target_include_directories(demdfn_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 target_link_libraries(demdfn_tests PRIVATE demdfn::lib GTest::gtest GTest::gtest_main demdfn_opencv
   demdfn_warnings)
 target_compile_definitions(demdfn_tests PRIVATE
@@ -40,3 +42,11 @@ if(TARGET demdfn_kernels_avx2)
     ${CMAKE_CURRENT_SOURCE_DIR}/python/kernel_symbols.py
     avx2 $<TARGET_OBJECTS:demdfn_kernels_avx2> avx512 $<TARGET_OBJECTS:demdfn_kernels_avx512>)
 endif()
+
+# The bad-input battery through the program: every case of tests/bad_input/cli_*.tsv must
+# exit with its code and name what was wrong (never a signal, a hang or "internal error").
+# The config tables run in process (test_bad_input_battery.cpp).
+add_test(NAME BadInputBattery COMMAND /usr/bin/python3
+  ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/battery.py $<TARGET_FILE:demdfn>
+  ${CMAKE_BINARY_DIR}/test-output/bad_input_battery)
+set_tests_properties(BadInputBattery PROPERTIES TIMEOUT 600)

@@ -62,7 +62,8 @@ TEST(Cli, ValidateAcceptsEveryExampleAndRejectsBadConfigWithFileLineAndRule) {
   EXPECT_NE(r.output.find("packing.radius"), std::string::npos) << r.output;
   const auto missing = run_demdfn("run " + (dir / "nope.toml").string());
   EXPECT_EQ(missing.exit_code, 1);
-  EXPECT_NE(missing.output.find("cannot open config file"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("nope.toml: no such config file"), std::string::npos)
+      << missing.output;
   const auto neither = run_demdfn("run");
   EXPECT_NE(neither.exit_code, 0);
   const auto bad_threads = run_demdfn("run " + bad.string() + " --threads -3");

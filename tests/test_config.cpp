@@ -363,7 +363,7 @@ TEST(ConfigError, MissingFile) {
     load_config_file("no/such/dir/run.toml");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "cannot open config file 'no/such/dir/run.toml'");
+    EXPECT_STREQ(e.what(), "no/such/dir/run.toml: no such config file (check the path)");
   }
 }
 
@@ -566,7 +566,7 @@ INSTANTIATE_TEST_SUITE_P(
                   "expected a positive number (s), got 0"},
         RangeCase{"[solver]\ntime_step = -1e-8\n", 2, "solver.time_step", "got -1e-08"},
         RangeCase{"[solver]\nthreads = -1\n", 2, "solver.threads",
-                  "expected an integer >= 0 (0: OpenMP default), got -1"},
+                  "expected an integer in [0, 1024] (0: OpenMP default), got -1"},
         RangeCase{"[solver]\nskin = 0\n", 2, "solver.skin", "expected a positive number"},
         RangeCase{"[solver]\nguard_interval = 0\n", 2, "solver.guard_interval",
                   "expected an integer >= 1"}),

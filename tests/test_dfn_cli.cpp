@@ -216,7 +216,7 @@ TEST(DfnCli, BadValuesGiveAClearMessageAndNonZeroExit) {
   EXPECT_NE(err.find("--area"), std::string::npos) << err;
   EXPECT_EQ(
       demdfn("dfn export " + dir() + "/missing.csv --out " + dir() + "/z.json", nullptr, &err), 1);
-  EXPECT_NE(err.find("cannot open"), std::string::npos) << err;
+  EXPECT_NE(err.find("missing.csv: no such fracture file"), std::string::npos) << err;
 }
 
 }  // namespace

@@ -279,7 +279,8 @@ TEST(DfnIo, FormatsFromExtensionsAndFiles) {
     read_fractures(test::output_dir() + "/does-not-exist.csv");
     FAIL();
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("does-not-exist.csv: no such fracture file"),
+              std::string::npos);
   }
 }
 

@@ -245,7 +245,7 @@ TEST_F(ImageReaderTest, TruncatedPng) {
   bytes.resize(bytes.size() / 2);
   const std::string p = path("truncated.png");
   write_bytes(p, bytes);
-  EXPECT_THAT(read_error(p), AllOf(HasSubstr(p), HasSubstr("truncated or corrupt")));
+  EXPECT_THAT(read_error(p), AllOf(HasSubstr(p), HasSubstr("truncated PNG")));
   // Cut inside the header.
   bytes.resize(12);
   write_bytes(p, bytes);

@@ -3,8 +3,9 @@
 // demdfn::Error (printed by main, exit code 1).
 #include <fmt/core.h>
 
+#include <cstdint>
 #include <filesystem>
-#include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +26,8 @@
 #include "dfn/transform.hpp"
 #include "dfn_figures/network_figures.hpp"
 #include "imaging/image_dfn_source.hpp"
+#include "io/durable_file.hpp"
+#include "option_rules.hpp"
 
 namespace demdfn::cli {
 namespace {
@@ -34,11 +37,9 @@ std::optional<FractureFormat> format_option(const std::string& name) {
   return parse_fracture_format(name);
 }
 
+// A final output: written whole or not at all, and flushed to the disk (io/durable_file.hpp).
 void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw Error(fmt::format("{}: cannot open the file for writing", path));
-  out << text;
-  if (!out.flush()) throw Error(fmt::format("{}: write error", path));
+  write_file_durably(path, text);
 }
 
 std::optional<Domain> domain_option(const std::vector<double>& rect,
@@ -375,37 +376,64 @@ void add_dfn_commands(CLI::App& app) {
       "the output format follows the extension (.csv, .json, .geojson, .vtp, .txt)");
   gen->add_option("spec", g->spec, "TOML spec file");
   gen->add_option("--out,-o", g->out, "output file")->required();
-  gen->add_option("--seed", g->seed, "random seed (baecher; in a spec file entry k gets seed + k)");
-  gen->add_option("--domain", g->domain, "rectangle x0 y0 x1 y1")->expected(4);
-  gen->add_option("--domain-circle", g->domain_circle, "circle cx cy r")->expected(3);
+  gen->add_option("--seed", g->seed, "random seed (baecher; in a spec file entry k gets seed + k)")
+      ->check(integer(0, std::numeric_limits<std::int64_t>::max(), "random seed"));
+  gen->add_option("--domain", g->domain, "rectangle x0 y0 x1 y1")->expected(4)->check(finite("m"));
+  gen->add_option("--domain-circle", g->domain_circle, "circle cx cy r")
+      ->expected(3)
+      ->check(finite("m"));
   gen->add_option("--kind", g->kind, "single | double | baecher");
-  gen->add_option("--set", g->set, "set id of the fractures");
-  gen->add_option("--length", g->length, "crack length (single, double, constant baecher length)");
-  gen->add_option("--dip", g->dip, "dip in degrees, counter-clockwise from x (von Mises: mean)");
-  gen->add_option("--centre", g->centre, "centre x y (default: domain middle)")->expected(2);
+  gen->add_option("--set", g->set, "set id of the fractures")
+      ->check(integer(std::numeric_limits<std::int32_t>::min(),
+                      std::numeric_limits<std::int32_t>::max(), "set id"));
+  gen->add_option("--length", g->length, "crack length (single, double, constant baecher length)")
+      ->check(positive("m"));
+  gen->add_option("--dip", g->dip, "dip in degrees, counter-clockwise from x (von Mises: mean)")
+      ->check(finite("degrees"));
+  gen->add_option("--centre", g->centre, "centre x y (default: domain middle)")
+      ->expected(2)
+      ->check(finite("m"));
   gen->add_option("--arrangement", g->arrangement, "double: distant | collinear | stacked");
-  gen->add_option("--gap", g->gap, "collinear tip gap (default 0.2 L)");
-  gen->add_option("--spacing", g->spacing, "stacked normal spacing (default 0.2 L)");
-  gen->add_option("--offset", g->offset, "stacked shift along the crack (default 0)");
-  gen->add_option("--normal-separation", g->normal_separation, "distant (default D/2)");
-  gen->add_option("--along-separation", g->along_separation, "distant (default D/4)");
-  gen->add_option("--count", g->count, "baecher: number of fractures");
-  gen->add_option("--intensity", g->intensity, "baecher: Poisson centres per unit area");
-  gen->add_option("--p20", g->p20, "baecher: P20 target (fractures per unit area)");
-  gen->add_option("--p21", g->p21, "baecher: P21 target (length per unit area)");
+  gen->add_option("--gap", g->gap, "collinear tip gap (default 0.2 L)")->check(non_negative("m"));
+  gen->add_option("--spacing", g->spacing, "stacked normal spacing (default 0.2 L)")
+      ->check(positive("m"));
+  gen->add_option("--offset", g->offset, "stacked shift along the crack (default 0)")
+      ->check(finite("m"));
+  gen->add_option("--normal-separation", g->normal_separation, "distant (default D/2)")
+      ->check(finite("m"));
+  gen->add_option("--along-separation", g->along_separation, "distant (default D/4)")
+      ->check(finite("m"));
+  gen->add_option("--count", g->count, "baecher: number of fractures")
+      ->check(integer(1, static_cast<std::int64_t>(BaecherParams{}.max_fractures), "fractures"));
+  gen->add_option("--intensity", g->intensity, "baecher: Poisson centres per unit area")
+      ->check(positive("fracture centres per m^2"));
+  gen->add_option("--p20", g->p20, "baecher: P20 target (fractures per unit area)")
+      ->check(positive("fractures per m^2"));
+  gen->add_option("--p21", g->p21, "baecher: P21 target (length per unit area)")
+      ->check(positive("m of fracture per m^2"));
   gen->add_option("--length-dist", g->length_dist,
                   "constant | uniform | exponential | lognormal | power_law");
-  gen->add_option("--length-min", g->length_min, "uniform/power law min, truncation min");
-  gen->add_option("--length-max", g->length_max, "uniform/power law max, truncation max");
-  gen->add_option("--length-mean", g->length_mean, "exponential/lognormal mean");
-  gen->add_option("--length-sd", g->length_sd, "lognormal standard deviation of the length");
-  gen->add_option("--length-exponent", g->length_exponent, "power law: density ~ L^-a");
+  gen->add_option("--length-min", g->length_min, "uniform/power law min, truncation min")
+      ->check(non_negative("m"));
+  gen->add_option("--length-max", g->length_max, "uniform/power law max, truncation max")
+      ->check(positive("m"));
+  gen->add_option("--length-mean", g->length_mean, "exponential/lognormal mean")
+      ->check(positive("m"));
+  gen->add_option("--length-sd", g->length_sd, "lognormal standard deviation of the length")
+      ->check(non_negative("m"));
+  gen->add_option("--length-exponent", g->length_exponent, "power law: density ~ L^-a")
+      ->check(finite("exponent a of L^-a"));
   gen->add_option("--orientation", g->orientation, "constant | uniform | von_mises");
-  gen->add_option("--kappa", g->kappa, "von Mises concentration");
-  gen->add_option("--dip-min", g->dip_min, "uniform orientation min (default 0)");
-  gen->add_option("--dip-max", g->dip_max, "uniform orientation max (default 180)");
-  gen->add_option("--margin", g->margin, "centres drawn in the domain grown by this margin");
+  gen->add_option("--kappa", g->kappa, "von Mises concentration")
+      ->check(non_negative("von Mises concentration"));
+  gen->add_option("--dip-min", g->dip_min, "uniform orientation min (default 0)")
+      ->check(finite("degrees"));
+  gen->add_option("--dip-max", g->dip_max, "uniform orientation max (default 180)")
+      ->check(finite("degrees"));
+  gen->add_option("--margin", g->margin, "centres drawn in the domain grown by this margin")
+      ->check(non_negative("m"));
   gen->add_flag("--no-truncate", g->no_truncate, "keep fractures whole at the domain boundary");
+  add_memory_limit_option(gen);
   gen->callback([g] { run_generate(*g); });
 
   auto im = std::make_shared<ImportArgs>();
@@ -413,9 +441,11 @@ void add_dfn_commands(CLI::App& app) {
   imp->add_option("file", im->in, "input file")->required();
   imp->add_option("--out,-o", im->out, "output file (format from the extension)")->required();
   imp->add_option("--format", im->format, formats);
-  imp->add_option("--scale", im->scale, "multiply coordinates by S");
-  imp->add_option("--offset", im->offset, "add X Y after scaling")->expected(2);
-  imp->add_option("--fit", im->fit, "fit the bounding box into a W x H sample")->expected(2);
+  imp->add_option("--scale", im->scale, "multiply coordinates by S")->check(positive("factor"));
+  imp->add_option("--offset", im->offset, "add X Y after scaling")->expected(2)->check(finite("m"));
+  imp->add_option("--fit", im->fit, "fit the bounding box into a W x H sample")
+      ->expected(2)
+      ->check(positive("m"));
   imp->add_option("--flip-y", im->flip_y,
                   "auto: mirror y for image-like files whose y points down (FracPaQ), keep GIS "
                   "maps; yes; no")
@@ -432,19 +462,26 @@ void add_dfn_commands(CLI::App& app) {
   sta->add_option("file", st->in, "input file")->required();
   sta->add_option("--format", st->format, formats);
   sta->add_option("--area", st->area, "rectangle x0 y0 x1 y1 (default: domain or bounding box)")
-      ->expected(4);
-  sta->add_option("--circle-area", st->circle_area, "circular area cx cy r")->expected(3);
+      ->expected(4)
+      ->check(finite("m"));
+  sta->add_option("--circle-area", st->circle_area, "circular area cx cy r")
+      ->expected(3)
+      ->check(finite("m"));
   sta->add_option("--circle", st->circles, "Mauldon circle cx cy r (repeatable)")
       ->expected(3)
-      ->take_all();
-  sta->add_option("--bins", st->bins, "length histogram bins");
-  sta->add_option("--orientation-bins", st->orientation_bins, "orientation bins over [0, 180)");
+      ->take_all()
+      ->check(finite("m"));
+  sta->add_option("--bins", st->bins, "length histogram bins")
+      ->check(integer(1, 100000, "histogram bins"));
+  sta->add_option("--orientation-bins", st->orientation_bins, "orientation bins over [0, 180)")
+      ->check(integer(1, 100000, "histogram bins"));
   sta->add_option("--area-file", st->area_file,
                   "target area: the Polygon/MultiPolygon features of a file (GeoJSON, .shp, "
                   ".gpkg, ...)");
   sta->add_option("--layer", st->layer, "GIS sources: read the traces of this layer only");
   sta->add_option("--tolerance", st->tolerance,
-                  "snapping tolerance of the topology (default 1e-6 of the map's diagonal)");
+                  "snapping tolerance of the topology (default 1e-6 of the map's diagonal)")
+      ->check(non_negative("m"));
   sta->add_flag("--chain", st->chain, "join traces meeting end to end (degree-2 points)");
   sta->add_option("--json", st->json, "write the statistics as JSON");
   sta->add_option("--figures", st->figures,

@@ -15,6 +15,7 @@
 #include "imaging/image_reader.hpp"
 #include "imaging/image_settings.hpp"
 #include "imaging/pipeline_presets.hpp"
+#include "option_rules.hpp"
 
 namespace demdfn::cli {
 
@@ -161,10 +162,16 @@ void add_dfn_from_image_command(CLI::App& dfn) {
   c->add_option("--tolerance", args->tolerance, "Douglas-Peucker tolerance in px (default 1)");
   c->add_option("--min-length", args->min_length,
                 "drop traces shorter than this many px (default 10)");
-  c->add_option("--crop", args->crop, "keep the rectangle x0 y0 x1 y1 (px, y down)")->expected(4);
+  c->add_option("--crop", args->crop, "keep the rectangle x0 y0 x1 y1 (px, y down)")
+      ->expected(4)
+      ->check(finite("px"));
   c->add_option("--disc", args->disc, "keep the disc cx cy r (px, y down), e.g. a Brazilian disc")
-      ->expected(3);
-  c->add_option("--offset", args->offset, "add dx dy (m) to the placed result")->expected(2);
+      ->expected(3)
+      ->check(finite("px"));
+  c->add_option("--offset", args->offset, "add dx dy (m) to the placed result")
+      ->expected(2)
+      ->check(finite("m"));
+  add_memory_limit_option(c);
   c->callback([args] { run_from_image(*args); });
 }
 

@@ -4,10 +4,12 @@
 // demdfn::Error (printed by main, exit code 1).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "commands.hpp"
@@ -17,7 +19,9 @@
 #include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
+#include "io/durable_file.hpp"
 #include "measure/coordination_map.hpp"
+#include "option_rules.hpp"
 #include "output/map_outputs.hpp"
 #include "output/measure_params.hpp"
 #include "output/model_summary.hpp"
@@ -63,9 +67,12 @@ void add_common(CLI::App* c, CommonArgs& a) {
                 "with-joints, with-walls");
   c->add_option("--form", a.form, "coordination form: itasca (sum M / N) or thornton");
   c->add_option("--sample", a.sample, "sample rectangle x0 y0 x1 y1 (m); default: disk extent")
-      ->expected(4);
+      ->expected(4)
+      ->check(finite("m"));
   c->add_option("--margin", a.margin_ratio,
-                "windows closer than this many particle diameters to the boundary are cut");
+                "windows closer than this many particle diameters to the boundary are cut")
+      ->check(non_negative("particle diameters"));
+  add_memory_limit_option(c);
   c->add_option("--fractures", a.fractures, "true DFN (any format dfn import reads)");
   c->add_flag("--skeleton", a.skeleton, "extract cracks from the skeleton (crossed cracks)");
   c->add_option("--layout", a.layout, "window centres: square (default) or hexagonal");
@@ -110,6 +117,17 @@ Domain sample_of(const CommonArgs& a, const Model& m) {
   return Domain::rectangle(a.sample[0], a.sample[1], a.sample[2], a.sample[3]);
 }
 
+// A window larger than the sample measures nothing: refused naming the option and its value.
+void require_window_fits(std::string_view option, double value, double rw, const Domain& sample) {
+  const Box box = sample.bounds();
+  const double longer = std::max(box.width(), box.height());
+  if (2.0 * rw <= longer) return;
+  throw Error(
+      fmt::format("{}: {} gives windows of radius R_w = {:.4g} m, too large for the "
+                  "{:.4g} x {:.4g} m sample: expected 2 R_w <= {:.4g} m",
+                  option, value, rw, box.width(), box.height(), longer));
+}
+
 nlohmann::json tally_json(const CoordinationTally& t) {
   auto opt = [](std::optional<double> v) { return v ? nlohmann::json(*v) : nlohmann::json(); };
   return {{"particles", t.particles},     {"contact_sum", t.contact_sum},
@@ -125,11 +143,14 @@ struct MeasureArgs : CommonArgs {
 void run_measure(const MeasureArgs& a) {
   if (a.window.has_value() == a.ratio.has_value())
     throw Error("give exactly one of --window and --window-ratio");
+  make_output_folder(a.out);
   const Model m = load_state(a.state);
   const WindowOptions w = window_options(a);
   const double mean_r = m.mean_radius();
   const double rw = a.window ? *a.window : window_radius_from_ratio(*a.ratio, mean_r);
   const Domain sample = sample_of(a, m);
+  require_window_fits(a.window ? "--window" : "--window-ratio", a.window ? *a.window : *a.ratio, rw,
+                      sample);
   std::optional<FractureSet> truth;
   if (!a.fractures.empty()) truth = read_fractures(a.fractures);
   WindowLayoutOptions lo{rw, a.spacing.value_or(0.0), a.margin_ratio * 2.0 * mean_r};
@@ -141,7 +162,6 @@ void run_measure(const MeasureArgs& a) {
       measure_stage(measurer, sample, lo, {truth ? &*truth : nullptr, &io});
   const CoordinationMap& map = stage.map;
   const WindowLayout& layout = map.layout;
-  fs::create_directories(a.out);
   const fs::path out = a.out;
   write_map_csv(out / "coordination_map.csv", map, truth ? &stage.mauldon : nullptr);
   write_map_png(out / "coordination_map.png", map, truth ? &*truth : nullptr);
@@ -179,8 +199,13 @@ struct InvertArgs : CommonArgs {
 
 void run_invert(const InvertArgs& a) {
   if (a.fractures.empty()) throw Error("invert needs --fractures (the true DFN)");
+  make_output_folder(a.out);
   const Model m = load_state(a.state);
   const FractureSet truth = read_fractures(a.fractures);
+  const Domain sample = sample_of(a, m);
+  for (double ratio : a.ratios)
+    require_window_fits("--ratios", ratio, window_radius_from_ratio(ratio, m.mean_radius()),
+                        sample);
   SweepOptions o;
   if (!a.ratios.empty()) o.ratios = a.ratios;
   o.window = window_options(a);
@@ -195,8 +220,7 @@ void run_invert(const InvertArgs& a) {
   else if (a.threshold != "matrix")
     throw Error(fmt::format("--threshold: '{}' is neither matrix nor otsu", a.threshold));
   o.inversion.threshold.margin = a.threshold_margin;
-  const SweepResult s = run_window_sweep(m, sample_of(a, m), truth, o);
-  fs::create_directories(a.out);
+  const SweepResult s = run_window_sweep(m, sample, truth, o);
   const fs::path out = a.out;
   write_sweep_csv(out / "window_sweep.csv", s);
   write_sweep_draws_csv(out / "window_sweep_draws.csv", s);
@@ -217,26 +241,32 @@ void add_measure_commands(CLI::App& app) {
   auto ma = std::make_shared<MeasureArgs>();
   CLI::App* m = app.add_subcommand("measure", "coordination map of a saved model state");
   add_common(m, *ma);
-  m->add_option("--window", ma->window, "window radius R_w (m)");
-  m->add_option("--window-ratio", ma->ratio, "window size R_w/2R (R: mean particle radius)");
-  m->add_option("--spacing", ma->spacing, "window spacing (m); default 2 R_w");
+  m->add_option("--window", ma->window, "window radius R_w (m)")->check(positive("m"));
+  m->add_option("--window-ratio", ma->ratio, "window size R_w/2R (R: mean particle radius)")
+      ->check(positive("R_w/2R"));
+  m->add_option("--spacing", ma->spacing, "window spacing (m); default 2 R_w")
+      ->check(positive("m"));
   m->add_option("--phase", ma->phase, "grid phase fx fy in [0, 1): shift of the grid in spacings")
-      ->expected(2);
+      ->expected(2)
+      ->check(in_range(0.0, 1.0, "fraction of a spacing", false, false));
   m->callback([ma] { run_measure(*ma); });
 
   auto ia = std::make_shared<InvertArgs>();
   CLI::App* i = app.add_subcommand("invert", "window sweep and crack inversion of a saved state");
   add_common(i, *ia);
-  i->add_option("--ratios", ia->ratios, "R_w/2R values (default 0.5 0.6 ... 1.6)");
-  i->add_option("--tolerance", ia->tolerance, "optimal window: error tolerance");
+  i->add_option("--ratios", ia->ratios, "R_w/2R values (default 0.5 0.6 ... 1.6)")
+      ->check(positive("R_w/2R"));
+  i->add_option("--tolerance", ia->tolerance, "optimal window: error tolerance")
+      ->check(non_negative("relative length error"));
   i->add_option("--phases", ia->phases,
                 "grid phases per window size (the error is their mean; 1: the centred grid)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer(1, 4096, "grids per window size"));
   i->add_option("--spacing-factor", ia->spacing_factor,
                 "window spacing / R_w (2: tangent circles; below 2 the windows overlap)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive("spacing / R_w"));
   i->add_option("--threshold", ia->threshold, "binarisation: matrix (median - margin) or otsu");
-  i->add_option("--threshold-margin", ia->threshold_margin, "margin below the matrix value");
+  i->add_option("--threshold-margin", ia->threshold_margin, "margin below the matrix value")
+      ->check(non_negative("coordination number"));
   i->callback([ia] { run_invert(*ia); });
 }
 

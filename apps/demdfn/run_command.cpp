@@ -1,11 +1,17 @@
 // `demdfn run`, `demdfn validate` and `demdfn docs config`.
 #include <fmt/core.h>
 
+#include <cstdint>
+#include <limits>
+
 #include "commands.hpp"
 #include "config/config_docs.hpp"
 #include "config/config_parser.hpp"
 #include "core/error.hpp"
+#include "core/resources.hpp"
+#include "job/run_check.hpp"
 #include "job/run_job.hpp"
+#include "option_rules.hpp"
 #include "stop_signal.hpp"
 
 namespace demdfn::cli {
@@ -28,9 +34,12 @@ void add_run_commands(CLI::App& app) {
   auto* validate = app.add_subcommand("validate", "check a run configuration file and exit");
   auto validate_file = std::make_shared<std::string>();
   validate->add_option("config", *validate_file, "TOML run configuration")->required();
+  add_memory_limit_option(validate);
   validate->callback([validate_file]() {
-    load_config_file(*validate_file);
-    fmt::print("{}: valid\n", *validate_file);
+    const RunCheck check = validate_config_file(*validate_file);
+    fmt::print("{}: valid: {}{} (memory limit {})\n", *validate_file, check.model.describe(),
+               check.fractures > 0 ? fmt::format(", {} fractures", check.fractures) : "",
+               format_bytes(memory_limit()));
   });
 
   auto* docs = app.add_subcommand("docs", "print generated documentation");
@@ -54,13 +63,14 @@ void add_run_commands(CLI::App& app) {
   run->add_option("--resume", o->resume, "continue the stopped run in this output folder");
   run->add_option("--threads,-j", o->threads,
                   "OpenMP threads (default: solver.threads, then all cores)")
-      ->check(CLI::NonNegativeNumber);
-  run->add_option(
-      "--checkpoint-every", o->checkpoint_every,
-      "steps between checkpoints (default: every 10 % of the run, at least 1000 steps)");
+      ->check(thread_count("0: solver.threads, then all cores"));
+  run->add_option("--checkpoint-every", o->checkpoint_every,
+                  "steps between checkpoints (default: every 10 % of the run, at least 1000 steps)")
+      ->check(integer(0, std::numeric_limits<std::int64_t>::max(), "steps; 0: automatic"));
   run->add_option("--time-limit", o->time_limit,
                   "wall-clock seconds after which the run checkpoints and stops")
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative("seconds; 0: no limit"));
+  add_memory_limit_option(run);
   run->add_flag("--quiet,-q", o->quiet, "no progress lines");
   run->callback([o]() {
     if (o->config.empty() == o->resume.empty())

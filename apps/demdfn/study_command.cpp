@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "option_rules.hpp"
 #include "output/model_summary.hpp"
 #include "stop_signal.hpp"
 #include "study/mpi_launch.hpp"
@@ -196,41 +197,51 @@ void add_study(CLI::App& app) {
   c->add_flag("--quick", a->quick,
               "the small variant: fewer and smaller models, fewer windows (a fast check)");
   c->add_option("--jobs,-j", a->jobs, "models run at once (default: one per core)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(thread_count("models at once; 0: one per core"));
   c->add_option("--config", a->config,
                 "TOML file merged over the study's preset (any run-config keys except [[dfn]])");
   c->add_option(
       "--set", a->set,
       "KEY=VALUE merged over the preset, e.g. material.bond.tensile_strength=30e6 (repeatable)");
   c->add_option("--particle-radius", a->radius,
-                "disk radius R (m); shorthand for --set packing.radius=R");
+                "disk radius R (m); shorthand for --set packing.radius=R")
+      ->check(positive("m"));
   c->add_option("--packing", a->packing, "hexagonal | square | polydisperse");
-  c->add_option("--lengths", a->lengths, "crack lengths (m), e.g. 0.02,0.03")->delimiter(',');
-  c->add_option("--angles", a->angles, "dip angles (degrees), e.g. 0,15,30,45")->delimiter(',');
+  c->add_option("--lengths", a->lengths, "crack lengths (m), e.g. 0.02,0.03")
+      ->delimiter(',')
+      ->check(positive("m"));
+  c->add_option("--angles", a->angles, "dip angles (degrees), e.g. 0,15,30,45")
+      ->delimiter(',')
+      ->check(in_range(-180.0, 180.0, "degrees from the x axis"));
   c->add_option("--arrangements", a->arrangements, "double cracks: distant,collinear,stacked")
       ->delimiter(',');
   c->add_option("--windows", a->windows, "window sizes R_w/2R swept, e.g. 0.5,0.6,0.7")
-      ->delimiter(',');
+      ->delimiter(',')
+      ->check(positive("R_w/2R"));
   c->add_option("--map-windows", a->maps, "window sizes R_w/2R whose coordination maps are drawn")
-      ->delimiter(',');
-  c->add_option("--strain-rate", a->strain_rate, "axial strain rate of the test (1/s)");
+      ->delimiter(',')
+      ->check(positive("R_w/2R"));
+  c->add_option("--strain-rate", a->strain_rate, "axial strain rate of the test (1/s)")
+      ->check(positive("1/s"));
   c->add_option("--realisations", a->realisations,
                 "crack studies: packings per crack configuration (random packings: seeds "
                 "packing.seed, +1, ...); their error draws are pooled")
-      ->check(CLI::PositiveNumber);
+      ->check(integer(1, 1000000, "a count"));
   c->add_option("--loading-axis", a->loading_axis,
                 "load along x, y (default) or an angle in degrees from x (shorthand for --set "
                 "test.loading_axis=...); the projection figure tests the paper's claim with it");
   c->add_option("--grid-phases", a->grid_phases,
                 "grids per window size (shorthand for --set measure.grid_phases=K)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer(1, 1000000, "a count"));
   c->add_option("--image", a->image,
                 "case 1: a picture of fractures (default: demdfn's example image)");
   c->add_flag("--binary-image", a->binary_image, "case 1: the picture is a binary fracture map");
   c->add_option(
       "--traces", a->traces,
       "case 2 (or case 1 when run alone): a fracture-trace file, e.g. FracPaQ's SD11A.txt");
-  c->add_option("--crop", a->crop, "trace map: x0,y0,x1,y1 in the file's units")->delimiter(',');
+  c->add_option("--crop", a->crop, "trace map: x0,y0,x1,y1 in the file's units")
+      ->delimiter(',')
+      ->check(finite("the file's units"));
   c->add_option("--flip-y", a->flip_y,
                 "trace map: auto (mirror image-like maps whose y points down, e.g. FracPaQ; keep "
                 "GIS maps), yes or no")
@@ -247,7 +258,8 @@ void add_study(CLI::App& app) {
   c->add_option("--threads-per-rank", a->threads_per_rank,
                 "under mpirun: OpenMP threads of each rank's model (default: the rank's share of "
                 "its node's cores)")
-      ->check(CLI::PositiveNumber);
+      ->check(thread_count("threads per rank"));
+  add_memory_limit_option(c);
   c->callback([a]() { run_study_command(*a); });
 }
 
@@ -261,11 +273,18 @@ void add_recommend(CLI::App& app) {
     bool run = false;
   };
   auto a = std::make_shared<Args>();
-  c->add_option("--particle-radius", a->radius, "disk radius R (m)")->required();
-  c->add_option("--crack-length", a->length, "expected crack length L (m)")->required();
+  c->add_option("--particle-radius", a->radius, "disk radius R (m)")
+      ->required()
+      ->check(positive("m"));
+  c->add_option("--crack-length", a->length, "expected crack length L (m)")
+      ->required()
+      ->check(positive("m"));
   c->add_option("--arrangement", a->arrangement,
                 "single | distant | collinear | stacked (default single)");
-  c->add_option("--dip", a->dip, "crack dip angle (degrees); default: the safest over all dips");
+  c->add_option("--dip", a->dip, "crack dip angle (degrees); default: the safest over all dips")
+      ->check(in_range(0.0, 90.0,
+                       "degrees from the x axis, as the table's dips; a crack at 180 - dip is "
+                       "its mirror image"));
   c->add_option("--table", a->table,
                 "optimal_windows.csv of a study (default: the table shipped with demdfn)");
   c->add_option("--stage", a->stage, "measurement stage in the table (default: its first)");

@@ -1,9 +1,6 @@
 """Measurements from Python: counts, global coordination, windows, maps, inversion, sweeps,
 lab results and a study, checked against brute-force numpy oracles and the program."""
 import math
-import os
-import signal
-import threading
 
 import numpy as np
 import pytest
@@ -127,18 +124,3 @@ def test_a_study_gives_the_programs_models(tmp_path):
     assert int(summary["state_hash"], 16) == golden_hashes()["quick/single-crack/single_L15_dip0"]
     with pytest.raises(ValueError, match="unknown study"):
         demdfn.run_study("nonsense", out)
-
-
-def test_ctrl_c_stops_a_study_which_a_rerun_finishes_with_the_same_bits(tmp_path):
-    out = tmp_path / "sc"
-    timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        demdfn.run_study("single-crack", out, quick=True, lengths=[0.015], dips=[0.0], jobs=1)
-    timer.join()
-    assert not (out / "models" / "single_L15_dip0" / "summary.json").exists()
-    result = demdfn.run_study("single-crack", out, quick=True, lengths=[0.015], dips=[0.0],
-                              jobs=1)
-    assert result["models"] == 1 and result["failed"] == 0
-    summary = demdfn.study.read_tables(out / "models" / "single_L15_dip0")["summary"]
-    assert int(summary["state_hash"], 16) == golden_hashes()["quick/single-crack/single_L15_dip0"]

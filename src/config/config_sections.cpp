@@ -13,6 +13,7 @@
 #include "config/dfn_sections.hpp"
 #include "config/keys.hpp"
 #include "config/section_io.hpp"
+#include "core/resources.hpp"
 
 namespace demdfn {
 namespace {
@@ -332,9 +333,19 @@ Section<SolverParams> solver_section() {
                     {.unit = "fraction of the mean radius",
                      .doc = "neighbour-list skin",
                      .note = "fraction of the mean radius"}),
-      int32_key<S>("threads", &S::threads,
-                   {.doc = "0: the OpenMP default", .note = "0: OpenMP default"}, 0,
-                   "0: OpenMP default"),
+      with_max(int32_key<S>("threads", &S::threads,
+                            {.doc = "0: the OpenMP default; at most 4 x the machine's cores "
+                                    "(see `demdfn run --help`)",
+                             .note = "0: OpenMP default"},
+                            0, "0: OpenMP default"),
+               kThreadBound),
+      optional_number_key<S>(
+          "memory_limit", &S::memory_limit, D::positive(),
+          {.unit = "bytes",
+           .doc = "the most memory a model may take, estimated before it is built (`demdfn "
+                  "validate` prints the estimate); `--memory-limit` overrides it",
+           .note = "bytes",
+           .absent = "3/4 of the machine's memory"}),
       bool_key<S>("density_scaling", &S::density_scaling,
                   {.doc = "`true` requires `time_step`: masses are scaled so that `time_step` is "
                           "stable"}),

@@ -80,6 +80,7 @@ struct Key {
   std::string default_doc;     // docs' Default column when the default is not a plain value
   NumberDomain domain;         // numbers, points and arrays of numbers (each element)
   std::optional<std::int64_t> min_integer;  // counts and int32: the smallest value
+  std::optional<std::int64_t> max_integer;  // counts and int32: the largest value
   std::string min_integer_what;             // its meaning in messages
   bool required = false;  // a missing key is an error (required_what says what it is)
   std::string required_what;

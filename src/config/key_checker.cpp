@@ -37,6 +37,7 @@ void KeyChecker::require(bool ok, std::string_view key, const std::function<std:
 
 void KeyChecker::check_value(std::string_view name, std::string_view path, KeyType type,
                              const NumberDomain& domain, std::optional<std::int64_t> min_integer,
+                             std::optional<std::int64_t> max_integer,
                              std::string_view min_integer_what, std::string_view what,
                              const ConfigValue& value) const {
   const std::string key = path.empty() ? std::string(name) : fmt::format("{}.{}", path, name);
@@ -62,7 +63,14 @@ void KeyChecker::check_value(std::string_view name, std::string_view path, KeyTy
       [[fallthrough]];
     }
     case KeyType::int32:
-      if (min_integer)
+      if (max_integer)
+        require(value.integer >= min_integer.value_or(0) && value.integer <= *max_integer, key,
+                [&] {
+                  return fmt::format("expected an integer in [{}, {}] ({}), got {}",
+                                     min_integer.value_or(0), *max_integer, min_integer_what,
+                                     value.integer);
+                });
+      else if (min_integer)
         require(value.integer >= *min_integer, key, [&] {
           return fmt::format("expected an integer >= {} ({}), got {}", *min_integer,
                              min_integer_what, value.integer);

@@ -29,8 +29,8 @@ class KeyChecker {
   // The domain check of one key's value (section_io.hpp's check_section calls it).
   void check_value(std::string_view name, std::string_view path, KeyType type,
                    const NumberDomain& domain, std::optional<std::int64_t> min_integer,
-                   std::string_view min_integer_what, std::string_view what,
-                   const ConfigValue& value) const;
+                   std::optional<std::int64_t> max_integer, std::string_view min_integer_what,
+                   std::string_view what, const ConfigValue& value) const;
 
   const std::string& source() const { return source_; }
 

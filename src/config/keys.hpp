@@ -127,6 +127,13 @@ Key<S> int32_key(std::string name, A access, KeyText text, std::optional<std::in
   return k;
 }
 
+// A count or int32 key with an upper bound too: its domain is [min, max].
+template <class S>
+Key<S> with_max(Key<S> k, std::int64_t max) {
+  k.max_integer = max;
+  return k;
+}
+
 template <class S, class A>
 Key<S> bool_key(std::string name, A access, KeyText text) {
   Key<S> k = key_detail::make<S>(std::move(name), KeyType::boolean, std::move(text));

@@ -54,8 +54,8 @@ void check_section(const Section<S>& section, const S& s, const std::string& pat
     if (!key.applies_to(s)) continue;
     const std::optional<ConfigValue> value = key.get(s);
     if (!value) continue;
-    c.check_value(key.name, path, key.type, key.domain, key.min_integer, key.min_integer_what,
-                  key.message_what(), *value);
+    c.check_value(key.name, path, key.type, key.domain, key.min_integer, key.max_integer,
+                  key.min_integer_what, key.message_what(), *value);
   }
 }
 
@@ -87,7 +87,9 @@ SectionInfo describe_section(const Section<S>& section, const S& defaults = S{})
     k.required = key.required;
     k.choices = key.choices;
     k.default_doc = key.default_doc;
-    if (key.min_integer) {
+    if (key.max_integer) {
+      k.rule = fmt::format("in [{}, {}]", key.min_integer.value_or(0), *key.max_integer);
+    } else if (key.min_integer) {
       k.rule = fmt::format(">= {}", *key.min_integer);
     } else if (key.type == KeyType::number || key.type == KeyType::numbers ||
                key.type == KeyType::point) {

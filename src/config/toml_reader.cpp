@@ -73,9 +73,12 @@ ConfigValue read_toml(std::string_view text, const std::string& source) {
 std::string read_config_text(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw Error(fmt::format("cannot open config file '{}': it is a directory", path));
+    throw Error(fmt::format("{}: is a directory, not a config file", path));
+  if (!std::filesystem::exists(path, ec))
+    throw Error(fmt::format("{}: no such config file (check the path)", path));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("cannot open config file '{}'", path));
+  if (!in)
+    throw Error(fmt::format("{}: cannot open the config file for reading (permission?)", path));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw Error(fmt::format("cannot read config file '{}'", path));

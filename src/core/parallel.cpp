@@ -1,6 +1,10 @@
 #include "core/parallel.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
+
+#include "core/error.hpp"
+#include "core/resources.hpp"
 
 namespace demdfn {
 
@@ -16,6 +20,11 @@ void set_parallel_min(unsigned long items) {
 }
 
 void set_thread_count(int threads) {
+  if (threads < 0 || threads > max_threads())
+    throw Error(
+        fmt::format("threads: expected an integer in [0, {}] (0: all cores; at most 4 x "
+                    "this machine's cores), got {}",
+                    max_threads(), threads));
   if (threads > 0) omp_set_num_threads(threads);
 }
 

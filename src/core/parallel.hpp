@@ -11,6 +11,8 @@ unsigned long parallel_min();
 void set_parallel_min(unsigned long items);
 
 // Sets the number of OpenMP threads; 0 keeps the runtime default (OMP_NUM_THREADS or cores).
+// Throws demdfn::Error beyond max_threads() (core/resources.hpp): thousands of threads do
+// not make a run faster, and the runtime may fail to create them.
 void set_thread_count(int threads);
 int thread_count();
 

@@ -8,11 +8,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <utility>
 
 #include "core/error.hpp"
 #include "dfn/text_input.hpp"
+#include "io/durable_file.hpp"
+#include "io/input_file.hpp"
 
 namespace demdfn {
 
@@ -190,26 +191,49 @@ FractureSet parse_fractures(std::string_view text, FractureFormat format, const 
   return set;
 }
 
+namespace {
+
+// A file that yields no fracture (and no area polygon) is refused, naming the file: it is either
+// all skipped records or not a file of its format, never an empty network passed on silently.
+void require_fractures(const FractureSet& set, const std::string& path, FractureFormat f,
+                       const ImportReport& rep) {
+  if (!set.fractures.empty() || set.domain) return;  // an area file holds a domain only
+  if (rep.skipped > 0 && !rep.skipped_reasons.empty())
+    throw Error(
+        fmt::format("{}: no fracture left: all {} records were skipped as invalid; the "
+                    "first: {}",
+                    path, rep.skipped, rep.skipped_reasons.front()));
+  throw Error(
+      fmt::format("{}: no fracture in the file (it holds no trace record; is it a {} "
+                  "file?)",
+                  path, to_string(f)));
+}
+
+}  // namespace
+
 FractureSet read_fractures(const std::string& path, std::optional<FractureFormat> format,
                            const ImportOptions& options, ImportReport* report) {
+  if (!format || *format != FractureFormat::ogr) check_input_file(path, "fracture file");
   const FractureFormat f = format ? *format : format_from_path(path);
   if (f == FractureFormat::vtp) return parse_fractures("", f, path, options, report);
+  ImportReport local;
+  ImportReport& rep = report ? *report : local;
+  FractureSet set;
   if (f == FractureFormat::shapefile || f == FractureFormat::geopackage ||
       f == FractureFormat::ogr) {
-    ImportReport local;
-    ImportReport& rep = report ? *report : local;
     rep = ImportReport{};
     rep.source = path;
     rep.format = f;
-    FractureSet set = read_ogr(path, f, options, rep);
+    set = read_ogr(path, f, options, rep);
     check_outliers(set, path, options, rep);
     rep.fractures = set.size();
     rep.segments = set.segment_count();
     rep.crs = set.crs;
-    return set;
+  } else {
+    set = parse_fractures(read_text_file(path, "fracture file"), f, path, options, &rep);
   }
-  const std::string text = read_text_file(path);
-  return parse_fractures(text, f, path, options, report);
+  require_fractures(set, path, f, rep);
+  return set;
 }
 
 std::string format_fractures(const FractureSet& set, FractureFormat format) {
@@ -241,12 +265,7 @@ void write_fractures(const FractureSet& set, const std::string& path,
     write_ogr(set, path, f);
     return;
   }
-  const std::string text = format_fractures(set, f);
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw Error(fmt::format("{}: cannot open the file for writing", path));
-  out << text;
-  out.flush();
-  if (!out) throw Error(fmt::format("{}: write error (disk full?)", path));
+  write_file_durably(path, format_fractures(set, f));
 }
 
 }  // namespace demdfn

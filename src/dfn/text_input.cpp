@@ -5,20 +5,14 @@
 
 #include <charconv>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.hpp"
+#include "io/input_file.hpp"
 
 namespace demdfn {
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot open the file for reading (check the path)", path));
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw Error(fmt::format("{}: read error", path));
-  return ss.str();
+std::string read_text_file(const std::string& path, std::string_view what) {
+  return read_input_text(path, what);
 }
 
 std::vector<TextLine> split_lines(std::string_view data) {

@@ -16,8 +16,9 @@ struct TextLine {
   std::size_t number = 0;  // 1-based
 };
 
-// Reads a file into memory; throws demdfn::Error naming the file if it cannot be read.
-std::string read_text_file(const std::string& path);
+// Reads a file into memory; throws demdfn::Error naming the file if it is missing, a
+// directory, empty or unreadable (io/input_file.hpp); `what` names the kind of file.
+std::string read_text_file(const std::string& path, std::string_view what = "text file");
 
 // Splits on LF, CRLF and lone CR; a UTF-8 byte-order mark at the start is dropped.
 std::vector<TextLine> split_lines(std::string_view data);

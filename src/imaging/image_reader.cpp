@@ -3,10 +3,8 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <array>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <mutex>
 #include <opencv2/core.hpp>
 #include <opencv2/core/utils/logger.hpp>
@@ -15,6 +13,7 @@
 
 #include "core/error.hpp"
 #include "imaging/opencv_bridge.hpp"
+#include "io/input_file.hpp"
 
 namespace demdfn {
 
@@ -100,6 +99,12 @@ void header_tiff(const Bytes& b, const std::string& source, ImageHeader& h) {
   if (ifd + 2 + 12 * entries > b.size())
     throw Error(fmt::format("{}: truncated or corrupt TIFF (directory of {} entries cut short)",
                             source, entries));
+  // Strip or tile offsets (273, 324) and byte counts (279, 325): where the image data ends.
+  struct Array {
+    std::uint32_t type = 0, count = 0, field = 0;  // field: the value, or where the values are
+    std::size_t at = 0;                            // where the entry's value field is
+  };
+  Array offsets, counts;
   for (std::size_t e = 0; e < entries; ++e) {
     const std::size_t at = ifd + 2 + 12 * e;
     const std::uint32_t tag = u16(at), type = u16(at + 2);
@@ -108,20 +113,92 @@ void header_tiff(const Bytes& b, const std::string& source, ImageHeader& h) {
     if (tag == 257) h.height = value;
     if (tag == 262) h.photometric = static_cast<int>(value);
     if (tag == 258 && u32(at + 4) == 1) h.bits_per_sample = static_cast<int>(value);
+    if (tag == 273 || tag == 324) offsets = {type, u32(at + 4), u32(at + 8), at + 8};
+    if (tag == 279 || tag == 325) counts = {type, u32(at + 4), u32(at + 8), at + 8};
   }
+  const bool known = offsets.count > 0 && offsets.count == counts.count &&
+                     (offsets.type == 3 || offsets.type == 4) &&
+                     (counts.type == 3 || counts.type == 4);
+  if (!known) return;  // unusual layouts: left to the decoder
+  // The k-th value of an array: in the entry when it fits 4 bytes, else at its offset.
+  auto element = [&](const Array& a, std::size_t k, std::uint64_t& out) {
+    const std::size_t width = a.type == 3 ? 2 : 4;
+    const std::size_t at = a.count * width <= 4 ? a.at + k * width : a.field + k * width;
+    if (at + width > b.size()) return false;
+    out = width == 2 ? u16(at) : u32(at);
+    return true;
+  };
+  std::uint64_t end = 0;
+  for (std::size_t k = 0; k < offsets.count; ++k) {
+    std::uint64_t o = 0, n = 0;
+    if (!element(offsets, k, o) || !element(counts, k, n))
+      throw Error(
+          fmt::format("{}: truncated or corrupt TIFF (the table of its {} data blocks "
+                      "lies beyond the end of the {}-byte file)",
+                      source, offsets.count, b.size()));
+    end = std::max(end, o + n);
+  }
+  h.data_end = static_cast<long long>(end);
 }
 
-Bytes read_file(const std::string& path) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  const fs::file_status st = fs::status(path, ec);
-  if (ec || !fs::exists(st)) throw Error(fmt::format("{}: no such image file", path));
-  if (fs::is_directory(st)) throw Error(fmt::format("{}: is a directory, not an image file", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot open the image file for reading", path));
-  Bytes bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw Error(fmt::format("{}: read error", path));
-  return bytes;
+// True when a PNG's chunks run to its IEND chunk within the bytes.
+bool png_complete(const Bytes& b) {
+  std::size_t i = 8;
+  while (i + 8 <= b.size()) {
+    const std::uint64_t length = be32(b, i);
+    if (b[i + 4] == 'I' && b[i + 5] == 'E' && b[i + 6] == 'N' && b[i + 7] == 'D') return true;
+    i += 12 + length;  // length, type, data, CRC
+  }
+  return false;
+}
+
+// True when a JPEG holds an end-of-image marker after its first scan: in the entropy-coded
+// data a 0xFF byte is followed by 0 or a restart marker, so FF D9 there ends the image. (An
+// EXIF thumbnail's own end marker sits in an APP segment, skipped by its length.)
+bool jpeg_complete(const Bytes& b) {
+  std::size_t i = 2;
+  while (i + 3 < b.size()) {
+    if (b[i] != 0xFF) return false;
+    const std::uint8_t marker = b[i + 1];
+    if (marker == 0xFF) {
+      ++i;
+      continue;
+    }
+    if (marker == 0xD8 || (marker >= 0xD0 && marker <= 0xD7) || marker == 0x01) {
+      i += 2;
+      continue;
+    }
+    if (marker == 0xD9) return false;  // the end before any scan
+    const std::size_t length = be16(b, i + 2);
+    if (marker == 0xDA) {
+      for (std::size_t k = i + 2 + length; k + 1 < b.size(); ++k)
+        if (b[k] == 0xFF && b[k + 1] == 0xD9) return true;
+      return false;
+    }
+    if (length < 2) return false;
+    i += 2 + length;
+  }
+  return false;
+}
+
+// Refuses a file cut short: the decoders fill a truncated JPEG with grey and say so only on
+// stderr, which would give a picture with a false edge where the data stops.
+void check_complete(const Bytes& b, const ImageHeader& h, const std::string& source) {
+  const bool complete = h.format == ImageFileFormat::png ? png_complete(b)
+                        : h.format == ImageFileFormat::jpeg
+                            ? jpeg_complete(b)
+                            : h.data_end < 0 || static_cast<std::size_t>(h.data_end) <= b.size();
+  if (complete) return;
+  if (h.format == ImageFileFormat::tiff)
+    throw Error(
+        fmt::format("{}: truncated TIFF: its image data runs to byte {}, the file has {} "
+                    "bytes",
+                    source, h.data_end, b.size()));
+  throw Error(
+      fmt::format("{}: truncated {}: the file ends before the image does ({} bytes, no "
+                  "{} marker); was the download or copy cut short?",
+                  source, to_string(h.format), b.size(),
+                  h.format == ImageFileFormat::png ? "IEND" : "end-of-image"));
 }
 
 // A WhiteIsZero TIFF (uncompressed, little-endian) whose first two samples are 0 and the
@@ -245,6 +322,7 @@ Raster decode_image(const Bytes& bytes, const std::string& source, const ImageLi
   const ImageHeader header = read_image_header(bytes, source);
   if (header.width >= 0 && header.height >= 0)
     check_size(header.width, header.height, source, limits);
+  check_complete(bytes, header, source);
 
   cv::Mat m = decode_quietly(bytes, decode_flags(header.format));
   if (m.empty())
@@ -292,7 +370,7 @@ Raster decode_image(const Bytes& bytes, const std::string& source, const ImageLi
 }
 
 Raster read_image(const std::string& path, const ImageLimits& limits) {
-  return decode_image(read_file(path), path, limits);
+  return decode_image(read_input_bytes(path, "image file"), path, limits);
 }
 
 namespace {

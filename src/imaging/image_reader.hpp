@@ -3,7 +3,9 @@
 // The file's header is checked before anything is decoded: its format (by signature, not by
 // extension), its size (ImageLimits) and, for TIFF, its photometric interpretation. Every
 // failure throws demdfn::Error naming the file: missing, a directory, empty (0 bytes or a
-// 0 x 0 image), not a PNG/TIFF/JPEG, too large, truncated or corrupt, unsupported sample type.
+// 0 x 0 image), not a PNG/TIFF/JPEG, too large, truncated (a PNG without its IEND chunk, a
+// JPEG without its end-of-image marker, a TIFF whose strips run past the end) or corrupt,
+// unsupported sample type.
 //
 // Samples are returned as a viewer shows them (0 = black): a TIFF that stores WhiteIsZero
 // (photometric interpretation 0, e.g. ImageJ binary masks) is inverted when OpenCV's decoder
@@ -37,6 +39,7 @@ struct ImageHeader {
   long long width = -1, height = -1;  // -1 when the header does not say (decoder decides)
   int photometric = -1;               // TIFF photometric interpretation, -1 if absent
   int bits_per_sample = -1;           // TIFF, one-sample images; -1 if absent
+  long long data_end = -1;            // TIFF: where the last strip or tile ends; -1 unknown
 };
 
 // Parses the header of an image held in memory; `source` names it in messages. Throws for an

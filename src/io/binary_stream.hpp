@@ -42,9 +42,16 @@ class BinaryReader {
   template <class T>
   T value() {
     static_assert(std::is_trivially_copyable_v<T>);
-    T v;
-    take(&v, sizeof(T));
-    return v;
+    if constexpr (std::is_same_v<T, bool>) {
+      const auto byte = value<std::uint8_t>();  // any other byte is no bool
+      if (byte > 1)
+        throw Error("checkpoint: truncated or corrupt data (a flag is neither 0 nor 1)");
+      return byte == 1;
+    } else {
+      T v;
+      take(&v, sizeof(T));
+      return v;
+    }
   }
   template <class T>
   void value(T& v) {
@@ -64,6 +71,14 @@ class BinaryReader {
     if (n > size_ - pos_) throw Error("checkpoint: truncated or corrupt data (string)");
     s.assign(reinterpret_cast<const char*>(data_ + pos_), n);
     pos_ += n;
+  }
+  // A count of items that take at least `min_bytes_each` bytes each: refused when the rest
+  // of the data cannot hold that many (before anything is allocated for them).
+  std::size_t count(std::size_t min_bytes_each) {
+    const auto n = value<std::uint64_t>();
+    if (n > (size_ - pos_) / (min_bytes_each > 0 ? min_bytes_each : 1))
+      throw Error("checkpoint: truncated or corrupt data (a count longer than the file)");
+    return static_cast<std::size_t>(n);
   }
   bool at_end() const { return pos_ == size_; }
 

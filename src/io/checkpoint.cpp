@@ -2,13 +2,11 @@
 
 #include <fmt/core.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-
 #include "core/error.hpp"
 #include "core/hash.hpp"
 #include "io/binary_stream.hpp"
+#include "io/durable_file.hpp"
+#include "io/input_file.hpp"
 
 namespace demdfn {
 
@@ -39,30 +37,23 @@ void write_checkpoint(const std::string& path, const CheckpointHeader& header,
   head.value(header.step);
   head.value<std::uint64_t>(payload.size());
   head.value(checksum(payload));
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("cannot write checkpoint '{}'", tmp));
-    out.write(reinterpret_cast<const char*>(head.bytes().data()),
-              static_cast<std::streamsize>(head.bytes().size()));
-    out.write(reinterpret_cast<const char*>(payload.data()),
-              static_cast<std::streamsize>(payload.size()));
-    out.flush();
-    if (!out) throw Error(fmt::format("writing checkpoint '{}' failed (disk full?)", tmp));
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec)
-    throw Error(fmt::format("cannot move checkpoint into place '{}': {}", path, ec.message()));
+  const auto view = [](const std::vector<unsigned char>& b) {
+    return std::string_view(reinterpret_cast<const char*>(b.data()), b.size());
+  };
+  write_file_durably(path, {view(head.bytes()), view(payload)});
 }
 
 std::vector<unsigned char> read_checkpoint(const std::string& path,
                                            std::uint64_t expected_fingerprint,
                                            CheckpointHeader* header_out) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("cannot open checkpoint '{}'", path));
-  std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)),
-                                   std::istreambuf_iterator<char>());
+  return parse_checkpoint(read_input_bytes(path, "checkpoint file"), path, expected_fingerprint,
+                          header_out);
+}
+
+std::vector<unsigned char> parse_checkpoint(const std::vector<unsigned char>& bytes,
+                                            const std::string& path,
+                                            std::uint64_t expected_fingerprint,
+                                            CheckpointHeader* header_out) {
   constexpr std::size_t head_size = 8 + 4 + 8 + 8 + 8 + 8;
   if (bytes.size() < head_size)
     throw Error(fmt::format("checkpoint '{}' is truncated ({} bytes, header needs {})", path,

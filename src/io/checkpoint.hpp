@@ -1,7 +1,8 @@
-// Checkpoint files: a versioned, checksummed container written atomically (to a temporary
-// file in the same folder, flushed, then renamed over the old one), so a crash never leaves
-// a half-written checkpoint. Reading refuses a wrong magic, version, size, checksum or
-// config fingerprint with a message saying which.
+// Checkpoint files: a versioned, checksummed container written durably (to a temporary file
+// in the same folder, flushed to the disk, renamed over the old one, the folder flushed:
+// io/durable_file.hpp), so neither a crash nor a power cut leaves a half-written checkpoint.
+// Reading refuses a wrong magic, version, size, checksum or config fingerprint with a message
+// saying which.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -25,6 +26,12 @@ void write_checkpoint(const std::string& path, const CheckpointHeader& header,
 std::vector<unsigned char> read_checkpoint(const std::string& path,
                                            std::uint64_t expected_fingerprint,
                                            CheckpointHeader* header = nullptr);
+
+// The same checks on the bytes of a checkpoint held in memory; `source` names it in messages.
+std::vector<unsigned char> parse_checkpoint(const std::vector<unsigned char>& bytes,
+                                            const std::string& source,
+                                            std::uint64_t expected_fingerprint,
+                                            CheckpointHeader* header = nullptr);
 
 std::uint64_t fingerprint(const std::string& text);
 

@@ -4,18 +4,28 @@
 
 #include "core/error.hpp"
 #include "io/csv_writer.hpp"
+#include "io/durable_file.hpp"
 
 namespace demdfn {
 
-void write_json(const std::filesystem::path& path, const nlohmann::json& value) {
-  std::string text;
+namespace {
+
+std::string json_text(const std::filesystem::path& path, const nlohmann::json& value) {
   try {
-    text = value.dump(2);
+    return value.dump(2) + '\n';
   } catch (const nlohmann::json::exception& ex) {
     throw Error(fmt::format("cannot write '{}': {}", path.string(), ex.what()));
   }
-  text += '\n';
-  write_text_file(path, text);
+}
+
+}  // namespace
+
+void write_json(const std::filesystem::path& path, const nlohmann::json& value) {
+  write_text_file(path, json_text(path, value));
+}
+
+void write_json_durably(const std::filesystem::path& path, const nlohmann::json& value) {
+  write_file_durably(path, json_text(path, value));
 }
 
 }  // namespace demdfn

@@ -22,8 +22,10 @@
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/csv_writer.hpp"
+#include "io/durable_file.hpp"
 #include "io/vtk_writer.hpp"
 #include "job/image_entries.hpp"
+#include "job/run_check.hpp"
 #include "job/run_state.hpp"
 #include "lab/lab_test.hpp"
 #include "measure/contact_counting.hpp"
@@ -143,7 +145,7 @@ struct Job : RunState {
   // Writes the contact state of a measurement stage into stages/<name>/.
   void save_stage(const StageParams& stage, const Model& state, const CurveRow& row) const {
     const fs::path dir = out / "stages" / stage.name;
-    fs::create_directories(dir);
+    make_output_folder(dir, "stage folder");
     if (config.output.state_files) write_stage_state(dir, state);
     nlohmann::json j = {{"name", stage.name},
                         {"at", std::string(name_of(stage.kind))},
@@ -231,7 +233,9 @@ struct Job : RunState {
 
   void write_frame() { write_vtk_frame(out, model, contact_counts(model), series); }
 
-  void write_final_outputs(double wall_seconds) const {
+  // Every output of a finished run but the summary, which is returned: written last
+  // (commit_summary), it marks the folder complete.
+  nlohmann::json write_final_outputs(double wall_seconds) const {
     if (config.output.state_files) {
       const auto counts = contact_counts(model);
       write_particles_csv(out / "particles.csv", model, counts);
@@ -280,7 +284,14 @@ struct Job : RunState {
     summary["wall_seconds"] = wall_seconds;
     summary["threads"] = thread_count();
     summary["state_hash"] = fmt::format("{:016x}", model.state_hash());
-    write_json(out / "summary.json", summary);
+    return summary;
+  }
+
+  // Flushes every file of the folder to the disk, then writes summary.json durably: after a
+  // power cut, a folder with a summary holds every output whole (docs/outputs.md).
+  void commit_summary(const nlohmann::json& summary) const {
+    sync_tree(out);
+    write_json_durably(out / "summary.json", summary);
   }
 };
 
@@ -380,13 +391,14 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
   }
   job.sample_apertures(job.model, true);
   if (job.lab) job.lab->finish(job.model, on_stage);
-  job.write_final_outputs(wall);
+  const nlohmann::json summary = job.write_final_outputs(wall);
   if (job.config.output.state_files) {
     job.save_checkpoint();  // the final state, for measurements on the saved state
   } else {
     std::error_code ec;
     fs::remove(job.out / kCheckpointFile, ec);
   }
+  job.commit_summary(summary);
   log.line(fmt::format("finished at step {} in {:.3g} s; state hash {:016x}", result.steps, wall,
                        result.state_hash));
   return result;
@@ -399,14 +411,12 @@ void apply_threads(const RunJobOptions& options, const Config& config) {
 }  // namespace
 
 RunJobResult run_job(const Config& config, const RunJobOptions& options) {
-  std::error_code ec;
-  fs::create_directories(options.out, ec);
-  if (ec)
-    throw Error(
-        fmt::format("cannot create output folder '{}': {}", options.out.string(), ec.message()));
+  check_run(config, false);  // before anything is written (the fractures are built below)
   apply_threads(options, config);
+  make_output_folder(options.out);
+  std::error_code ec;
   Job job(config, options.out);
-  write_text_file(job.out / kConfigFile, job.config_text);
+  write_file_durably(job.out / kConfigFile, job.config_text);
   fs::remove(job.out / "log.txt", ec);
   fs::remove(job.out / kCheckpointFile, ec);
   fs::remove(job.out / "summary.json", ec);  // written again when this run finishes

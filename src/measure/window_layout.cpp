@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "core/resources.hpp"
 
 namespace demdfn {
 
@@ -43,6 +44,31 @@ std::vector<Vec2> grid_phases(std::size_t count) {
   return out;
 }
 
+namespace {
+
+// Bytes per window at a map's peak: the layout's flags, the map's values and tallies, the
+// inversion's raster cell and the output rows, with headroom.
+constexpr double kBytesPerWindow = 512.0;
+
+// The grid's size before it is allocated: beyond the memory limit (core/resources.hpp), or
+// beyond what an int counts, it is refused with the estimate.
+void require_window_grid(const Box& box, double spacing, double row_spacing) {
+  const double nx = std::ceil(box.width() / spacing) + 1.0;
+  const double ny = std::ceil(box.height() / row_spacing) + 1.0;
+  const double windows = nx * ny;
+  const std::string detail =
+      fmt::format("{} x {} windows of spacing {} m", format_count(nx), format_count(ny), spacing);
+  const std::string advice = "use a larger window spacing (or window)";
+  if (!(nx < 1e9 && ny < 1e9 && windows < 2e9))
+    throw ResourceError(fmt::format("the window grid would hold {} ({} windows), more than a "
+                                    "map can index; {}",
+                                    detail, format_count(windows), advice),
+                        windows * kBytesPerWindow, memory_limit());
+  require_memory("the window grid", windows * kBytesPerWindow, detail, advice);
+}
+
+}  // namespace
+
 WindowLayout grid_layout(const Domain& sample, const WindowLayoutOptions& options) {
   if (!(options.radius > 0.0)) throw Error("window layout: radius must be positive");
   const double spacing = options.spacing > 0.0 ? options.spacing : 2.0 * options.radius;
@@ -53,6 +79,13 @@ WindowLayout grid_layout(const Domain& sample, const WindowLayoutOptions& option
                             options.phase.x, options.phase.y));
   const bool hex = options.kind == LayoutKind::hexagonal;
   const Box box = sample.bounds();
+  if (!(2.0 * options.radius <= std::max(box.width(), box.height())))
+    throw Error(
+        fmt::format("window layout: the window radius R_w = {} m is too large for the "
+                    "{} x {} m sample: a window must fit in it (2 R_w <= its longer "
+                    "side)",
+                    options.radius, box.width(), box.height()));
+  require_window_grid(box, spacing, hex ? 0.5 * std::sqrt(3.0) * spacing : spacing);
   WindowLayout l;
   l.kind = options.kind;
   l.phase = options.phase;

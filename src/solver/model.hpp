@@ -160,6 +160,8 @@ class Model {
   void move_particles();
   void move_walls();
   void record_breaks();
+  // Refuses a loaded state that breaks the model's invariants (model_state.cpp).
+  void check_loaded() const;
 
   // Index masks of the per-item constants (core/uniform_array.hpp): 0 where every bond or
   // contact holds the same bits. Not part of the state: found again after a load or

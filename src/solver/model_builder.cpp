@@ -7,6 +7,7 @@
 
 #include "bonds/bond_builder.hpp"
 #include "core/error.hpp"
+#include "solver/model_estimate.hpp"
 #include "solver/relaxed_packing.hpp"
 #include "solver/time_step.hpp"
 
@@ -41,6 +42,7 @@ void apply_grips(Model& model, const std::vector<GripParams>& grips) {
 }
 
 Model build_model(const ModelParams& config, BuildReport* report) {
+  require_model_fits(estimate_model(config), config, "");
   const Packing packing = make_packing(config.sample, config.packing);
   if (packing.size() == 0) throw Error("build: the packing holds no particle");
   Model m;

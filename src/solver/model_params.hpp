@@ -42,7 +42,8 @@ struct SolverParams {
   double safety = 0.8;                 // fraction of the critical time step
   std::optional<double> time_step;     // s; absent: automatic
   double skin = 0.1;                   // neighbour-list skin as a fraction of the mean radius
-  int threads = 0;                     // 0: OpenMP default
+  int threads = 0;                     // 0: OpenMP default; at most kThreadBound
+  std::optional<double> memory_limit;  // bytes; absent: 3/4 of the machine's (core/resources)
   bool density_scaling = false;        // scale masses so that the time step is `time_step`
   std::uint64_t guard_interval = 100;  // steps between divergence checks
 

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/rng.hpp"
+#include "particles/packing_estimate.hpp"
 #include "solver/model.hpp"
 
 namespace demdfn {
@@ -18,12 +19,7 @@ Packing polydisperse_packing(const SampleParams& s, double mean_radius, double r
   require_room(s, r_max);
   const double w = sample_width(s), h = sample_height(s);
   const bool disc = s.shape == SampleParams::Shape::disc;
-  const double area = disc ? std::numbers::pi * 0.25 * s.diameter * s.diameter : w * h;
-  // Target solid fraction of a dense random 2D packing of moderately polydisperse disks.
-  constexpr double solid_fraction = 0.83;
-  const double mean_r2 = (r_min * r_min + r_min * r_max + r_max * r_max) / 3.0;
-  const auto count = static_cast<std::size_t>(
-      std::max(1.0, std::floor(solid_fraction * area / (std::numbers::pi * mean_r2))));
+  const std::size_t count = polydisperse_count(sample_area(s), mean_radius, ratio);
 
   Rng rng(seed);
   Model m;

@@ -83,7 +83,7 @@ std::vector<OptimalWindowRow> parse_optimal_windows(const std::string& text,
 }
 
 std::vector<OptimalWindowRow> read_optimal_windows(const std::string& path) {
-  return parse_optimal_windows(read_text_file(path), path);
+  return parse_optimal_windows(read_text_file(path, "window table file"), path);
 }
 
 Recommendation recommend_window(const std::vector<OptimalWindowRow>& table,
