@@ -40,16 +40,18 @@ CommandResult run_demdfn(const std::string& args, const std::string& dir) {
   return r;
 }
 
+// Each test has its own folder (images, command log, outputs): ctest runs the tests of this
+// suite as separate processes at the same time.
 class FromImageCli : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    dir_ = imaging_test::output_dir("cli");
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = imaging_test::output_dir(std::string("cli_") + info->name());
     write_example_images(dir_);
   }
-  static std::string dir_;
+  std::string dir_;
   std::string image() const { return (fs::path(dir_) / "case1_crossed.png").string(); }
 };
-std::string FromImageCli::dir_;
 
 TEST_F(FromImageCli, WritesTheDfnReportAndPictures) {
   const std::string out = (fs::path(dir_) / "case1_out").string();

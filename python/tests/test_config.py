@@ -82,7 +82,7 @@ def test_values_of_no_toml_type_and_bad_documents():
     with pytest.raises(demdfn.ConfigError, match="invalid TOML") as e:
         demdfn.Config.from_toml("[sample\nwidth = 1", "broken.toml")
     assert e.value.line == 1
-    with pytest.raises(demdfn.Error, match="cannot open config file"):
+    with pytest.raises(demdfn.Error, match="no such config file"):
         demdfn.Config.from_file("/nonexistent/x.toml")
     with pytest.raises(TypeError):
         demdfn.load_config(3)

@@ -64,7 +64,7 @@ hex.toml:2:9: sample.shape: expected one of "rectangle", "disc", got "square"
 hex.toml:4:6: wall[0].p2: a wall needs two distinct end points: p2 equals p1 = [0, 0.1]
 hex.toml:9:10: dfn[0].length: must be > 0
 hex.toml:3:8: invalid TOML: Error while parsing key-value pair: expected '=', saw '0'
-cannot open config file 'run.toml'
+run.toml: no such config file (check the path)
 ```
 
 The position is that of the offending value (or key, for unknown keys; or table header, for
