@@ -15,7 +15,8 @@
 
 namespace demdfn {
 
-// Reads and parses a file; a file that cannot be read gives "cannot open config file 'X'".
+// Reads and parses a file; a file that cannot be read gives an error naming it
+// (read_config_text, toml_reader.hpp).
 Config load_config_file(const std::string& path);
 
 // Parses TOML text; `source_name` is used in messages and stored in Config::source.

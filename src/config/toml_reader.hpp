@@ -12,7 +12,8 @@ namespace demdfn {
 // The document's root table; `source` names the text in messages.
 ConfigValue read_toml(std::string_view text, const std::string& source);
 
-// The text of a file; "cannot open config file 'X'" (or "...: it is a directory") otherwise.
+// The text of a file; otherwise an error naming it: "X: no such config file (check the path)",
+// "X: is a directory, not a config file", or that it cannot be opened or read.
 std::string read_config_text(const std::string& path);
 
 }  // namespace demdfn
