@@ -27,34 +27,8 @@ for p in ${DEMDFN_BENCH_PATHS:-avx2 avx512}; do
   fi
 done
 [ -n "$paths" ] || { echo "no kernel path to run" >&2; exit 1; }
-# The study writes the model's config (and runs it once: a warm-up).
-echo "writing the study model (demdfn study single-crack --lengths 0.03 --angles 30) ..." >&2
-"$build/demdfn" study single-crack --lengths 0.03 --angles 30 -j 1 -q --out "$tmp/study" >/dev/null
-config=$(ls "$tmp"/study/models/*/config.toml)
-for round in $(seq 1 "$rounds"); do
-  for p in $paths; do
-    echo "round $round of $rounds, $p: the study model, then the bare step ..." >&2
-    load=$(cut -d' ' -f1 /proc/loadavg)
-    start=$(date +%s.%N)
-    DEMDFN_ISA=$p "$build/demdfn" run "$config" --out "$tmp/run" --threads 1 -q >/dev/null
-    end=$(date +%s.%N)
-    DEMDFN_ISA=$p "$build/bench/demdfn_bench" --benchmark_filter='BM_PaperModelBonded/1/' \
-      --benchmark_format=json --benchmark_out="$tmp/bare.json" --benchmark_out_format=json >/dev/null
-    python3 - "$tmp/run/log.txt" "$tmp/bare.json" "$p" "$round" "$load" \
-      "$(python3 -c "print($end - $start)")" >>"$tmp/rows.txt" <<'PY'
-import json, re, sys
-log, bare, isa, rnd, load, whole = sys.argv[1:7]
-line = [l for l in open(log) if l.startswith("time per step")][-1]
-m = re.search(r"time per step: ([0-9.]+) ms, of which ([0-9.]+) ms in the step .* and ([-0-9.]+) ms "
-              r"outside it \((\d+) steps\)", line)
-loop, in_step, outside, steps = float(m[1]), float(m[2]), float(m[3]), int(m[4])
-b = [x for x in json.load(open(bare))["benchmarks"] if x["name"].startswith("BM_PaperModelBonded/1/")][0]
-assert b["label"] == isa
-bare_ms = b["real_time"]  # ms per step (the benchmark's unit)
-print(isa, rnd, load, steps, 1e3 * float(whole) / steps, loop, in_step, outside, bare_ms)
-PY
-  done
-done
+# Writes real_run.csv from the rows so far (after each round: a run cut short keeps its rows).
+write_results() {
 python3 - "$results/real_run.csv" "$tmp/rows.txt" <<'PY'
 import csv, datetime, statistics, sys
 out, rows_file = sys.argv[1:3]
@@ -87,3 +61,34 @@ for r in rows:
               f"(in the step {r['in_step_ms']}), bare step {r['bare_step_ms']}: loop/bare "
               f"{r['loop_over_bare']}, whole/bare {r['whole_over_bare']} (load {r['load_1min']})")
 PY
+}
+
+# The study writes the model's config (and runs it once: a warm-up).
+echo "writing the study model (demdfn study single-crack --lengths 0.03 --angles 30) ..." >&2
+"$build/demdfn" study single-crack --lengths 0.03 --angles 30 -j 1 -q --out "$tmp/study" >/dev/null
+config=$(ls "$tmp"/study/models/*/config.toml)
+for round in $(seq 1 "$rounds"); do
+  for p in $paths; do
+    echo "round $round of $rounds, $p: the study model, then the bare step ..." >&2
+    load=$(cut -d' ' -f1 /proc/loadavg)
+    start=$(date +%s.%N)
+    DEMDFN_ISA=$p "$build/demdfn" run "$config" --out "$tmp/run" --threads 1 -q >/dev/null
+    end=$(date +%s.%N)
+    DEMDFN_ISA=$p "$build/bench/demdfn_bench" --benchmark_filter='BM_PaperModelBonded/1/' \
+      --benchmark_format=json --benchmark_out="$tmp/bare.json" --benchmark_out_format=json >/dev/null
+    python3 - "$tmp/run/log.txt" "$tmp/bare.json" "$p" "$round" "$load" \
+      "$(python3 -c "print($end - $start)")" >>"$tmp/rows.txt" <<'PY'
+import json, re, sys
+log, bare, isa, rnd, load, whole = sys.argv[1:7]
+line = [l for l in open(log) if l.startswith("time per step")][-1]
+m = re.search(r"time per step: ([0-9.]+) ms, of which ([0-9.]+) ms in the step .* and ([-0-9.]+) ms "
+              r"outside it \((\d+) steps\)", line)
+loop, in_step, outside, steps = float(m[1]), float(m[2]), float(m[3]), int(m[4])
+b = [x for x in json.load(open(bare))["benchmarks"] if x["name"].startswith("BM_PaperModelBonded/1/")][0]
+assert b["label"] == isa
+bare_ms = b["real_time"]  # ms per step (the benchmark's unit)
+print(isa, rnd, load, steps, 1e3 * float(whole) / steps, loop, in_step, outside, bare_ms)
+PY
+  done
+  write_results
+done
