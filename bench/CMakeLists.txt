@@ -10,6 +10,11 @@ target_link_libraries(demdfn_bench_dfn PRIVATE demdfn::lib benchmark::benchmark 
 # particle-step, against a triad and the peak arithmetic measured in the same run.
 add_executable(demdfn_roofline roofline.cpp machine_limits.cpp)
 target_link_libraries(demdfn_roofline PRIVATE demdfn::lib demdfn_warnings)
+# Its peak-arithmetic loops are compiled per path by target attributes, which GCC cannot
+# inline into from a -march=native baseline (DEMDFN_NATIVE): this file keeps the portable one.
+if(DEMDFN_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set_source_files_properties(machine_limits.cpp PROPERTIES COMPILE_OPTIONS "-march=x86-64")
+endif()
 
 # Grid phases a window sweep needs, and its cost against earlier versions' sweep, on the crack
 # models of a study run with --keep-states (docs/coordination.md, "Grid phases").
