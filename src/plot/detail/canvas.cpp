@@ -349,9 +349,12 @@ void Canvas::blend_mask(const cv::Mat& mask, int x, int y, Rgb c) {
   }
 }
 
-void Canvas::save_png(const std::string& path) const {
+namespace {
+
+// Encodes a BGR picture as PNG and writes it to `path`; errors name the file.
+void write_png(const cv::Mat& picture, const std::string& path) {
   std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", img_, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6}))
+  if (!cv::imencode(".png", picture, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6}))
     throw Error(fmt::format("cannot encode the figure for '{}' as PNG", path));
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) throw Error(fmt::format("cannot write figure '{}': {}", path, std::strerror(errno)));
@@ -359,6 +362,12 @@ void Canvas::save_png(const std::string& path) const {
             static_cast<std::streamsize>(bytes.size()));
   out.close();
   if (!out) throw Error(fmt::format("cannot write figure '{}': write failed", path));
+}
+
+}  // namespace
+
+void Canvas::save_png(const std::string& path) const {
+  write_png(img_, path);
 }
 
 void save_png_row(const std::vector<std::string>& pictures, const std::string& path, int gap) {
@@ -377,14 +386,7 @@ void save_png_row(const std::vector<std::string>& pictures, const std::string& p
     m.copyTo(row(cv::Rect(x, 0, m.cols, m.rows)));
     x += m.cols + gap;
   }
-  std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", row, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6}))
-    throw Error(fmt::format("cannot encode the figure for '{}' as PNG", path));
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw Error(fmt::format("cannot write figure '{}'", path));
+  write_png(row, path);
 }
 
 }  // namespace demdfn::plot::detail
