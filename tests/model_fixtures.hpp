@@ -1,6 +1,9 @@
 // Small models shared by the physics tests.
 #pragma once
 #include <cmath>
+#include <set>
+#include <utility>
+#include <vector>
 
 #include "config/config.hpp"
 #include "solver/model.hpp"
@@ -35,6 +38,30 @@ inline Model two_bonded_disks(double r, double kn, double ks, double sigma_c, do
   m.skin = 0.1 * r;
   m.time_step = 1e-9;
   return m;
+}
+
+// Every unbonded pair (a < b) closer than r_a + r_b + skin, by brute force: the contact
+// list's candidates, in its order.
+inline std::vector<std::pair<int, int>> unbonded_candidates(const Model& m) {
+  std::set<std::pair<int, int>> bonded;
+  for (std::size_t k = 0; k < m.bonds.size(); ++k)
+    if (m.bonds.state[k] == BondState::intact) bonded.insert({m.bonds.i[k], m.bonds.j[k]});
+  std::vector<std::pair<int, int>> brute;
+  const auto& P = m.particles;
+  for (int a = 0; a < static_cast<int>(P.size()); ++a)
+    for (int b = a + 1; b < static_cast<int>(P.size()); ++b)
+      if (std::hypot(P.x[b] - P.x[a], P.y[b] - P.y[a]) < P.radius[a] + P.radius[b] + m.skin &&
+          !bonded.count({a, b}))
+        brute.emplace_back(a, b);
+  return brute;
+}
+
+// The pairs of the model's contact list, in its order.
+inline std::vector<std::pair<int, int>> listed_contacts(const Model& m) {
+  std::vector<std::pair<int, int>> listed;
+  for (std::size_t k = 0; k < m.contacts.size(); ++k)
+    listed.emplace_back(m.contacts.i[k], m.contacts.j[k]);
+  return listed;
 }
 
 // A [[dfn]] entry of one crack of `length` (m) at `dip` degrees, centred in the sample.

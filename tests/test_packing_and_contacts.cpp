@@ -135,19 +135,8 @@ TEST(ContactList, UnbondedCandidatesEqualBruteForceAfterRebuild) {
   // Break a third of the bonds by hand: those pairs must come back as contact candidates.
   for (std::size_t k = 0; k < m.bonds.size(); k += 3) m.bonds.state[k] = BondState::broken_tension;
   m.rebuild_contacts();
-  std::set<std::pair<int, int>> bonded;
-  for (std::size_t k = 0; k < m.bonds.size(); ++k)
-    if (m.bonds.state[k] == BondState::intact) bonded.insert({m.bonds.i[k], m.bonds.j[k]});
-  std::vector<std::pair<int, int>> brute, listed;
-  const auto& P = m.particles;
-  for (int a = 0; a < static_cast<int>(P.size()); ++a)
-    for (int b = a + 1; b < static_cast<int>(P.size()); ++b)
-      if (std::hypot(P.x[b] - P.x[a], P.y[b] - P.y[a]) < P.radius[a] + P.radius[b] + m.skin &&
-          !bonded.count({a, b}))
-        brute.emplace_back(a, b);
-  for (std::size_t k = 0; k < m.contacts.size(); ++k)
-    listed.emplace_back(m.contacts.i[k], m.contacts.j[k]);
-  EXPECT_EQ(listed, brute);
+  const std::vector<std::pair<int, int>> listed = testing::listed_contacts(m);
+  EXPECT_EQ(listed, testing::unbonded_candidates(m));
   EXPECT_GT(listed.size(), m.bonds.size() / 4);
 }
 

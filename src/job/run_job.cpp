@@ -38,7 +38,6 @@
 #include "output/state_tables.hpp"
 #include "solver/model_builder.hpp"
 #include "solver/runner.hpp"
-#include "solver/time_step.hpp"
 
 namespace demdfn {
 

@@ -9,7 +9,6 @@
 #include "io/checkpoint.hpp"
 #include "job/image_entries.hpp"
 #include "solver/runner.hpp"
-#include "solver/time_step.hpp"
 
 namespace demdfn {
 
@@ -30,21 +29,14 @@ void RunState::build_fracture_set(const ImageFractureBuilder& images) {
 }
 
 void RunState::build_run(const ImageFractureBuilder& images) {
-  model = build_model(config, &build);
-  if (!config.dfn.empty()) {
-    build_fracture_set(images);
-    coupling = couple_fractures(model, fractures, CouplingOptions{});
-  }
-  if (!lab) return;
-  lab->set_up(model);
-  model.rebuild_contacts();
-  if (build.automatic_time_step) {
-    const CriticalStep crit = critical_time_step(model);
-    build.critical_time_step = crit.time_step;
-    build.critical_particle = crit.particle;
-    build.critical_rotational = crit.rotational;
-    model.time_step = config.solver.safety * crit.time_step;
-  }
+  BuildSteps steps;
+  if (!config.dfn.empty())
+    steps.insert = [&](Model& m) {
+      build_fracture_set(images);
+      coupling = couple_fractures(m, fractures, CouplingOptions{});
+    };
+  if (lab) steps.boundary = [&](Model& m) { lab->set_up(m); };
+  model = build_model(config, &build, steps);
 }
 
 void RunState::save(BinaryWriter& w) const {

@@ -36,8 +36,7 @@ struct RunState {
   Domain sample_domain() const;
   // The fracture set of the [[dfn]] entries (image entries through `images`).
   void build_fracture_set(const ImageFractureBuilder& images);
-  // Builds the model, inserts the fractures and sets up the test (its platens may lower the
-  // critical time step).
+  // Builds the model with the fractures inserted and the test set up (build_model's steps).
   void build_run(const ImageFractureBuilder& images);
 
   // The model, the build report, the test and the coupling (the head of a run's checkpoint).

@@ -207,7 +207,6 @@ void LabTest::set_up(Model& m) {
   x0_ = P.x;
   y0_ = P.y;
   start_step_ = m.step_count;
-  m.request_rebuild();
   drive(m);
 }
 

@@ -81,6 +81,15 @@ double Model::touch_distance(std::int32_t a, std::int32_t b, std::int64_t bond) 
   return bonds.touch_distance(particles.radius[a] + particles.radius[b], bond);
 }
 
+void Model::set_disk(std::size_t k, double r, double m) {
+  particles.radius[k] = r;
+  particles.mass[k] = m;
+  particles.inertia[k] = 0.5 * particles.mass[k] * r * r;
+  particles.inv_mass[k] = 1.0 / particles.mass[k];
+  particles.inv_inertia[k] = 1.0 / particles.inertia[k];
+  request_rebuild();
+}
+
 double Model::mean_radius() const {
   return demdfn::mean_radius(particles);
 }
@@ -178,6 +187,7 @@ void Model::rebuild_contacts() {
   x_ref_ = particles.x;
   y_ref_ = particles.y;
   for (Wall& w : walls) w.moved_since_rebuild = {};
+  walls_listed_ = walls.size();
   max_displacement_ = 0.0;
   rebuild_needed_ = false;
   ++rebuild_count_;
@@ -391,7 +401,7 @@ void Model::lap(StepStage stage) {
 
 void Model::compute_forces() {
   if (timing_stages_) lap_start_ = std::chrono::steady_clock::now();
-  if (rebuild_needed_) rebuild_contacts();
+  if (rebuild_needed_ || walls.size() != walls_listed_) rebuild_contacts();
   lap(StepStage::rebuild);
   bond_forces();
   lap(StepStage::bonds);

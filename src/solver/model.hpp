@@ -86,13 +86,16 @@ class Model {
   void run(std::uint64_t n);
   void step();
 
-  // Forces the contact lists to be rebuilt before the next force evaluation; also call it
-  // after editing per-item constants (radii, masses, bond or contact stiffnesses and limits,
-  // the disks a grip holds), which the step reads through masks found at each rebuild.
+  // Derived data (the contact lists, the masks of the per-item constants, the grips' disks)
+  // is kept up to date by the model: walls or grips added or removed are noticed at the next
+  // step, and the edits below mark what they change. Code that moves disks by hand (not by a
+  // step) calls request_rebuild(), so that the lists are found again before the next step.
   void request_rebuild() {
     rebuild_needed_ = true;
     masks_.valid = false;
   }
+  // Gives disk k the radius r and the mass m (inertia m r^2 / 2).
+  void set_disk(std::size_t k, double r, double m);
   // Rebuilds contact lists now (called by step() when needed; public for measurements).
   void rebuild_contacts();
   // Computes forces for the current positions without moving anything.
@@ -189,6 +192,7 @@ class Model {
 
   bool rebuild_needed_ = true;
   std::size_t rebuild_count_ = 0;
+  std::size_t walls_listed_ = 0;  // walls when the lists were last built (not saved: derived)
   Column<double> x_ref_, y_ref_;  // positions at the last rebuild
   double max_displacement_ = 0.0;
   double last_max_step_ratio_ = 0.0;

@@ -41,7 +41,19 @@ void apply_grips(Model& model, const std::vector<GripParams>& grips) {
   }
 }
 
-Model build_model(const ModelParams& config, BuildReport* report) {
+namespace {
+
+// The critical step of the model as it stands, into the report.
+void record_critical_step(const Model& m, BuildReport& r) {
+  const CriticalStep crit = critical_time_step(m);
+  r.critical_time_step = crit.time_step;
+  r.critical_particle = crit.particle;
+  r.critical_rotational = crit.rotational;
+}
+
+}  // namespace
+
+Model build_model(const ModelParams& config, BuildReport* report, const BuildSteps& steps) {
   require_model_fits(estimate_model(config), config, "");
   const Packing packing = make_packing(config.sample, config.packing);
   if (packing.size() == 0) throw Error("build: the packing holds no particle");
@@ -71,17 +83,24 @@ Model build_model(const ModelParams& config, BuildReport* report) {
   m.rebuild_contacts();
 
   BuildReport r;
-  const CriticalStep crit = critical_time_step(m);
-  r.critical_time_step = crit.time_step;
-  r.critical_particle = crit.particle;
-  r.critical_rotational = crit.rotational;
+  record_critical_step(m, r);
   if (config.solver.time_step) {
     r.automatic_time_step = false;
     m.time_step = *config.solver.time_step;
     if (config.solver.density_scaling)
       r.density_scaling_factor = apply_density_scaling(m, m.time_step, config.solver.safety);
   } else {
-    m.time_step = config.solver.safety * crit.time_step;
+    m.time_step = config.solver.safety * r.critical_time_step;
+  }
+  if (steps.insert) steps.insert(m);
+  if (steps.boundary) {
+    steps.boundary(m);
+    // The platens' contacts stiffen the disks they touch: the step is found again with them.
+    m.rebuild_contacts();
+    if (r.automatic_time_step) {
+      record_critical_step(m, r);
+      m.time_step = config.solver.safety * r.critical_time_step;
+    }
   }
   if (report) *report = r;
   return m;

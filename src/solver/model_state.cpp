@@ -114,6 +114,7 @@ void Model::load(BinaryReader& in) {
   in.value(rebuild_needed_), in.value(rebuild_count_);
   in.vector(x_ref_), in.vector(y_ref_);
   in.value(max_displacement_), in.value(last_max_step_ratio_), in.value(broken_this_step_);
+  walls_listed_ = walls.size();  // the wall contacts were saved with the walls
   check_loaded();
 }
 

@@ -67,11 +67,7 @@ Packing polydisperse_packing(const SampleParams& s, double mean_radius, double r
   auto set_radii = [&](double scale) {
     for (std::size_t k = 0; k < count; ++k) {
       const double r = final_r[k] * scale;
-      m.particles.radius[k] = r;
-      m.particles.mass[k] = 1000.0 * std::numbers::pi * r * r;
-      m.particles.inertia[k] = 0.5 * m.particles.mass[k] * r * r;
-      m.particles.inv_mass[k] = 1.0 / m.particles.mass[k];
-      m.particles.inv_inertia[k] = 1.0 / m.particles.inertia[k];
+      m.set_disk(k, r, 1000.0 * std::numbers::pi * r * r);
     }
   };
   set_radii(1.0);
@@ -81,7 +77,6 @@ Packing polydisperse_packing(const SampleParams& s, double mean_radius, double r
   const int stages = 40;
   for (int stage = 0; stage <= stages; ++stage) {
     set_radii(0.5 + 0.5 * stage / stages);
-    m.request_rebuild();
     m.run(stage == stages ? 2000 : 150);
     for (std::size_t k = 0; k < count; ++k)
       m.particles.vx[k] = m.particles.vy[k] = m.particles.omega[k] = 0.0;
