@@ -45,7 +45,7 @@ std::unique_ptr<Model> hex_model(int nx, int ny) {
 void reset(Model& m) {
   std::fill(m.bonds.state.begin(), m.bonds.state.end(), BondState::intact);
   std::fill(m.particles.type.begin(), m.particles.type.end(), ParticleType::regular);
-  m.joint_pairs.clear();
+  m.joints.clear();
 }
 
 Model& big_model() {

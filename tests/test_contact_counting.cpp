@@ -23,8 +23,7 @@ void add_bond(Model& m, std::int32_t a, std::int32_t b, BondState state) {
 }
 
 void add_joint(Model& m, std::int32_t a, std::int32_t b) {
-  m.joint_pairs.push_back(Model::pair_key(a, b));
-  std::sort(m.joint_pairs.begin(), m.joint_pairs.end());
+  m.joints.add({Model::pair_key(a, b)});
 }
 
 // Coordinates are dyadic so that every distance below is exact in binary.
@@ -180,7 +179,7 @@ struct BruteForce {
         ++intact[m.bonds.i[k]][m.bonds.j[k]];
         ++intact[m.bonds.j[k]][m.bonds.i[k]];
       }
-    for (std::uint64_t key : m.joint_pairs) joints.insert(key);
+    for (std::uint64_t key : m.joints.keys()) joints.insert(key);
   }
 
   Counts count(const CountRule& rule) const {
@@ -223,6 +222,7 @@ TEST(ContactCounting, RandomConfigurationMatchesBruteForce) {
   const auto& P = m.particles;
   const BondState states[] = {BondState::intact, BondState::broken_tension, BondState::broken_shear,
                               BondState::removed};
+  std::vector<std::uint64_t> joint_keys;
   for (int a = 0; a < n; ++a)
     for (int b = a + 1; b < n; ++b) {
       const double d = std::hypot(P.x[b] - P.x[a], P.y[b] - P.y[a]);
@@ -231,14 +231,14 @@ TEST(ContactCounting, RandomConfigurationMatchesBruteForce) {
       if (roll < 0.5) {
         const BondState s = states[static_cast<int>(u(rng) * 4) % 4];
         add_bond(m, a, b, s);
-        if (s == BondState::removed) m.joint_pairs.push_back(Model::pair_key(a, b));
+        if (s == BondState::removed) joint_keys.push_back(Model::pair_key(a, b));
       } else if (roll < 0.65) {
-        m.joint_pairs.push_back(Model::pair_key(a, b));  // a joint pair without a bond
+        joint_keys.push_back(Model::pair_key(a, b));  // a joint pair without a bond
       }
     }
   // A duplicate intact bond counts twice as a bond, like any other bond.
   add_bond(m, m.bonds.i[0], m.bonds.j[0], BondState::intact);
-  std::sort(m.joint_pairs.begin(), m.joint_pairs.end());
+  m.joints.add(std::move(joint_keys));
   m.bonds.build_incidence(P.size());
   for (int w = 0; w < 3; ++w) {
     Wall wall;
@@ -261,7 +261,7 @@ TEST(ContactCounting, RandomConfigurationMatchesBruteForce) {
   // The configuration exercises every kind of interaction.
   EXPECT_GT(touching_total, 100u);
   EXPECT_GT(m.bonds.intact_count(), 100u);
-  EXPECT_GT(m.joint_pairs.size(), 100u);
+  EXPECT_GT(m.joints.size(), 100u);
   std::size_t joint_touching = 0;
   for (const TouchingPair& t : touching_pairs(m)) joint_touching += (t.kind == ContactKind::joint);
   EXPECT_GT(joint_touching, 10u);

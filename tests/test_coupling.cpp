@@ -39,8 +39,8 @@ TEST(Coupling, HorizontalCrackRemovesTheVerticalBondsItCrosses) {
   EXPECT_EQ(r.fractures[0].joint_contacts, 0u);
   EXPECT_EQ(r.fractures[0].joint_particles, 10u);
   EXPECT_EQ(r.joint_particles.size(), 10u);
-  ASSERT_EQ(m.joint_pairs.size(), 5u);
-  EXPECT_TRUE(std::is_sorted(m.joint_pairs.begin(), m.joint_pairs.end()));
+  ASSERT_EQ(m.joints.size(), 5u);
+  EXPECT_TRUE(std::is_sorted(m.joints.keys().begin(), m.joints.keys().end()));
   for (int col = 3; col <= 7; ++col) {
     const int lower = 4 * 10 + col, upper = 5 * 10 + col;
     EXPECT_TRUE(m.is_joint_pair(lower, upper)) << col;
@@ -112,7 +112,7 @@ TEST(Coupling, TouchingUnbondedPairsBecomeJointPairs) {
   EXPECT_EQ(r.fractures[0].joint_contacts, 1u);
   EXPECT_EQ(r.fractures[0].joint_particles, 10u);
   EXPECT_TRUE(m.is_joint_pair(44, 54));
-  EXPECT_EQ(m.joint_pairs.size(), 5u);
+  EXPECT_EQ(m.joints.size(), 5u);
   // Without the contact pass the broken pair is not made joint.
   Model m2 = square_lattice();
   for (std::size_t k = 0; k < m2.bonds.size(); ++k)
@@ -132,7 +132,7 @@ TEST(Coupling, LinkCrossingTwoFracturesIsRemovedOnceAndReportedForBoth) {
   EXPECT_EQ(r.fractures[0].removed_links, 2u);
   EXPECT_EQ(r.fractures[1].removed_links, 1u);
   EXPECT_EQ(r.joint_pairs.size(), 3u);
-  EXPECT_EQ(m.joint_pairs.size(), 2u);
+  EXPECT_EQ(m.joints.size(), 2u);
 }
 
 TEST(Coupling, SecondInsertionKeepsJointPairsSortedAndUnique) {
@@ -144,9 +144,10 @@ TEST(Coupling, SecondInsertionKeepsJointPairsSortedAndUnique) {
   EXPECT_EQ(r.removed_links, 2u);
   EXPECT_EQ(r.joint_contact_pairs, 1u);
   EXPECT_EQ(r.joint_pair_keys_added, 2u);
-  EXPECT_EQ(m.joint_pairs.size(), 7u);
-  EXPECT_TRUE(std::is_sorted(m.joint_pairs.begin(), m.joint_pairs.end()));
-  EXPECT_EQ(std::adjacent_find(m.joint_pairs.begin(), m.joint_pairs.end()), m.joint_pairs.end());
+  EXPECT_EQ(m.joints.size(), 7u);
+  EXPECT_TRUE(std::is_sorted(m.joints.keys().begin(), m.joints.keys().end()));
+  EXPECT_EQ(std::adjacent_find(m.joints.keys().begin(), m.joints.keys().end()),
+            m.joints.keys().end());
 }
 
 TEST(Coupling, ResultIsTheSameForAnyThreadCount) {
@@ -166,7 +167,7 @@ TEST(Coupling, ResultIsTheSameForAnyThreadCount) {
     Model m = test::make_model(disks, 1e-6);
     ASSERT_GT(m.bonds.size(), 65536u);
     const CouplingReport r = couple_fractures(m, f);
-    keys[t] = m.joint_pairs;
+    keys[t] = m.joints.key_vector();
     pairs[t] = r.joint_pairs;
     states[t] = m.bonds.state;
   }

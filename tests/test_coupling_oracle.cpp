@@ -153,8 +153,8 @@ void check_against_oracle(const std::vector<Disk>& disks, double bond_gap, doubl
     if (m.bonds.state[k] == BondState::removed) removed.insert(k);
   EXPECT_EQ(removed, e.removed_bonds);
   EXPECT_EQ(r.removed_links, e.removed_bonds.size());
-  EXPECT_EQ(std::set<std::uint64_t>(m.joint_pairs.begin(), m.joint_pairs.end()), e.joint_keys);
-  EXPECT_EQ(m.joint_pairs.size(), e.joint_keys.size());
+  EXPECT_EQ(std::set<std::uint64_t>(m.joints.keys().begin(), m.joints.keys().end()), e.joint_keys);
+  EXPECT_EQ(m.joints.size(), e.joint_keys.size());
   EXPECT_EQ(std::set<std::int32_t>(r.joint_particles.begin(), r.joint_particles.end()),
             e.joint_particles);
   std::set<std::int32_t> typed;

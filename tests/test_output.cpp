@@ -164,7 +164,7 @@ Model test_model() {
   m.bonds.state[3] = BondState::removed;         // 0-4: a fracture crossed it
   for (std::size_t k : {0, 3, 6}) m.bonds.fn[k] = m.bonds.fs[k] = m.bonds.moment[k] = 0.0;
   m.bonds.build_incidence(P.size());
-  m.joint_pairs = {Model::pair_key(0, 4)};
+  m.joints.assign({Model::pair_key(0, 4)});
   P.type[0] = P.type[4] = ParticleType::joint;
 
   Wall bottom;

@@ -56,8 +56,8 @@ Model two_disks_across_joint(double a, JointLaw::Kind law) {
   m.contact_stiffness.shear = kKs;
   m.joint_friction = kMu;
   m.joint_law.kind = law;
-  m.joint_pairs = {Model::pair_key(0, 1)};
-  m.joint_planes = {JointPlane{std::cos(a), std::sin(a), 2.0 * kR * std::cos(a)}};
+  m.joints.assign({Model::pair_key(0, 1)},
+                  {JointPlane{std::cos(a), std::sin(a), 2.0 * kR * std::cos(a)}});
   return m;
 }
 
@@ -199,7 +199,7 @@ TEST(SmoothJoint, OpenJointCarriesNoTension) {
 TEST(SmoothJoint, FrameTakenAtFirstContactSurvivesRebuilds) {
   // A joint pair without a recorded plane takes its centre line (here x) when the contact forms.
   Model m = two_disks_across_joint(0.0, JointLaw::Kind::smooth);
-  m.joint_planes.clear();
+  m.joints.assign({Model::pair_key(0, 1)});  // no plane recorded
   m.rebuild_contacts();
   ASSERT_EQ(m.contacts.size(), 1u);
   EXPECT_EQ(m.contacts.joint_nx[0], 1.0);
@@ -224,10 +224,10 @@ TEST(SmoothJoint, CouplingRecordsTheFracturePlaneAndRebuildsKeepIt) {
   const Vec2 c{kR, 0.0}, d{std::cos(dip), std::sin(dip)};
   couple_fractures(
       m, explicit_segments({{c.x - kR * d.x, c.y - kR * d.y, c.x + kR * d.x, c.y + kR * d.y}}));
-  ASSERT_EQ(m.joint_pairs.size(), 1u);
-  ASSERT_EQ(m.joint_planes.size(), 1u);
+  ASSERT_EQ(m.joints.size(), 1u);
+  ASSERT_EQ(m.joints.planes().size(), 1u);
   // The fracture normal perp(d) = (-sin, cos), turned to point from disk 0 to disk 1.
-  const JointPlane p = m.joint_planes[0];
+  const JointPlane p = m.joints.plane(0);
   EXPECT_NEAR(p.nx, std::sin(dip), 1e-15);
   EXPECT_NEAR(p.ny, -std::cos(dip), 1e-15);
   EXPECT_NEAR(p.touch, 2.0 * kR * std::sin(dip), 1e-18);
@@ -245,13 +245,12 @@ TEST(SmoothJoint, CouplingRecordsTheFracturePlaneAndRebuildsKeepIt) {
   EXPECT_NEAR(m.particles.fy[0], -kKn * delta * p.ny, 1e-9 * kKn * delta);
   // A second insertion crossing the same link does not change the plane.
   couple_fractures(m, explicit_segments({{kR, -kR, kR, kR}}, 5));
-  EXPECT_EQ(m.joint_planes[0].nx, p.nx);
+  EXPECT_EQ(m.joints.plane(0).nx, p.nx);
 }
 
 TEST(SmoothJoint, ARegularContactMadeJointByAFractureTakesTheFracturePlane) {
   Model m = two_disks_across_joint(0.0, JointLaw::Kind::smooth);
-  m.joint_pairs.clear();
-  m.joint_planes.clear();
+  m.joints.clear();
   const double delta = 1e-6;
   m.particles.x[1] -= delta;  // pressed together: a regular contact with a force
   m.compute_forces();

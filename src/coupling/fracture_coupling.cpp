@@ -150,17 +150,7 @@ bool bonded_intact(const BondStore& bonds, std::int32_t a, std::int32_t b) {
   return false;
 }
 
-}  // namespace
-
-JointPlane joint_plane(const JointPair& pair, double touch_distance) {
-  const double sigma = pair.normal_distance0 < 0.0 ? -1.0 : 1.0;
-  const double gap0 = pair.distance0 - touch_distance;  // < 0: the disks overlapped
-  return {sigma * pair.normal.x, sigma * pair.normal.y, std::abs(pair.normal_distance0) - gap0};
-}
-
-CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
-                                const CouplingOptions& options) {
-  fractures.validate("fracture coupling");
+void check_options(const CouplingOptions& options) {
   if (!(options.touch_tolerance >= 0.0) || !std::isfinite(options.touch_tolerance))
     throw Error(fmt::format("fracture coupling: touch_tolerance = {} must be >= 0",
                             options.touch_tolerance));
@@ -169,8 +159,20 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
                             options.crossing_tolerance));
   if (!(options.cell_size >= 0.0) || !std::isfinite(options.cell_size))
     throw Error(fmt::format("fracture coupling: cell_size = {} must be >= 0", options.cell_size));
+}
 
-  ParticleStore& ps = model.particles;
+// The lengths a coupling works with, from the disks and the options.
+struct Reach {
+  double tol;      // a link this close to a fracture crosses it, m
+  double extra;    // an unbonded pair this far apart still touches, m
+  double contact;  // the longest centre distance of a touching pair, m
+};
+
+// Checks the set, the options and the model's size; builds the bonds' incidence if missing.
+Reach validate(Model& model, const FractureSet& fractures, const CouplingOptions& options) {
+  fractures.validate("fracture coupling");
+  check_options(options);
+  const ParticleStore& ps = model.particles;
   BondStore& bonds = model.bonds;
   const std::size_t np = ps.size();
   if (bonds.size() >= 0xffffffffu || np >= 0x7fffffffu)
@@ -179,16 +181,26 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
   const double rmean = model.mean_radius();
   double rmax = 0.0;
   for (double r : ps.radius) rmax = std::max(rmax, r);
-  const double tol = options.crossing_tolerance * rmean;
+  return {options.crossing_tolerance * rmean, options.touch_tolerance * rmean,
+          2.0 * rmax + options.touch_tolerance * rmean};
+}
 
-  CouplingReport rep;
-  double t0 = omp_get_wtime();
+// Runs `step` and sets `seconds` to its wall time.
+template <class Step>
+void timed(double& seconds, Step&& step) {
+  const double t0 = omp_get_wtime();
+  step();
+  seconds = omp_get_wtime() - t0;
+}
 
-  // The longest intact link sets the index cell.
+// The length of the longest intact link, counting the links (and checking their disks).
+double longest_intact_link(const BondStore& bonds, const ParticleStore& ps,
+                           std::size_t& links_tested) {
+  const std::size_t np = ps.size();
   double longest = 0.0;
   for (std::size_t k = 0; k < bonds.size(); ++k) {
     if (bonds.state[k] != BondState::intact) continue;
-    ++rep.links_tested;
+    ++links_tested;
     const std::int32_t a = bonds.i[k], b = bonds.j[k];
     if (a < 0 || b < 0 || static_cast<std::size_t>(std::max(a, b)) >= np)
       throw Error(
@@ -198,20 +210,26 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
     const double dx = ps.x[b] - ps.x[a], dy = ps.y[b] - ps.y[a];
     longest = std::max(longest, dx * dx + dy * dy);
   }
-  longest = std::sqrt(longest);
-  const double contact_reach = 2.0 * rmax + options.touch_tolerance * rmean;
+  return std::sqrt(longest);
+}
+
+// The fractures' segment index, in cells of twice the longest intact link or touching pair
+// (or options.cell_size); counts the intact links.
+void index_fractures(SegmentIndex& index, const FractureSet& fractures, const Model& model,
+                     const CouplingOptions& options, const Reach& reach,
+                     std::size_t& links_tested) {
+  const double longest = longest_intact_link(model.bonds, model.particles, links_tested);
   double cell = options.cell_size;
-  if (!(cell > 0.0)) cell = 2.0 * std::max(longest, contact_reach);
-  SegmentIndex index;
+  if (!(cell > 0.0)) cell = 2.0 * std::max(longest, reach.contact);
   if (cell > 0.0)
     index.build(fractures, cell);
   else
     index.build(fractures);
-  rep.seconds_index = omp_get_wtime() - t0;
+}
 
-  // Intact bonds (states as before this call).
-  t0 = omp_get_wtime();
-  std::vector<Crossing> pairs;
+// The crossings of the intact bonds (states as before the call), in bond order.
+void cross_bonds(const BondStore& bonds, const SegmentIndex& index, const ParticleStore& ps,
+                 double tol, std::vector<Crossing>& pairs) {
   cross_links(
       bonds.size(),
       [&](std::size_t k, Link& l) {
@@ -220,84 +238,64 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
         return true;
       },
       index, ps, tol, pairs);
-  rep.seconds_bonds = omp_get_wtime() - t0;
+}
 
-  // Touching unbonded pairs.
-  t0 = omp_get_wtime();
-  if (options.include_contacts && np > 1 && contact_reach > 0.0) {
-    std::vector<Link> touching;
-    CellGrid grid;
-    grid.build(ps.x, ps.y, contact_reach);
-    const double extra = options.touch_tolerance * rmean;
-    const auto& r = ps.radius;
-    grid.for_each_pair(
-        ps.x, ps.y, [&](std::size_t a, std::size_t b) { return r[a] + r[b] + extra; },
-        [&](std::size_t a, std::size_t b) {
-          const auto ia = static_cast<std::int32_t>(a), ib = static_cast<std::int32_t>(b);
-          if (!bonded_intact(bonds, ia, ib)) touching.push_back({ia, ib, -1});
-        });
-    rep.contacts_tested = touching.size();
-    cross_links(
-        touching.size(),
-        [&](std::size_t k, Link& l) {
-          l = touching[k];
-          return true;
-        },
-        index, ps, tol, pairs);
-  }
-  rep.seconds_contacts = omp_get_wtime() - t0;
+// The crossings of the unbonded pairs closer than r_i + r_j + extra, in pair order; returns
+// how many pairs were tested.
+std::size_t cross_touching(const ParticleStore& ps, const BondStore& bonds,
+                           const SegmentIndex& index, double reach, double extra, double tol,
+                           std::vector<Crossing>& pairs) {
+  std::vector<Link> touching;
+  CellGrid grid;
+  grid.build(ps.x, ps.y, reach);
+  const auto& r = ps.radius;
+  grid.for_each_pair(
+      ps.x, ps.y, [&](std::size_t a, std::size_t b) { return r[a] + r[b] + extra; },
+      [&](std::size_t a, std::size_t b) {
+        const auto ia = static_cast<std::int32_t>(a), ib = static_cast<std::int32_t>(b);
+        if (!bonded_intact(bonds, ia, ib)) touching.push_back({ia, ib, -1});
+      });
+  cross_links(
+      touching.size(),
+      [&](std::size_t k, Link& l) {
+        l = touching[k];
+        return true;
+      },
+      index, ps, tol, pairs);
+  return touching.size();
+}
 
-  // Apply to the model, in link order.
-  t0 = omp_get_wtime();
+// Applies the crossings to the model, in link order: crossed bonds removed and the pairs
+// made joint pairs (Model::add_joint_pairs), their disks marked joint.
+void apply_crossings(Model& model, const std::vector<Crossing>& pairs, CouplingReport& rep) {
+  ParticleStore& ps = model.particles;
+  std::vector<std::int64_t> removed;
   std::vector<std::uint64_t> keys, contact_keys;
   keys.reserve(pairs.size());
-  std::vector<std::uint8_t> mark(np, 0);
-  std::int64_t last_bond = -1;
+  std::vector<std::uint8_t> mark(ps.size(), 0);
   for (const Crossing& c : pairs) {
-    if (c.bond >= 0 && c.bond != last_bond) {
-      bonds.state[c.bond] = BondState::removed;
-      bonds.force[c.bond] = PairForce{};  // the force stage no longer writes its slot
-      ++rep.removed_links;
-      last_bond = c.bond;
-    }
+    if (c.bond >= 0 && (removed.empty() || removed.back() != c.bond)) removed.push_back(c.bond);
     keys.push_back(Model::pair_key(c.i, c.j));
     if (c.bond < 0) contact_keys.push_back(keys.back());
     mark[c.i] = mark[c.j] = 1;
   }
+  rep.removed_links = removed.size();
   std::sort(contact_keys.begin(), contact_keys.end());
   rep.joint_contact_pairs = static_cast<std::size_t>(
       std::unique(contact_keys.begin(), contact_keys.end()) - contact_keys.begin());
-  std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
-  auto& jp_keys = model.joint_pairs;
-  if (!std::is_sorted(jp_keys.begin(), jp_keys.end())) std::sort(jp_keys.begin(), jp_keys.end());
-  const std::size_t before =
-      static_cast<std::size_t>(std::unique(jp_keys.begin(), jp_keys.end()) - jp_keys.begin());
-  jp_keys.resize(before);
-  std::vector<std::uint64_t> merged;
-  merged.reserve(jp_keys.size() + keys.size());
-  std::set_union(jp_keys.begin(), jp_keys.end(), keys.begin(), keys.end(),
-                 std::back_inserter(merged));
-  rep.joint_pair_keys_added = merged.size() - before;
-  {
-    // Planes follow their keys; pairs new to the list get theirs below.
-    auto& planes = model.joint_planes;
-    std::vector<JointPlane> moved(merged.size());
-    if (planes.size() == before)
-      for (std::size_t k = 0, o = 0; k < merged.size() && o < before; ++k)
-        if (merged[k] == jp_keys[o]) moved[k] = planes[o++];
-    planes = std::move(moved);
-  }
-  jp_keys = std::move(merged);
-  for (std::size_t p = 0; p < np; ++p)
+  rep.joint_pair_keys_added = model.add_joint_pairs(removed, std::move(keys));
+  for (std::size_t p = 0; p < ps.size(); ++p)
     if (mark[p]) {
       ps.type[p] = ParticleType::joint;
       rep.joint_particles.push_back(static_cast<std::int32_t>(p));
     }
-  if (!pairs.empty()) model.request_rebuild();
+}
 
-  // Report, grouped by fracture (a stable counting sort: within a fracture, bonds in bond
-  // order, then touching pairs in pair order).
+// The report's records, grouped by fracture (a stable counting sort: within a fracture, bonds
+// in bond order, then touching pairs in pair order).
+void group_by_fracture(const std::vector<Crossing>& pairs, const SegmentIndex& index,
+                       const FractureSet& fractures, const ParticleStore& ps, double tol,
+                       CouplingReport& rep) {
   rep.fractures.resize(fractures.size());
   for (std::size_t f = 0; f < fractures.size(); ++f)
     rep.fractures[f].id = fractures.fractures[f].id;
@@ -319,17 +317,22 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
 #pragma omp parallel for schedule(static) if (npairs > 16384)
   for (std::int64_t k = 0; k < npairs; ++k)
     rep.joint_pairs[k] = joint_pair(pairs[order[k]], index, fractures, ps, tol);
-  // The smooth-joint plane of each pair without one: the first fracture (in set order) that
-  // crosses it, a pair made joint by an earlier call keeps its plane.
+}
+
+// The smooth-joint plane of each pair without one: the first fracture (in set order) that
+// crosses it; a pair made joint by an earlier call keeps its plane.
+void record_planes(Model& model, const CouplingReport& rep) {
   for (const JointPair& jp : rep.joint_pairs) {
-    const auto k = static_cast<std::size_t>(
-        std::lower_bound(jp_keys.begin(), jp_keys.end(), Model::pair_key(jp.i, jp.j)) -
-        jp_keys.begin());
-    JointPlane& plane = model.joint_planes[k];
-    if (!plane.recorded())
-      plane = joint_plane(jp, model.touch_distance(jp.i, jp.j, model.bond_between(jp.i, jp.j)));
+    const std::size_t k = *model.joints.find(Model::pair_key(jp.i, jp.j));
+    if (!model.joints.plane(k).recorded())
+      model.joints.record_plane(
+          k, joint_plane(jp, model.touch_distance(jp.i, jp.j, model.bond_between(jp.i, jp.j))));
   }
-  // Distinct disks per fracture, with a stamp per disk instead of sorting.
+}
+
+// Removed links, joint contacts and distinct disks per fracture, with a stamp per disk
+// instead of sorting.
+void count_per_fracture(CouplingReport& rep, std::size_t np) {
   std::vector<std::uint32_t> stamp(np, 0xffffffffu);
   for (std::size_t f = 0; f < rep.fractures.size(); ++f) {
     FractureCoupling& fc = rep.fractures[f];
@@ -347,7 +350,37 @@ CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
         }
     }
   }
-  rep.seconds_apply = omp_get_wtime() - t0;
+}
+
+}  // namespace
+
+JointPlane joint_plane(const JointPair& pair, double touch_distance) {
+  const double sigma = pair.normal_distance0 < 0.0 ? -1.0 : 1.0;
+  const double gap0 = pair.distance0 - touch_distance;  // < 0: the disks overlapped
+  return {sigma * pair.normal.x, sigma * pair.normal.y, std::abs(pair.normal_distance0) - gap0};
+}
+
+CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
+                                const CouplingOptions& options) {
+  const Reach reach = validate(model, fractures, options);
+  const ParticleStore& ps = model.particles;
+  CouplingReport rep;
+  SegmentIndex index;
+  timed(rep.seconds_index,
+        [&] { index_fractures(index, fractures, model, options, reach, rep.links_tested); });
+  std::vector<Crossing> pairs;
+  timed(rep.seconds_bonds, [&] { cross_bonds(model.bonds, index, ps, reach.tol, pairs); });
+  timed(rep.seconds_contacts, [&] {
+    if (options.include_contacts && ps.size() > 1 && reach.contact > 0.0)
+      rep.contacts_tested =
+          cross_touching(ps, model.bonds, index, reach.contact, reach.extra, reach.tol, pairs);
+  });
+  timed(rep.seconds_apply, [&] {
+    apply_crossings(model, pairs, rep);
+    group_by_fracture(pairs, index, fractures, ps, reach.tol, rep);
+    record_planes(model, rep);
+    count_per_fracture(rep, ps.size());
+  });
   return rep;
 }
 

@@ -1,7 +1,7 @@
 // Coupling of a fracture set into a bonded-disk model (Curtin & Scher 1990; Xu et al. 2021):
 // every intact bond whose centre-to-centre link crosses a fracture is removed, and so is the
 // potential contact of every touching unbonded pair whose link crosses one. Those pairs become
-// joint pairs (Model::joint_pairs) and their disks joint particles (type II).
+// joint pairs (Model::joints) and their disks joint particles (type II).
 //
 // "Crosses" means the closed link segment and a fracture segment share a point (exact test,
 // segment_geometry.hpp), or come within crossing_tolerance x mean radius of each other: a
@@ -65,7 +65,7 @@ struct CouplingReport {
   std::vector<std::int32_t> joint_particles;  // all disks marked joint by this call, sorted
   std::size_t removed_links = 0;              // bonds whose state became removed
   std::size_t joint_contact_pairs = 0;        // distinct unbonded pairs made joint
-  std::size_t joint_pair_keys_added = 0;      // keys new to Model::joint_pairs
+  std::size_t joint_pair_keys_added = 0;      // pairs new to Model::joints
   std::size_t links_tested = 0;               // intact bonds
   std::size_t contacts_tested = 0;            // touching unbonded pairs
   double seconds_index = 0.0, seconds_bonds = 0.0, seconds_contacts = 0.0, seconds_apply = 0.0;
@@ -79,11 +79,13 @@ struct CouplingReport {
   }
 };
 
-// Inserts the fractures: removes crossed bonds (BondState::removed), adds the joint pairs'
-// keys to model.joint_pairs (kept sorted and unique) with their smooth-joint planes
-// (model.joint_planes: the first fracture crossing a pair gives it; a pair that already has one
-// keeps it), marks their disks ParticleType::joint and requests a contact rebuild. Throws
-// demdfn::Error for an invalid fracture set or options.
+// Inserts the fractures, in steps: checks the set and the options, indexes the fractures'
+// segments, crosses the intact bonds and the touching unbonded pairs with them, removes the
+// crossed bonds and adds the pairs to the model's joint set (Model::add_joint_pairs; the
+// model finds its contacts again), marks their disks ParticleType::joint, reports the pairs
+// by fracture and records each new pair's smooth-joint plane (the first fracture crossing it
+// gives it; a pair that already has one keeps it), timing each step. Throws demdfn::Error for
+// an invalid fracture set or options.
 CouplingReport couple_fractures(Model& model, const FractureSet& fractures,
                                 const CouplingOptions& options = {});
 

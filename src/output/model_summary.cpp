@@ -76,7 +76,7 @@ nlohmann::json model_summary(const Model& model) {
   s["bonds_broken_tension"] = by_state[static_cast<int>(BondState::broken_tension)];
   s["bonds_broken_shear"] = by_state[static_cast<int>(BondState::broken_shear)];
   s["bonds_removed"] = by_state[static_cast<int>(BondState::removed)];
-  s["joint_pairs"] = model.joint_pairs.size();
+  s["joint_pairs"] = model.joints.size();
   s["contacts_touching"] = touching_regular;
   s["contacts_touching_joint"] = touching_joint;
   s["wall_contacts_touching"] = touching_wall;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "bonds/parallel_bond_law.hpp"
 #include "contact/linear_contact_law.hpp"
@@ -24,13 +25,12 @@ std::uint64_t Model::pair_key(std::int32_t a, std::int32_t b) {
 }
 
 bool Model::is_joint_pair(std::int32_t a, std::int32_t b) const {
-  return std::binary_search(joint_pairs.begin(), joint_pairs.end(), pair_key(a, b));
+  return joints.contains(pair_key(a, b));
 }
 
 JointPlane Model::joint_plane_of(std::size_t index, std::int32_t a, std::int32_t b,
                                  double touch) const {
-  if (joint_planes.size() == joint_pairs.size() && joint_planes[index].recorded())
-    return joint_planes[index];
+  if (joints.plane(index).recorded()) return joints.plane(index);
   const std::int32_t lo = std::min(a, b), hi = std::max(a, b);
   const double dx = particles.x[hi] - particles.x[lo], dy = particles.y[hi] - particles.y[lo];
   const double d = std::sqrt(dx * dx + dy * dy);
@@ -90,6 +90,16 @@ void Model::set_disk(std::size_t k, double r, double m) {
   request_rebuild();
 }
 
+std::size_t Model::add_joint_pairs(std::span<const std::int64_t> removed,
+                                   std::vector<std::uint64_t> keys) {
+  for (const std::int64_t b : removed) {
+    bonds.state[b] = BondState::removed;
+    bonds.force[b] = PairForce{};  // the force stage no longer writes its slot
+  }
+  if (!keys.empty() || !removed.empty()) request_rebuild();  // the pairs' contacts are joints
+  return joints.add(std::move(keys));
+}
+
 double Model::mean_radius() const {
   return demdfn::mean_radius(particles);
 }
@@ -131,9 +141,7 @@ void Model::rebuild_contacts() {
           const auto ia = static_cast<std::int32_t>(a), ib = static_cast<std::int32_t>(b);
           const std::int64_t bond = bond_of_pair(ia, ib);
           if (bond >= 0 && bonds.state[bond] == BondState::intact) return;
-          const std::uint64_t key = pair_key(ia, ib);
-          const auto found = std::lower_bound(joint_pairs.begin(), joint_pairs.end(), key);
-          const bool joint = found != joint_pairs.end() && *found == key;
+          const std::optional<std::size_t> joint = joints.find(pair_key(ia, ib));
           double kn = contact_stiffness.kn(r[a], r[b], thickness);
           double ks = contact_stiffness.ks_from(kn);
           const double touch = touch_distance(ia, ib, bond);
@@ -147,8 +155,7 @@ void Model::rebuild_contacts() {
           }
           JointPlane plane;
           if (joint_law.kind == JointLaw::Kind::smooth)
-            plane = joint_plane_of(static_cast<std::size_t>(found - joint_pairs.begin()), ia, ib,
-                                   touch);
+            plane = joint_plane_of(*joint, ia, ib, touch);
           fresh.push(ia, ib, ContactKind::joint, kn, ks, joint_friction, touch, plane);
         });
   }

@@ -5,12 +5,14 @@
 #pragma once
 #include <chrono>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "bonds/bond_store.hpp"
 #include "contact/contact_list.hpp"
 #include "contact/contact_params.hpp"
+#include "contact/joint_set.hpp"
 #include "contact/state_view.hpp"
 #include "contact/wall.hpp"
 #include "particles/particle_store.hpp"
@@ -60,12 +62,10 @@ class Model {
   std::vector<Wall> walls;
   std::vector<Grip> grips;
   std::vector<CrackEvent> cracks;
-  // Joint pairs (links removed by a fracture), keys (min << 32 | max), sorted.
-  std::vector<std::uint64_t> joint_pairs;
-  // The fracture plane of each joint pair (couple_fractures records it), at the index of its
-  // key in joint_pairs; empty, or an unrecorded entry, when the pair was made joint without a
-  // fracture: a smooth joint then takes the centre line of the pair when its contact forms.
-  std::vector<JointPlane> joint_planes;
+  // Joint pairs (links removed by a fracture) and the fracture plane of each (couple_fractures
+  // records it; a pair made joint without one: a smooth joint then takes the centre line of
+  // the pair when its contact forms).
+  JointSet joints;
 
   // parameters
   double thickness = 1.0;
@@ -96,6 +96,10 @@ class Model {
   }
   // Gives disk k the radius r and the mass m (inertia m r^2 / 2).
   void set_disk(std::size_t k, double r, double m);
+  // Makes the pairs of `keys` (any order, repeats allowed) joint pairs and removes the intact
+  // bonds `removed` (a fracture crossed their links); returns how many pairs were new.
+  std::size_t add_joint_pairs(std::span<const std::int64_t> removed,
+                              std::vector<std::uint64_t> keys);
   // Rebuilds contact lists now (called by step() when needed; public for measurements).
   void rebuild_contacts();
   // Computes forces for the current positions without moving anything.
@@ -124,7 +128,7 @@ class Model {
 
   std::size_t rebuild_count() const { return rebuild_count_; }
   bool is_joint_pair(std::int32_t a, std::int32_t b) const;
-  // The smooth-joint frame of joint pair (a, b) with its key at `index` in joint_pairs: the
+  // The smooth-joint frame of joint pair (a, b) with its key at `index` in joints: the
   // recorded plane, or else the current centre line (faces touching at the touch distance).
   JointPlane joint_plane_of(std::size_t index, std::int32_t a, std::int32_t b, double touch) const;
   // Index of the bond between a and b in any state, -1 when none.
@@ -137,7 +141,7 @@ class Model {
 
   // The stores as the measurements read them (measure/ and inversion/ take a StateView).
   StateView view() const {
-    return {particles, bonds, contacts, wall_contacts, walls, joint_pairs, thickness};
+    return {particles, bonds, contacts, wall_contacts, walls, joints.keys(), thickness};
   }
   operator StateView() const { return view(); }
 

@@ -3,6 +3,7 @@
 // for bit-identical continuation) and the rebuild bookkeeping.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -14,6 +15,27 @@
 namespace demdfn {
 
 namespace {
+
+[[noreturn]] void inconsistent(std::string_view what) {
+  throw Error(fmt::format(
+      "checkpoint: inconsistent model state ({}): the file is corrupt or was not written by "
+      "this version of demdfn",
+      what));
+}
+
+// The joint set's keys, then its planes (empty when none was recorded, else one per key).
+void load_joints(BinaryReader& in, JointSet& joints) {
+  std::vector<std::uint64_t> keys;
+  std::vector<JointPlane> planes;
+  in.vector(keys);
+  in.vector(planes);
+  if (!planes.empty() && planes.size() != keys.size())
+    inconsistent("joint planes and joint pairs of different lengths");
+  if (!std::is_sorted(keys.begin(), keys.end()) ||
+      std::adjacent_find(keys.begin(), keys.end()) != keys.end())
+    inconsistent("joint pairs not sorted and distinct");
+  joints.assign(std::move(keys), std::move(planes));
+}
 
 template <class Stream, class Store>
 void particles_io(Stream& s, Store& P) {
@@ -75,8 +97,8 @@ void Model::save(BinaryWriter& out) const {
   out.value<std::uint64_t>(grips.size());
   for (const Grip& g : grips) grip_io(out, g);
   out.vector(cracks);
-  out.vector(joint_pairs);
-  out.vector(joint_planes);
+  out.vector(joints.key_vector());
+  out.vector(joints.plane_vector());
   out.value(thickness), out.value(damping), out.value(skin), out.value(time_step);
   out.value(contact_friction), out.value(joint_friction), out.value(joint_law),
       out.value(wall_friction_default);
@@ -103,8 +125,7 @@ void Model::load(BinaryReader& in) {
   grips.resize(in.count(8 + 5 * 8));
   for (Grip& g : grips) grip_io(in, g);
   in.vector(cracks);
-  in.vector(joint_pairs);
-  in.vector(joint_planes);
+  load_joints(in, joints);
   in.value(thickness), in.value(damping), in.value(skin), in.value(time_step);
   in.value(contact_friction), in.value(joint_friction), in.value(joint_law),
       in.value(wall_friction_default);
@@ -119,13 +140,6 @@ void Model::load(BinaryReader& in) {
 }
 
 namespace {
-
-[[noreturn]] void inconsistent(std::string_view what) {
-  throw Error(fmt::format(
-      "checkpoint: inconsistent model state ({}): the file is corrupt or was not written by "
-      "this version of demdfn",
-      what));
-}
 
 // A bool read as raw bytes must hold 0 or 1 (anything else is undefined behaviour to use).
 bool holds_bool(const bool& b) {
@@ -208,11 +222,9 @@ void Model::check_loaded() const {
     if (e.bond >= m || e.mode == BondState::intact ||
         static_cast<unsigned>(e.mode) > static_cast<unsigned>(BondState::removed))
       inconsistent("a crack event names no broken bond");
-  for (std::uint64_t key : joint_pairs)
+  for (std::uint64_t key : joints.keys())
     if ((key >> 32) >= n || (key & 0xFFFFFFFFu) >= n)
       inconsistent("a joint pair names no particle");
-  if (!joint_planes.empty() && joint_planes.size() != joint_pairs.size())
-    inconsistent("joint planes and joint pairs of different lengths");
   if (static_cast<unsigned>(joint_law.kind) > static_cast<unsigned>(JointLaw::Kind::smooth))
     inconsistent("unknown joint law");
   if (!holds_bool(contact_stiffness.by_modulus) || !holds_bool(rebuild_needed_))
