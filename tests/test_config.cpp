@@ -18,6 +18,7 @@
 #include "config/config.hpp"
 #include "config/config_parser.hpp"
 #include "config/config_writer.hpp"
+#include "config_fixtures.hpp"
 #include "core/error.hpp"
 
 namespace demdfn {
@@ -55,42 +56,7 @@ std::string validate_error(const Config& config) {
 }
 
 // A configuration in which every key differs from its default.
-constexpr std::string_view kFull = R"(
-[sample]
-shape = "rectangle"
-width = 0.02
-height = 0.03
-diameter = 0.05
-thickness = 0.5
-
-[packing]
-type = "polydisperse"
-radius = 0.25e-3
-radius_ratio = 2.0
-seed = 42
-bond_gap_tolerance = 0.01
-
-[material]
-density = 2500.0
-
-[material.contact]
-normal_stiffness = 1.5e9
-shear_stiffness = 6e8
-friction = 0.6
-
-[material.bond]
-enabled = false
-modulus = 30e9
-stiffness_ratio = 2.0
-tensile_strength = 10e6
-cohesion = 25e6
-friction_angle = 30.0
-radius_multiplier = 0.8
-strength_scatter = "weibull"
-weibull_modulus = 6.0
-coefficient_of_variation = 0.2
-scatter_seed = 7
-
+const std::string kFull = testing::full_model_config(R"(
 [[wall]]
 name = "bottom"
 p1 = [0.0, 0.0]
@@ -112,20 +78,10 @@ y_min = 0.0
 y_max = 0.002
 velocity = [0.0, -0.02]
 
-[solver]
-steps = 500
-damping = 0.5
-safety = 0.5
-time_step = 1e-8
-skin = 0.2
-threads = 2
-density_scaling = true
-guard_interval = 10
-
 [output]
 vtk_interval = 50
 progress_interval = 25
-)";
+)");
 
 // ---------------------------------------------------------------------------------------
 // Values

@@ -20,6 +20,7 @@
 #include "config/config_writer.hpp"
 #include "config/descriptor.hpp"
 #include "config/dfn_spec_file.hpp"
+#include "config_fixtures.hpp"
 
 namespace demdfn {
 namespace {
@@ -64,52 +65,13 @@ bool documents(const SectionInfo& s, const std::string& key) {
 Config full_config(const fs::path& dir) {
   write_file(dir / "traces.csv", "x1,y1,x2,y2\n0.01,0.01,0.02,0.02\n");
   write_file(dir / "map.png", "");  // only parsed, never read
-  const std::string text = R"(
-[sample]
-shape = "rectangle"
-width = 0.02
-height = 0.03
-diameter = 0.05
-thickness = 0.5
-[packing]
-type = "polydisperse"
-radius = 0.25e-3
-radius_ratio = 2.0
-seed = 42
-bond_gap_tolerance = 0.01
-[material]
-density = 2500.0
-[material.contact]
-normal_stiffness = 1.5e9
-shear_stiffness = 6e8
-friction = 0.6
-[material.bond]
-enabled = false
-modulus = 30e9
-stiffness_ratio = 2.0
-tensile_strength = 10e6
-cohesion = 25e6
-friction_angle = 30.0
-radius_multiplier = 0.8
-strength_scatter = "weibull"
-weibull_modulus = 6.0
-coefficient_of_variation = 0.2
-scatter_seed = 7
+  const std::string text = testing::full_model_config(R"(
 [material.joint]
 model = "smooth"
 friction = 0.3
 normal_stiffness = 1e9
 shear_stiffness = 5e8
 dilation_deg = 5.0
-[solver]
-steps = 500
-damping = 0.5
-safety = 0.5
-time_step = 1e-8
-skin = 0.2
-threads = 2
-density_scaling = true
-guard_interval = 10
 [output]
 vtk_interval = 50
 progress_interval = 25
@@ -242,7 +204,7 @@ adaptive_block = 31
 adaptive_offset = 5.0
 disc = [50.0, 60.0, 40.0]
 width = 0.02
-)";
+)");
   Config c;
   c.source = (dir / "full.toml").string();
   apply_config_layer(c, ConfigLayer(text, c.source).tree, c.source);

@@ -16,6 +16,7 @@
 
 #include "core/error.hpp"
 #include "coupling/fracture_coupling.hpp"
+#include "cracked_sample.hpp"
 #include "inversion/window_sweep.hpp"
 #include "model_fixtures.hpp"
 
@@ -135,16 +136,12 @@ TEST(CrackEnds, AWindowCentredOnAStraightTipSeesHalfThePlateau) {
 }
 
 TEST(CrackEnds, MergedCracksAreStillReported) {
-  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
-  FractureSet truth;
-  truth.fractures.push_back(make_segment_fracture({0.0141, 0.01663}, 0.01, 0.0, 1));
-  truth.fractures.push_back(make_segment_fracture({0.0261, 0.01663}, 0.01, 0.0, 2));
-  couple_fractures(m, truth);
-  SweepOptions opt;
-  opt.ratios = {0.5, 1.6};
-  opt.margin = 2.0 * kR;
-  opt.inversion.length = LengthEstimator::deficit_profile;
-  const SweepResult s = run_window_sweep(m, Domain::rectangle(0, 0, 0.04, 0.03), truth, opt);
+  const testing::CrackedSample sample = testing::two_collinear_cracks(kR);
+  const Model& m = sample.model;
+  const FractureSet& truth = sample.truth;
+  InversionOptions deficit;
+  deficit.length = LengthEstimator::deficit_profile;
+  const SweepResult s = testing::small_and_large_windows(sample, kR, deficit);
   const InversionResult& small = s.points[0].inversion.result;
   ASSERT_EQ(small.cracks.size(), 2u);
   for (const FractureMatch& f : small.fractures) {
@@ -157,7 +154,7 @@ TEST(CrackEnds, MergedCracksAreStillReported) {
   // A merged component counts once: about the pair's span against their total length.
   EXPECT_GT(s.points[1].error, 0.0);
   // Without a model to probe, the estimator cannot run.
-  const WindowLayout l = grid_layout(Domain::rectangle(0, 0, 0.04, 0.03), {1e-3, 0.0, 2.0 * kR});
+  const WindowLayout l = grid_layout(sample.domain, {1e-3, 0.0, 2.0 * kR});
   const CoordinationMap map = measure_map(m, l);
   InversionOptions io;
   io.length = LengthEstimator::deficit_profile;

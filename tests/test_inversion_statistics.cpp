@@ -8,9 +8,7 @@
 #include <set>
 
 #include "core/error.hpp"
-#include "coupling/fracture_coupling.hpp"
-#include "inversion/window_sweep.hpp"
-#include "model_fixtures.hpp"
+#include "cracked_sample.hpp"
 
 namespace demdfn {
 namespace {
@@ -145,12 +143,16 @@ TEST(ErrorStatistics, BootstrapIntervalOfTheOptimum) {
   EXPECT_THROW(optimum_with_interval(x, {{0.1}}, 0.05), Error);
 }
 
+// One 20 mm crack at 30 degrees through the sample's middle.
+testing::CrackedSample one_crack() {
+  return testing::cracked_sample({make_segment_fracture({0.0201, 0.01513}, 0.02, 30.0, 1)}, kR);
+}
+
 TEST(WindowSweepPhases, OnePhaseReproducesTheOneGridSweep) {
-  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
-  FractureSet truth;
-  truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 30.0, 1));
-  couple_fractures(m, truth);
-  const Domain sample = Domain::rectangle(0, 0, 0.04, 0.03);
+  const testing::CrackedSample cracked = one_crack();
+  const Model& m = cracked.model;
+  const FractureSet& truth = cracked.truth;
+  const Domain& sample = cracked.domain;
   SweepOptions o;
   o.margin = 2.0 * kR;
   o.phases = 1;
@@ -184,11 +186,10 @@ TEST(WindowSweepPhases, OnePhaseReproducesTheOneGridSweep) {
 }
 
 TEST(WindowSweepPhases, HexagonalAndOverlappingLayoutsInvertTheCrack) {
-  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
-  FractureSet truth;
-  truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 30.0, 1));
-  couple_fractures(m, truth);
-  const Domain sample = Domain::rectangle(0, 0, 0.04, 0.03);
+  const testing::CrackedSample cracked = one_crack();
+  const Model& m = cracked.model;
+  const FractureSet& truth = cracked.truth;
+  const Domain& sample = cracked.domain;
   for (const auto& [layout, factor] :
        std::vector<std::pair<LayoutKind, double>>{{LayoutKind::square, 1.5},
                                                   {LayoutKind::square, 1.0},

@@ -7,9 +7,7 @@
 #include <filesystem>
 
 #include "cli_support.hpp"
-#include "coupling/fracture_coupling.hpp"
-#include "inversion/window_sweep.hpp"
-#include "model_fixtures.hpp"
+#include "cracked_sample.hpp"
 #include "output/model_summary.hpp"
 #include "output/sweep_outputs.hpp"
 
@@ -19,13 +17,11 @@ namespace {
 constexpr double kR = 0.5e-3;
 
 TEST(InversionSweep, SingleCrackErrorCurveAndOutputs) {
-  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
-  FractureSet truth;
-  truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 30.0, 1));
-  couple_fractures(m, truth);
+  const testing::CrackedSample sample =
+      testing::cracked_sample({make_segment_fracture({0.0201, 0.01513}, 0.02, 30.0, 1)}, kR);
   SweepOptions opt;
   opt.margin = 2.0 * kR;
-  const SweepResult s = run_window_sweep(m, Domain::rectangle(0, 0, 0.04, 0.03), truth, opt);
+  const SweepResult s = run_window_sweep(sample.model, sample.domain, sample.truth, opt);
   ASSERT_EQ(s.points.size(), 12u);
   for (const SweepPoint& p : s.points) {
     std::printf("ratio %.1f spacing %.2f mm: cracks %zu, L_est %.2f mm, error %.3f\n", p.ratio,
@@ -54,15 +50,7 @@ TEST(InversionSweep, SingleCrackErrorCurveAndOutputs) {
 }
 
 TEST(InversionSweep, NearbyCollinearCracksMergeAtLargeWindows) {
-  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
-  FractureSet truth;
-  truth.fractures.push_back(make_segment_fracture({0.0141, 0.01663}, 0.01, 0.0, 1));
-  truth.fractures.push_back(make_segment_fracture({0.0261, 0.01663}, 0.01, 0.0, 2));
-  couple_fractures(m, truth);
-  SweepOptions opt;
-  opt.ratios = {0.5, 1.6};
-  opt.margin = 2.0 * kR;
-  const SweepResult s = run_window_sweep(m, Domain::rectangle(0, 0, 0.04, 0.03), truth, opt);
+  const SweepResult s = testing::small_and_large_windows(testing::two_collinear_cracks(kR), kR);
   const InversionResult& small = s.points[0].inversion.result;
   ASSERT_EQ(small.cracks.size(), 2u);
   EXPECT_TRUE(small.merged_ids.empty());
@@ -77,18 +65,16 @@ TEST(InversionSweep, NearbyCollinearCracksMergeAtLargeWindows) {
 }
 
 TEST(InversionSweep, CrossedCracksSeparateWithTheSkeleton) {
-  Model m = build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.04, 0.03, kR));
-  FractureSet truth;
-  truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 0.0, 1));
-  truth.fractures.push_back(make_segment_fracture({0.0201, 0.01513}, 0.02, 90.0, 2));
-  couple_fractures(m, truth);
+  const testing::CrackedSample sample =
+      testing::cracked_sample({make_segment_fracture({0.0201, 0.01513}, 0.02, 0.0, 1),
+                               make_segment_fracture({0.0201, 0.01513}, 0.02, 90.0, 2)},
+                              kR);
   SweepOptions opt;
   opt.ratios = {0.6, 0.8};
   opt.margin = 2.0 * kR;
-  const Domain sample = Domain::rectangle(0, 0, 0.04, 0.03);
-  const SweepResult plain = run_window_sweep(m, sample, truth, opt);
+  const SweepResult plain = run_window_sweep(sample.model, sample.domain, sample.truth, opt);
   opt.inversion.skeleton = true;
-  const SweepResult skel = run_window_sweep(m, sample, truth, opt);
+  const SweepResult skel = run_window_sweep(sample.model, sample.domain, sample.truth, opt);
   for (std::size_t k = 0; k < 2; ++k) {
     // Components: one cross, reported as merged.
     EXPECT_EQ(plain.points[k].inversion.result.merged_ids.size(), 2u);

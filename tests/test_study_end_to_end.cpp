@@ -14,6 +14,7 @@
 
 #include "cli_support.hpp"
 #include "imaging_test_support.hpp"
+#include "json_support.hpp"
 #include "study/model_queue.hpp"
 #include "study/study.hpp"
 
@@ -22,12 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::read_file;
+using testing::read_json;
 using testing::run_demdfn;
 using testing::test_dir;
-
-nlohmann::json read_json(const fs::path& p) {
-  return nlohmann::json::parse(read_file(p));
-}
 
 // Every ![..](file) of a report exists, relative to the report.
 void expect_figures_exist(const fs::path& report) {

@@ -7,6 +7,7 @@
 
 #include "cli_support.hpp"
 #include "config/config_overlay.hpp"
+#include "json_support.hpp"
 #include "study/mpi_launch.hpp"
 #include "study/queue_progress.hpp"
 #include "study/study.hpp"
@@ -16,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::read_file;
+using testing::read_json;
 using testing::test_dir;
 
 TEST(QueueProgress, DurationsAndTimeLeft) {
@@ -48,10 +50,6 @@ TEST(MpiLaunch, SeveralProcessesFromTheLauncherVariables) {
   EXPECT_FALSE((MpiLaunch{"PMI_SIZE", "1"}).several_processes());
   EXPECT_TRUE((MpiLaunch{"PMIX_RANK", "2"}).several_processes());
   EXPECT_FALSE((MpiLaunch{"PMIX_RANK", "0"}).several_processes());
-}
-
-nlohmann::json read_json(const fs::path& p) {
-  return nlohmann::json::parse(read_file(p));
 }
 
 // Two quick single-crack models; the folder of one is taken by a plain file, so it cannot

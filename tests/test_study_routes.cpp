@@ -21,20 +21,18 @@
 #include <thread>
 
 #include "cli_support.hpp"
+#include "json_support.hpp"
 
 namespace demdfn {
 namespace {
 
 namespace fs = std::filesystem;
 using testing::read_file;
+using testing::read_json;
 using testing::run_demdfn;
 using testing::test_dir;
 
 const std::vector<std::string> kStudies{"single-crack", "double-crack", "case-1", "case-2"};
-
-nlohmann::json read_json(const fs::path& p) {
-  return nlohmann::json::parse(read_file(p));
-}
 
 // A CSV without the named columns.
 std::string without_columns(const std::string& csv, const std::vector<std::string>& drop) {
