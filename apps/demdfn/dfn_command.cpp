@@ -79,7 +79,7 @@ struct GenerateArgs {
 DfnSpec spec_from_options(const GenerateArgs& a) {
   DfnSpec s;
   s.source = "command line";
-  s.set = a.set.value_or(0);
+  if (a.set) s.set = *a.set;  // absent: the spec's default (as every default below)
   auto need_length = [&](const char* what) {
     if (!a.length) throw Error(fmt::format("--kind {} needs --length", what));
     return *a.length;
@@ -91,7 +91,7 @@ DfnSpec spec_from_options(const GenerateArgs& a) {
   if (a.kind == "single") {
     s.kind = DfnSpec::Kind::single;
     s.single.length = need_length("single");
-    s.single.dip_deg = a.dip.value_or(0.0);
+    if (a.dip) s.single.dip_deg = *a.dip;
   } else if (a.kind == "double") {
     s.kind = DfnSpec::Kind::double_cracks;
     DoubleCrackParams& d = s.double_cracks;
@@ -99,7 +99,7 @@ DfnSpec spec_from_options(const GenerateArgs& a) {
       throw Error("--kind double needs --arrangement distant|collinear|stacked");
     d.arrangement = parse_double_arrangement(a.arrangement);
     d.length = need_length("double");
-    d.dip_deg = a.dip.value_or(0.0);
+    if (a.dip) d.dip_deg = *a.dip;
     d.gap = a.gap;
     d.spacing = a.spacing;
     d.offset = a.offset;
@@ -149,8 +149,8 @@ DfnSpec spec_from_options(const GenerateArgs& a) {
       case K::lognormal:
         L.mean = req(a.length_mean, "--length-mean");
         if (L.kind == K::lognormal) L.sd = req(a.length_sd, "--length-sd");
-        L.min = a.length_min.value_or(0.0);
-        L.max = a.length_max.value_or(0.0);
+        if (a.length_min) L.min = *a.length_min;
+        if (a.length_max) L.max = *a.length_max;
         break;
     }
     OrientationSet os;
@@ -160,8 +160,8 @@ DfnSpec spec_from_options(const GenerateArgs& a) {
       if (!a.dip) throw Error("--orientation constant needs --dip");
       os.orientation.mean_deg = *a.dip;
     } else if (os.orientation.kind == O::uniform) {
-      os.orientation.min_deg = a.dip_min.value_or(0.0);
-      os.orientation.max_deg = a.dip_max.value_or(180.0);
+      if (a.dip_min) os.orientation.min_deg = *a.dip_min;
+      if (a.dip_max) os.orientation.max_deg = *a.dip_max;
     } else {
       if (!a.dip || !a.kappa) throw Error("--orientation von_mises needs --dip (mean) and --kappa");
       os.orientation.mean_deg = *a.dip;
@@ -169,8 +169,8 @@ DfnSpec spec_from_options(const GenerateArgs& a) {
     }
     b.sets.push_back(os);
     b.truncate = !a.no_truncate;
-    b.margin = a.margin.value_or(0.0);
-    b.seed = a.seed.value_or(1);
+    if (a.margin) b.margin = *a.margin;
+    if (a.seed) b.seed = *a.seed;
     b.validate("command line");
   } else {
     throw Error(fmt::format("unknown --kind '{}': expected single, double or baecher", a.kind));
@@ -426,9 +426,12 @@ void add_dfn_commands(CLI::App& app) {
   gen->add_option("--orientation", g->orientation, "constant | uniform | von_mises");
   gen->add_option("--kappa", g->kappa, "von Mises concentration")
       ->check(non_negative("von Mises concentration"));
-  gen->add_option("--dip-min", g->dip_min, "uniform orientation min (default 0)")
+  const OrientationDistribution range{};  // the defaults of the uniform range
+  gen->add_option("--dip-min", g->dip_min,
+                  fmt::format("uniform orientation min (default {})", range.min_deg))
       ->check(finite("degrees"));
-  gen->add_option("--dip-max", g->dip_max, "uniform orientation max (default 180)")
+  gen->add_option("--dip-max", g->dip_max,
+                  fmt::format("uniform orientation max (default {})", range.max_deg))
       ->check(finite("degrees"));
   gen->add_option("--margin", g->margin, "centres drawn in the domain grown by this margin")
       ->check(non_negative("m"));
