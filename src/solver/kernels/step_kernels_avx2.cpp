@@ -1,27 +1,23 @@
 // The AVX2 path of the step's kernels, compiled with -march=x86-64-v3: the bond and contact
-// loops in intrinsics (4 pairs a block), the gather in intrinsics, and the portable motion
-// loop, which the compiler vectorizes 4 wide. Same bits as the portable path
+// loops in blocks of 4 pairs (vector_traits_avx2.hpp), the gather in intrinsics, and the
+// portable motion loop, which the compiler vectorizes 4 wide. Same bits as the portable path
 // (tests/test_kernel_paths.cpp).
-#include "solver/kernels/bond_loop_avx2.hpp"
-#include "solver/kernels/contact_loop_avx2.hpp"
+#include "solver/kernels/bond_loop_blocks.hpp"
+#include "solver/kernels/contact_loop_blocks.hpp"
 #include "solver/kernels/gather_avx2.hpp"
 #include "solver/kernels/step_kernels.hpp"
 #include "solver/kernels/step_loops.hpp"
+#include "solver/kernels/vector_traits_avx2.hpp"
 
 namespace demdfn::avx2 {
 
 std::uint64_t bond_kernel(const BondKernel& K, std::size_t begin, std::size_t end) {
-  return bond_kernel_in_blocks(
-      K, begin, end, 4, [&](auto constants, auto rest, std::size_t b, std::size_t e, auto tail) {
-        return bond_loop_avx2(K, constants, rest, b, e, tail);
-      });
+  return bond_kernel_of<Avx2Lanes>(K, begin, end);
 }
 
 void contact_kernel(const ContactKernel& K, std::size_t begin, std::size_t end,
                     bool smooth_joints) {
-  contact_kernel_in_blocks(
-      K, begin, end, smooth_joints, 4,
-      [&](std::size_t b, std::size_t e, auto tail) { contact_loop_avx2(K, b, e, tail); });
+  contact_kernel_of<Avx2Lanes>(K, begin, end, smooth_joints);
 }
 
 void gather_kernel(const GatherKernel& K, std::size_t begin, std::size_t end) {

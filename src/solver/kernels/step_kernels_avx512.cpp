@@ -1,27 +1,23 @@
 // The AVX-512 path of the step's kernels, compiled with -march=x86-64-v4: the bond and contact
-// loops in intrinsics (8 pairs a block), the AVX2 gather in intrinsics, and the portable motion
-// loop, which the compiler vectorizes 8 wide. Same bits as the portable path
-// (tests/test_kernel_paths.cpp).
-#include "solver/kernels/bond_loop_avx512.hpp"
-#include "solver/kernels/contact_loop_avx512.hpp"
+// loops in blocks of 8 pairs (vector_traits_avx512.hpp), the AVX2 gather in intrinsics, and
+// the portable motion loop, which the compiler vectorizes 8 wide. Same bits as the portable
+// path (tests/test_kernel_paths.cpp).
+#include "solver/kernels/bond_loop_blocks.hpp"
+#include "solver/kernels/contact_loop_blocks.hpp"
 #include "solver/kernels/gather_avx2.hpp"
 #include "solver/kernels/step_kernels.hpp"
 #include "solver/kernels/step_loops.hpp"
+#include "solver/kernels/vector_traits_avx512.hpp"
 
 namespace demdfn::avx512 {
 
 std::uint64_t bond_kernel(const BondKernel& K, std::size_t begin, std::size_t end) {
-  return bond_kernel_in_blocks(
-      K, begin, end, 8, [&](auto constants, auto rest, std::size_t b, std::size_t e, auto tail) {
-        return bond_loop_avx512(K, constants, rest, b, e, tail);
-      });
+  return bond_kernel_of<Avx512Lanes>(K, begin, end);
 }
 
 void contact_kernel(const ContactKernel& K, std::size_t begin, std::size_t end,
                     bool smooth_joints) {
-  contact_kernel_in_blocks(
-      K, begin, end, smooth_joints, 8,
-      [&](std::size_t b, std::size_t e, auto tail) { contact_loop_avx512(K, b, e, tail); });
+  contact_kernel_of<Avx512Lanes>(K, begin, end, smooth_joints);
 }
 
 void gather_kernel(const GatherKernel& K, std::size_t begin, std::size_t end) {

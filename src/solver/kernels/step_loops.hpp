@@ -296,34 +296,6 @@ MotionMaxima with_disk_constants(const MotionKernel& K, Loop loop) {
   return loop(DiskConstants<const double*>{K.inv_mass.data, K.inv_inertia.data, K.radius.data});
 }
 
-// The kernels of a path whose pair loops run blocks of `lanes` pairs (the AVX2 and AVX-512
-// paths): `blocks(constants, rest, begin, end, tail)` runs the blocks of [begin, end) and
-// hands what is left to `tail`, the portable loop. Models with fewer disks than a block has
-// lanes run the portable loop (a block's windows of consecutive disks would not fit).
-template <class Blocks>
-std::uint64_t bond_kernel_in_blocks(const BondKernel& K, std::size_t begin, std::size_t end,
-                                    std::int32_t lanes, Blocks blocks) {
-  if (begin >= end) return 0;
-  return with_bond_constants(K, [&](auto constants, auto rest) -> std::uint64_t {
-    auto tail = [&](std::size_t tail_begin, std::size_t e) {
-      return bond_loop(K, constants, rest, tail_begin, e);
-    };
-    if (K.disks.count < lanes) return tail(begin, end);
-    return blocks(constants, rest, begin, end, tail);
-  });
-}
-
-// As bond_kernel_in_blocks, for the linear contact law: `blocks(begin, end, tail)`. Smooth
-// joints run the portable loop.
-template <class Blocks>
-void contact_kernel_in_blocks(const ContactKernel& K, std::size_t begin, std::size_t end,
-                              bool smooth_joints, std::int32_t lanes, Blocks blocks) {
-  if (smooth_joints) return contact_loop<true>(K, begin, end);
-  auto tail = [&](std::size_t tail_begin, std::size_t e) { contact_loop<false>(K, tail_begin, e); };
-  if (K.disks.count < lanes) return tail(begin, end);
-  blocks(begin, end, tail);
-}
-
 // The motion kernel of every path: the portable loop, compiled for the path's registers.
 inline MotionMaxima motion_kernel_of_path(const MotionKernel& K, std::size_t begin,
                                           std::size_t end) {

@@ -1,0 +1,117 @@
+// The bond loop (bond_loop of step_loops.hpp) in blocks of L::lanes bonds, for the AVX2 and
+// AVX-512 paths (vector_traits_<set>.hpp), the ends read from windows of consecutive disks
+// (pair_blocks.hpp).
+//
+// Why: the compiler's vectorized loop reads the two ends of a block with 10 gathers (x, y, vx,
+// vy, omega at each end), which out of cache dominate the step and on AMD cores are slow even
+// in cache; the windows halved the AVX-512 bond loop's time at 10^6 disks, and without
+// AVX-512 the portable bond loop took 40 % of a real run.
+//
+// The arithmetic is the portable loop's, operation for operation (no fused multiply-add: the
+// build uses -ffp-contract=off), so every result has the same bits; a test compares them. The
+// fields a bond that is not intact keeps are left as they are (L::store_where).
+#pragma once
+#include <immintrin.h>  // the _CMP_* predicates
+
+#include <cstddef>
+#include <cstdint>
+
+#include "bonds/bond_store.hpp"
+#include "bonds/parallel_bond_law.hpp"
+#include "core/uniform_array.hpp"
+#include "solver/kernels/pair_blocks.hpp"
+#include "solver/kernels/step_loops.hpp"
+
+namespace demdfn {
+namespace {
+
+// Bonds [begin, end) in blocks (the rest by `tail`, the portable loop). Same contract and
+// same bits as bond_loop.
+template <class L, class Constants, class Rest, class Tail>
+std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Rest rest,
+                               std::size_t begin, std::size_t end, Tail tail) {
+  static_assert(sizeof(BondState) == 1 && sizeof(PairForce) == 4 * sizeof(double));
+  using V = typename L::V;
+  using Mask = typename L::Mask;
+  // Local copies: the stores through double* below could otherwise alias K's fields.
+  const double* __restrict x = K.disks.x;
+  const double* __restrict y = K.disks.y;
+  const double* __restrict vx = K.disks.vx;
+  const double* __restrict vy = K.disks.vy;
+  const double* __restrict om = K.disks.omega;
+  double* __restrict fn_arr = K.fn;
+  double* __restrict fs_arr = K.fs;
+  double* __restrict mo_arr = K.moment;
+  BondState* __restrict state = K.state;
+  PairForce* __restrict out = K.force;
+  const std::int32_t* __restrict bi = K.i;
+  const std::int32_t* __restrict bj = K.j;
+  const std::int32_t disk_count = K.disks.count;
+  const V dt = L::set1(K.dt), tan_friction = L::set1(K.tan_friction);
+  const V half = L::set1(0.5), one = L::set1(1.0);
+  std::uint64_t broken = 0;
+  std::size_t k = begin;
+  auto block = [&](const auto& a, const auto& b) {
+    const Mask was_intact = L::bytes_equal(reinterpret_cast<const std::uint8_t*>(state + k),
+                                           static_cast<std::uint8_t>(BondState::intact));
+    const V dx = b(x) - a(x), dy = b(y) - a(y);
+    const V d = L::sqrt(dx * dx + dy * dy);
+    const V inv_d = one / d;
+    const V nx = dx * inv_d, ny = dy * inv_d;
+    const V ra = disk_values<L>(C.radius, a), rb = disk_values<L>(C.radius, b);
+    const V half_gap = half * (d - ra - rb);
+    const V arm_a = ra + half_gap, arm_b = rb + half_gap;
+    const V om_a = a(om), om_b = b(om);
+    const V slide =
+        ((b(vy) - a(vy)) * nx - (b(vx) - a(vx)) * ny - om_b * arm_b - om_a * arm_a) * dt;
+    // parallel_bond_update
+    const V fn_old = L::load(fn_arr + k), fs_old = L::load(fs_arr + k);
+    const V moment_old = L::load(mo_arr + k);
+    const V fn = pair_values<L>(C.kn, k) * (d - pair_values<L>(rest, k));
+    const V fs = fs_old + pair_values<L>(C.ks, k) * slide;
+    const V moment = moment_old + pair_values<L>(C.kb, k) * ((om_b - om_a) * dt);
+    // parallel_bond_failure, as lane masks: a bond holds unless it fails in tension or shear.
+    const Mask tension =
+        L::template compare<_CMP_GE_OQ>(fn + L::abs(moment) * pair_values<L>(C.moment_factor, k),
+                                        pair_values<L>(C.tension_limit, k));
+    const V shear_strength = pair_values<L>(C.shear_limit, k) - fn * tan_friction;
+    const Mask shear = L::template compare<_CMP_GE_OQ>(L::abs(fs), shear_strength);
+    const Mask holds = L::and_not(L::mask_or(tension, shear), was_intact);
+    L::store_where(fn_arr + k, was_intact, fn, fn_old);
+    L::store_where(fs_arr + k, was_intact, fs, fs_old);
+    L::store_where(mo_arr + k, was_intact, moment, moment_old);
+    if (const unsigned failed = L::bits(L::and_not(holds, was_intact))) {
+      // Rare: the mode of each, one by one.
+      broken += static_cast<std::uint64_t>(__builtin_popcount(failed));
+      for (int l = 0; l < L::lanes; ++l)
+        if ((failed >> l) & 1u)
+          state[k + l] = parallel_bond_failure({fn_arr[k + l], fs_arr[k + l], mo_arr[k + l]},
+                                               constant_of(C.tension_limit, k + l),
+                                               constant_of(C.moment_factor, k + l),
+                                               constant_of(C.shear_limit, k + l), K.tan_friction);
+    }
+    L::store_pair_forces(
+        out + k, L::zero_unless(holds, fn * nx - fs * ny), L::zero_unless(holds, fn * ny + fs * nx),
+        L::zero_unless(holds, arm_a * fs + moment), L::zero_unless(holds, arm_b * fs - moment));
+  };
+  for (; k + L::lanes <= end; k += L::lanes) with_end_fetches<L>(bi + k, bj + k, disk_count, block);
+  return broken + tail(k, end);
+}
+
+// The bond kernel of a path with lanes L (step_kernels.hpp's contract): blocks, the rest by
+// the portable loop. Models with fewer disks than a block has lanes run the portable loop (a
+// block's windows of consecutive disks would not fit).
+template <class L>
+std::uint64_t bond_kernel_of(const BondKernel& K, std::size_t begin, std::size_t end) {
+  if (begin >= end) return 0;
+  return with_bond_constants(K, [&](auto constants, auto rest) -> std::uint64_t {
+    auto tail = [&](std::size_t tail_begin, std::size_t e) {
+      return bond_loop(K, constants, rest, tail_begin, e);
+    };
+    if (K.disks.count < L::lanes) return tail(begin, end);
+    return bond_loop_blocks<L>(K, constants, rest, begin, end, tail);
+  });
+}
+
+}  // namespace
+}  // namespace demdfn
