@@ -525,7 +525,10 @@ INSTANTIATE_TEST_SUITE_P(
                   "expected an integer in [0, 1024] (0: OpenMP default), got -1"},
         RangeCase{"[solver]\nskin = 0\n", 2, "solver.skin", "expected a positive number"},
         RangeCase{"[solver]\nguard_interval = 0\n", 2, "solver.guard_interval",
-                  "expected an integer >= 1"}),
+                  "expected an integer in [1, 1000000000000] (steps between divergence checks), "
+                  "got 0"},
+        RangeCase{"[solver]\nsteps = 1000000000001\n", 2, "solver.steps",
+                  "expected an integer in [0, 1000000000000] (steps), got 1000000000001"}),
     case_name);
 
 TEST(ConfigError, RectangleSmallerThanOneParticle) {

@@ -296,7 +296,7 @@ TEST(ConfigSchema, DefaultsAreTheParameterStructsDefaults) {
   ASSERT_NE(solver, nullptr);
   for (const KeyInfo& k : solver->keys)
     if (k.name == "guard_interval") {
-      EXPECT_EQ(k.rule, ">= 1");
+      EXPECT_EQ(k.rule, "in [1, 1000000000000]");
     }
 }
 

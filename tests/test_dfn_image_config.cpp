@@ -233,7 +233,7 @@ TEST(DfnImageConfig, ConfigErrorsNameFileLineKeyAndRule) {
       {"path = " + image + "\nthreshold = true\n", "dfn[0].threshold: expected \"otsu\"",
        first + 1},
       {"path = " + image + "\nthreshold = \"adaptive\"\nadaptive_block = 4\n",
-       "dfn[0].adaptive_block: adaptive threshold block 4 px: expected an odd size >= 3",
+       "dfn[0].adaptive_block: adaptive threshold block 4 px: expected an odd size from 3 to 4095",
        first + 2},
       {"path = " + image + "\nthinning = \"fast\"\n", "dfn[0].thinning: thinning 'fast'",
        first + 1},

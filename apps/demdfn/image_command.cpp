@@ -130,10 +130,10 @@ void add_dfn_from_image_command(CLI::App& dfn) {
   c->add_flag("--stretch", args->stretch, "stretch the grey range to 0..255 before thresholding");
   c->add_option("--smooth", args->smooth, "Gaussian smoothing sigma in px (default 0 = off)");
   c->add_option("--background-median", args->background_median,
-                "background correction: median kernel in px (odd, wider than the fractures; "
-                "default 0 = off)");
+                "background correction: median kernel in px (odd, 3 to 4095, wider than the "
+                "fractures; default 0 = off)");
   c->add_option("--adaptive-block", args->adaptive_block,
-                "adaptive threshold: block size in px (odd; default 51)");
+                "adaptive threshold: block size in px (odd, 3 to 4095; default 51)");
   c->add_option(
       "--adaptive-offset", args->adaptive_offset,
       "adaptive threshold: grey levels darker (brighter) than the local mean (default 10)");

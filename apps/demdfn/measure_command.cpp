@@ -16,6 +16,7 @@
 #include "core/error.hpp"
 #include "dfn/fracture_io.hpp"
 #include "inversion/stage_measurement.hpp"
+#include "inversion/sweep_rules.hpp"
 #include "inversion/window_sweep.hpp"
 #include "io/binary_stream.hpp"
 #include "io/checkpoint.hpp"
@@ -199,6 +200,8 @@ struct InvertArgs : CommonArgs {
 
 void run_invert(const InvertArgs& a) {
   if (a.fractures.empty()) throw Error("invert needs --fractures (the true DFN)");
+  if (const std::string order = window_ratio_order(a.ratios); !order.empty())
+    throw Error("--ratios: " + order);
   make_output_folder(a.out);
   const Model m = load_state(a.state);
   const FractureSet truth = read_fractures(a.fractures);
@@ -260,7 +263,7 @@ void add_measure_commands(CLI::App& app) {
       ->check(non_negative("relative length error"));
   i->add_option("--phases", ia->phases,
                 "grid phases per window size (the error is their mean; 1: the centred grid)")
-      ->check(integer(1, 4096, "grids per window size"));
+      ->check(integer(1, static_cast<std::int64_t>(kMaxGridPhases), "grids per window size"));
   i->add_option("--spacing-factor", ia->spacing_factor,
                 "window spacing / R_w (2: tangent circles; below 2 the windows overlap)")
       ->check(positive("spacing / R_w"));

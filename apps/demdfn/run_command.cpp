@@ -2,13 +2,13 @@
 #include <fmt/core.h>
 
 #include <cstdint>
-#include <limits>
 
 #include "commands.hpp"
 #include "config/config_docs.hpp"
 #include "config/config_parser.hpp"
 #include "core/error.hpp"
 #include "core/resources.hpp"
+#include "core/step_limits.hpp"
 #include "job/run_check.hpp"
 #include "job/run_job.hpp"
 #include "option_rules.hpp"
@@ -66,7 +66,7 @@ void add_run_commands(CLI::App& app) {
       ->check(thread_count("0: solver.threads, then all cores"));
   run->add_option("--checkpoint-every", o->checkpoint_every,
                   "steps between checkpoints (default: every 10 % of the run, at least 1000 steps)")
-      ->check(integer(0, std::numeric_limits<std::int64_t>::max(), "steps; 0: automatic"));
+      ->check(integer(0, kMaxSteps, "steps; 0: automatic"));
   run->add_option("--time-limit", o->time_limit,
                   "wall-clock seconds after which the run checkpoints and stops")
       ->check(non_negative("seconds; 0: no limit"));

@@ -13,6 +13,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "inversion/sweep_rules.hpp"
 #include "option_rules.hpp"
 #include "output/model_summary.hpp"
 #include "stop_signal.hpp"
@@ -232,7 +233,7 @@ void add_study(CLI::App& app) {
                 "test.loading_axis=...); the projection figure tests the paper's claim with it");
   c->add_option("--grid-phases", a->grid_phases,
                 "grids per window size (shorthand for --set measure.grid_phases=K)")
-      ->check(integer(1, 1000000, "a count"));
+      ->check(integer(1, static_cast<std::int64_t>(kMaxGridPhases), "grids per window size"));
   c->add_option("--image", a->image,
                 "case 1: a picture of fractures (default: demdfn's example image)");
   c->add_flag("--binary-image", a->binary_image, "case 1: the picture is a binary fracture map");

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "imaging/image_settings.hpp"
+#include "inversion/sweep_rules.hpp"
 
 namespace demdfn {
 namespace {
@@ -192,9 +193,26 @@ void check_test(const KeyChecker& c, const Config& config) {
 }
 
 void check_measure(const KeyChecker& c, const MeasureParams& m) {
-  c.require(m.grid_phases >= 1 && m.grid_phases <= 4096, "measure.grid_phases", [&] {
-    return fmt::format("expected an integer from 1 to 4096 (grids per window size), got {}",
-                       m.grid_phases);
+  const std::string order = window_ratio_order(m.window_ratios);
+  c.require(order.empty(), "measure.window_ratios", [&] { return order; });
+  // Each map size names its files (output/stage_outputs.cpp: coordination_rw0.50.csv, ...).
+  const bool own_maps = !m.map_ratios.empty();
+  const std::vector<double>& maps = own_maps ? m.map_ratios : m.window_ratios;
+  for (std::size_t i = 0; i < maps.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j) {
+      const std::string name = fmt::format("{:.2f}", maps[i]);
+      c.require(name != fmt::format("{:.2f}", maps[j]),
+                own_maps ? "measure.map_ratios" : "measure.window_ratios", [&] {
+                  return fmt::format(
+                      "{} and {} both write the maps coordination_rw{}.*; expected sizes that "
+                      "differ in the first two decimals{}",
+                      maps[j], maps[i], name,
+                      own_maps ? "" : " (or set measure.map_ratios to the sizes to draw)");
+                });
+    }
+  c.require(m.grid_phases >= 1 && m.grid_phases <= kMaxGridPhases, "measure.grid_phases", [&] {
+    return fmt::format("expected an integer from 1 to {} (grids per window size), got {}",
+                       kMaxGridPhases, m.grid_phases);
   });
   c.require(!(m.layout == MeasureParams::Layout::hexagonal &&
               m.extraction == MeasureParams::Extraction::skeleton),

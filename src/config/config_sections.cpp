@@ -14,6 +14,7 @@
 #include "config/keys.hpp"
 #include "config/section_io.hpp"
 #include "core/resources.hpp"
+#include "core/step_limits.hpp"
 
 namespace demdfn {
 namespace {
@@ -313,7 +314,11 @@ Section<SolverParams> solver_section() {
   using S = SolverParams;
   Section<S> sec{"solver"};
   sec.keys = {
-      count_key<S>("steps", &S::steps, {}),
+      with_max(count_key<S>("steps", &S::steps,
+                            {.unit = "steps",
+                             .doc = "and disks x steps at most 1e17 particle-steps (about a "
+                                    "year on a large machine; `demdfn validate` checks it)"}),
+               kMaxSteps),
       number_key<S>("damping", &S::damping, D::range(0.0, 1.0, false, false),
                     {.unit = "",
                      .doc = "local non-viscous damping α",
@@ -349,11 +354,12 @@ Section<SolverParams> solver_section() {
       bool_key<S>("density_scaling", &S::density_scaling,
                   {.doc = "`true` requires `time_step`: masses are scaled so that `time_step` is "
                           "stable"}),
-      count_key<S>("guard_interval", &S::guard_interval,
-                   {.unit = "steps",
-                    .doc = "steps between divergence checks",
-                    .note = "steps between divergence checks"},
-                   1, "steps between divergence checks"),
+      with_max(count_key<S>("guard_interval", &S::guard_interval,
+                            {.unit = "steps",
+                             .doc = "steps between divergence checks",
+                             .note = "steps between divergence checks"},
+                            1, "steps between divergence checks"),
+               kMaxSteps),
   };
   return sec;
 }
@@ -362,22 +368,27 @@ Section<OutputParams> output_section() {
   using S = OutputParams;
   Section<S> sec{"output"};
   sec.keys = {
-      count_key<S>("vtk_interval", &S::vtk_interval,
-                   {.unit = "steps",
-                    .doc = "0: first and last frames only",
-                    .note = "steps; 0: first and last frame only"}),
-      count_key<S>("progress_interval", &S::progress_interval,
-                   {.unit = "steps", .doc = "0: automatic", .note = "steps; 0: automatic"}),
+      with_max(count_key<S>("vtk_interval", &S::vtk_interval,
+                            {.unit = "steps",
+                             .doc = "0: first and last frames only",
+                             .note = "steps; 0: first and last frame only"}),
+               kMaxSteps),
+      with_max(
+          count_key<S>("progress_interval", &S::progress_interval,
+                       {.unit = "steps", .doc = "0: automatic", .note = "steps; 0: automatic"}),
+          kMaxSteps),
       bool_key<S>("state_files", &S::state_files,
                   {.doc = "`false`: no particle/bond CSV and VTK files (final, frames, stages) and "
                           "no `checkpoint.bin` left after a finished run; summaries, curves, "
                           "maps and sweeps are still written (the lean folders of `demdfn "
                           "study`)"}),
-      count_key<S>("aperture_interval", &S::aperture_interval,
+      with_max(count_key<S>(
+                   "aperture_interval", &S::aperture_interval,
                    {.unit = "steps",
                     .doc = "steps between the rows of `fracture_apertures.csv` (runs with "
                            "`[[dfn]]`); 0: `test.record_interval`",
                     .note = "steps between fracture_apertures.csv rows; 0: test.record_interval"}),
+               kMaxSteps),
   };
   return sec;
 }
@@ -432,21 +443,24 @@ Section<TestParams> test_section() {
           {.unit = "mean particle diameters", .doc = "tension", .note = "mean particle diameters"}),
       bool_key<S>("grip_lateral_free", &S::grip_lateral_free,
                   {.doc = "tension grips prescribe only the axial velocity"}),
-      count_key<S>("equilibration_steps", &S::equilibration_steps,
-                   {.unit = "steps", .doc = "rest before loading"}),
-      count_key<S>("ramp_steps", &S::ramp_steps,
-                   {.unit = "steps",
-                    .doc = "linear ramp of the loading speed",
-                    .note = "loading speed ramped up over these steps"}),
+      with_max(count_key<S>("equilibration_steps", &S::equilibration_steps,
+                            {.unit = "steps", .doc = "rest before loading"}),
+               kMaxSteps),
+      with_max(count_key<S>("ramp_steps", &S::ramp_steps,
+                            {.unit = "steps",
+                             .doc = "linear ramp of the loading speed",
+                             .note = "loading speed ramped up over these steps"}),
+               kMaxSteps),
       number_key<S>("max_strain", &S::max_strain, D::non_negative(),
                     {.unit = "", .doc = "0: no limit", .note = "0: no limit", .what = "strain"}),
       number_key<S>("post_peak_fraction", &S::post_peak_fraction, D::range(0.0, 1.0, false, false),
                     {.unit = "", .doc = "0: no limit", .note = "0: no limit", .what = fraction}),
-      count_key<S>("record_interval", &S::record_interval,
-                   {.unit = "steps",
-                    .doc = "steps between rows of the stress–strain curve",
-                    .note = "steps between curve rows"},
-                   1, "steps"),
+      with_max(count_key<S>("record_interval", &S::record_interval,
+                            {.unit = "steps",
+                             .doc = "steps between rows of the stress–strain curve",
+                             .note = "steps between curve rows"},
+                            1, "steps"),
+               kMaxSteps),
       loading_axis_key(),
       number_key<S>(
           "fit_from", &S::fit_from, D::range(0.0, 1.0, false, false),

@@ -336,7 +336,7 @@ void add_image_settings(std::vector<Key<DfnSpec>>& keys) {
   opt_other("stretch", KeyType::boolean, &IS::stretch, "stretch the grey levels to 0..255");
   opt_number("smooth", &IS::smooth, "Gaussian sigma, px");
   opt_other("background_median", KeyType::integer, &IS::background_median,
-            "odd kernel, px; 0: off");
+            "odd kernel in [3, 4095], px; 0: off");
   {
     Key<S> k;
     k.name = "threshold";
@@ -366,7 +366,8 @@ void add_image_settings(std::vector<Key<DfnSpec>>& keys) {
     keys.push_back(std::move(k));
   }
   opt_other("fractures", KeyType::string, &IS::fractures, "`\"dark\"` or `\"bright\"`");
-  opt_other("adaptive_block", KeyType::integer, &IS::adaptive_block, "px, odd");
+  opt_other("adaptive_block", KeyType::integer, &IS::adaptive_block,
+            "px, odd in [3, 4095] (checked with any threshold)");
   opt_number("adaptive_offset", &IS::adaptive_offset, "grey levels");
   opt_number("ridge", &IS::ridge, "line filter scale, px; 0: off");
   opt_other("close", KeyType::integer, &IS::close, "px");

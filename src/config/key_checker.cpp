@@ -62,20 +62,23 @@ void KeyChecker::check_value(std::string_view name, std::string_view path, KeyTy
       });
       [[fallthrough]];
     }
-    case KeyType::int32:
+    case KeyType::int32: {
+      // "(steps)": the bound's meaning, else the key's unit; nothing when neither is given.
+      const std::string_view meaning = min_integer_what.empty() ? what : min_integer_what;
+      const std::string shown = meaning.empty() ? "" : fmt::format(" ({})", meaning);
       if (max_integer)
         require(value.integer >= min_integer.value_or(0) && value.integer <= *max_integer, key,
                 [&] {
-                  return fmt::format("expected an integer in [{}, {}] ({}), got {}",
-                                     min_integer.value_or(0), *max_integer, min_integer_what,
-                                     value.integer);
+                  return fmt::format("expected an integer in [{}, {}]{}, got {}",
+                                     min_integer.value_or(0), *max_integer, shown, value.integer);
                 });
       else if (min_integer)
         require(value.integer >= *min_integer, key, [&] {
-          return fmt::format("expected an integer >= {} ({}), got {}", *min_integer,
-                             min_integer_what, value.integer);
+          return fmt::format("expected an integer >= {}{}, got {}", *min_integer, shown,
+                             value.integer);
         });
       break;
+    }
     default:
       break;
   }

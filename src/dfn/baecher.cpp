@@ -7,9 +7,46 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "core/resources.hpp"
 #include "dfn/clip.hpp"
 
 namespace demdfn {
+
+namespace {
+
+// Bytes a kept fracture of one segment takes: the Fracture, its two points on the heap and
+// the set's vector growing by doubling.
+constexpr double kBytesPerFracture = 256.0;
+
+// The fractures a draw is known to need before it starts (kept for count and p20, drawn for
+// a Poisson count; 0 for p21, whose count depends on the lengths drawn): beyond
+// max_fractures it could never finish, and such counts do not even convert to an integer.
+void require_draw_fits(const BaecherParams& p, double area, double region_area,
+                       const Domain& domain) {
+  double planned = 0.0;
+  std::string what;
+  if (p.stop == BaecherParams::Stop::count) {
+    planned = static_cast<double>(p.count);
+    what = "count";
+  } else if (p.stop == BaecherParams::Stop::poisson) {
+    planned = p.intensity * region_area;
+    what = fmt::format("intensity = {} per unit area", p.intensity);
+  } else if (p.stop == BaecherParams::Stop::p20) {
+    planned = p.target * area;
+    what = fmt::format("p20 = {} per unit area", p.target);
+  }
+  if (planned > static_cast<double>(p.max_fractures))
+    throw Error(fmt::format(
+        "fracture generator: baecher: {} asks for about {} fractures in the domain ({}), more "
+        "than max_fractures = {}; lower it or use a smaller domain (or raise max_fractures)",
+        what, format_count(planned), domain.describe(),
+        format_count(static_cast<double>(p.max_fractures))));
+  require_memory("fracture generator: baecher: the network", planned * kBytesPerFracture,
+                 fmt::format("about {} fractures", format_count(planned)),
+                 "lower the count, intensity or target, or use a smaller domain");
+}
+
+}  // namespace
 
 const char* to_string(BaecherParams::Stop stop) {
   switch (stop) {
@@ -78,6 +115,7 @@ FractureSet generate_baecher(const BaecherParams& params, const Domain& domain,
 
   Rng rng(params.seed);
   const double area = domain.area();
+  require_draw_fits(params, area, region.area(), domain);
   std::uint64_t to_draw = ~std::uint64_t{0};
   if (params.stop == BaecherParams::Stop::poisson)
     to_draw = rng.poisson(params.intensity * region.area());
@@ -150,6 +188,12 @@ FractureSet generate_baecher(const BaecherParams& params, const Domain& domain,
     length_inside_total += inside;
     out.fractures.push_back(std::move(f));
     ++rep.kept;
+    if (rep.kept % (1u << 20) == 0)  // a p21 target: its count shows as it grows
+      require_memory(
+          "fracture generator: baecher: the network",
+          static_cast<double>(rep.kept) * kBytesPerFracture,
+          fmt::format("{} fractures so far", format_count(static_cast<double>(rep.kept))),
+          "lower the target or use a smaller domain");
   }
   rep.p20 = static_cast<double>(rep.kept) / area;
   rep.p21 = length_inside_total / area;

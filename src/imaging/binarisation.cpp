@@ -25,22 +25,39 @@ FracturePolarity parse_fracture_polarity(const std::string& name) {
   throw Error(fmt::format("fractures '{}': expected dark or bright", name));
 }
 
+namespace {
+
+// Median and adaptive-threshold kernels: odd, at least 3, at most 4095 px (the presets scale
+// theirs with the image, to 1601 px at the largest image side of 20000 px).
+constexpr int kMaxKernel = 4095;
+bool odd_kernel(int size) {
+  return size >= 3 && size <= kMaxKernel && size % 2 == 1;
+}
+
+}  // namespace
+
 void validate(const BinariseOptions& o) {
   if (!(o.smooth >= 0.0 && o.smooth <= 100.0))
     throw Error(fmt::format("smoothing sigma {} px: expected 0 (off) to 100", o.smooth));
   if (!(o.ridge >= 0.0 && o.ridge <= 100.0))
     throw Error(fmt::format("line filter scale {} px: expected 0 (off) to 100", o.ridge));
-  if (o.background_median != 0 && (o.background_median < 3 || o.background_median % 2 == 0))
-    throw Error(fmt::format("background median kernel {} px: expected 0 (off) or an odd size >= 3",
-                            o.background_median));
+  if (o.background_median != 0 && !odd_kernel(o.background_median))
+    throw Error(fmt::format(
+        "background median kernel {} px: expected 0 (off) or an odd size from 3 to {} (a "
+        "kernel has a centre pixel)",
+        o.background_median, kMaxKernel));
+  // Checked whatever the method, so that a value given for a later --threshold adaptive (or
+  // a preset's) is never taken silently.
+  if (!odd_kernel(o.adaptive_block))
+    throw Error(fmt::format(
+        "adaptive threshold block {} px: expected an odd size from 3 to {} (a block has a "
+        "centre pixel)",
+        o.adaptive_block, kMaxKernel));
   if (o.method == ThresholdMethod::matrix_margin)
     throw Error("threshold: the matrix-value threshold applies to coordination maps, not images");
   if (o.method == ThresholdMethod::fixed && !(o.value >= 0.0 && o.value <= 255.0))
     throw Error(fmt::format("threshold {}: expected a grey level between 0 and 255", o.value));
   if (o.method == ThresholdMethod::adaptive) {
-    if (o.adaptive_block < 3 || o.adaptive_block % 2 == 0)
-      throw Error(fmt::format("adaptive threshold block {} px: expected an odd size >= 3",
-                              o.adaptive_block));
     if (!std::isfinite(o.adaptive_offset))
       throw Error("adaptive threshold offset: expected a finite number of grey levels");
   }

@@ -37,10 +37,10 @@ FracturePolarity parse_fracture_polarity(const std::string& name);  // "dark" | 
 struct BinariseOptions {
   FracturePolarity fractures = FracturePolarity::dark;
   double smooth = 0.0;        // px, Gaussian sigma; 0 = off
-  int background_median = 0;  // px, odd >= 3; 0 = no background correction
+  int background_median = 0;  // px, odd in [3, 4095]; 0 = no background correction
   ThresholdMethod method = ThresholdMethod::otsu;
   double value = 128.0;           // fixed: grey level 0..255
-  int adaptive_block = 51;        // px, odd >= 3
+  int adaptive_block = 51;        // px, odd in [3, 4095] (checked for every method)
   double adaptive_offset = 10.0;  // grey levels
   double ridge = 0.0;             // px: line filter scale (imaging/ridge_filter.hpp); 0 = off
 };

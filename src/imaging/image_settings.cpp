@@ -38,7 +38,8 @@ void parse_threshold(const std::string& text, BinariseOptions& b) {
 namespace {
 
 int to_int(std::int64_t v, const char* what) {
-  if (v < INT_MIN || v > INT_MAX) throw Error(fmt::format("{} {}: out of range", what, v));
+  if (v < INT_MIN || v > INT_MAX)
+    throw Error(fmt::format("{} {} px: expected at most {} in magnitude", what, v, INT_MAX));
   return static_cast<int>(v);
 }
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "imaging/image_reader.hpp"
 #include "imaging/opencv_bridge.hpp"
 
 namespace demdfn {
@@ -16,11 +17,15 @@ using imaging_detail::as_mat;
 void validate(const CleanOptions& o) {
   if (o.close < 0 || o.close > 501)
     throw Error(fmt::format("closing kernel {} px: expected 0 (off) to 501", o.close));
-  if (o.fill_holes < 0) throw Error(fmt::format("hole filling {} px: expected >= 0", o.fill_holes));
+  // Areas in pixels: up to the most pixels an image may have (image_reader.hpp).
+  const auto most = static_cast<long long>(ImageLimits{}.max_pixels);
+  if (o.fill_holes < 0 || o.fill_holes > most)
+    throw Error(fmt::format("hole filling {} px: expected 0 (off) to {}", o.fill_holes, most));
   if (o.max_width < 0 || o.max_width > 501)
     throw Error(fmt::format("maximum width {} px: expected 0 (off) to 501", o.max_width));
-  if (o.min_component < 0)
-    throw Error(fmt::format("minimum component {} px: expected >= 0", o.min_component));
+  if (o.min_component < 0 || o.min_component > most)
+    throw Error(
+        fmt::format("minimum component {} px: expected 0 (off) to {}", o.min_component, most));
 }
 
 Image8 clean_mask(const Image8& mask, const CleanOptions& o, CleanReport* report) {

@@ -10,6 +10,7 @@
 
 #include "core/cpu_time.hpp"
 #include "core/error.hpp"
+#include "inversion/sweep_rules.hpp"
 
 namespace demdfn {
 
@@ -86,6 +87,8 @@ SweepResult run_window_sweep(const StateView& model, const Domain& sample, const
                              const SweepOptions& options) {
   if (options.ratios.empty()) throw Error("window sweep: no window sizes given");
   if (options.phases == 0) throw Error("window sweep: at least one grid phase is needed");
+  if (const std::string order = window_ratio_order(options.ratios); !order.empty())
+    throw Error("window sweep: " + order);
   SweepResult s;
   s.options = options;
   s.mean_radius = model.mean_radius();

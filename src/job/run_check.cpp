@@ -3,10 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "config/config_parser.hpp"
 #include "core/error.hpp"
 #include "core/resources.hpp"
+#include "core/step_limits.hpp"
 #include "dfn/clip.hpp"
 #include "dfn/dfn_spec.hpp"
 #include "dfn/segment_geometry.hpp"
@@ -109,6 +111,19 @@ void check_threads(const Config& c) {
                   c.source, max_threads(), c.solver.threads));
 }
 
+// The work a run may take: its disks (estimated) x solver.steps, the steps it runs to (a
+// test may stop sooner), at most kMaxParticleSteps.
+void check_run_length(const Config& c, const ModelEstimate& model) {
+  const double steps = static_cast<double>(c.solver.steps);
+  if (!(model.particles * steps > kMaxParticleSteps)) return;
+  throw Error(fmt::format(
+      "{}: solver.steps: {} steps of a model of {} particles are {:.3g} particle-steps, more "
+      "than a run may take ({:.0e}: about a year on a large machine); expected at most {} "
+      "steps for this model (or fewer particles: a larger packing.radius or a smaller sample)",
+      c.source, c.solver.steps, format_count(model.particles), model.particles * steps,
+      kMaxParticleSteps, format_count(std::floor(kMaxParticleSteps / model.particles))));
+}
+
 }  // namespace
 
 RunCheck check_run(const Config& config, bool fractures) {
@@ -117,6 +132,7 @@ RunCheck check_run(const Config& config, bool fractures) {
   RunCheck r;
   r.model = estimate_model(config);
   require_model_fits(r.model, config, config.source);
+  check_run_length(config, r.model);
   const double r_max = largest_radius(config.packing);
   check_walls(config, r_max);
   check_grips(config, r_max);

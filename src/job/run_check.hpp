@@ -1,6 +1,7 @@
 // What `demdfn run` would refuse, found before any model is built, so that `demdfn validate`
 // answers for the run and a run stops before it allocates:
-//   - the model's size (solver/model_estimate.hpp) against the memory limit;
+//   - the model's size (solver/model_estimate.hpp) against the memory limit, and its work
+//     (disks x solver.steps) against kMaxParticleSteps (core/step_limits.hpp);
 //   - walls and grips against the sample: a wall must touch the sample or come within one
 //     particle diameter (2 r_max) of it; a grip band must overlap the region where disk
 //     centres lie (at least r_max inside the sample's edge). A band thinner than a row of

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
+#include <vector>
 
 #include "config/config_parser.hpp"
 #include "config/config_writer.hpp"
@@ -44,6 +46,18 @@ void refuse_fractures(const std::vector<ConfigLayer>& layers, StudyKind kind) {
           name_of(kind), layer.source));
 }
 
+// Each value names its own models and their folders ("L20", "dip30", "distant"): two values
+// of one name would run into one folder.
+template <class T, class Name>
+void require_distinct(const std::vector<T>& values, std::string_view option, Name name) {
+  for (std::size_t i = 0; i < values.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (name(values[i]) == name(values[j]))
+        throw Error(
+            fmt::format("{}: values {} and {} both name the models '{}'; expected distinct values",
+                        option, j + 1, i + 1, name(values[i])));
+}
+
 void plan_crack_models(StudyPlan& plan, const StudySettings& s) {
   const auto lengths = s.lengths.empty() ? preset_lengths(plan.kind, plan.quick) : s.lengths;
   const auto dips = s.dips.empty() ? preset_dips(plan.kind, plan.quick) : s.dips;
@@ -58,6 +72,8 @@ void plan_crack_models(StudyPlan& plan, const StudySettings& s) {
     if (!(dip >= -90.0 && dip <= 180.0))
       throw Error(
           fmt::format("--angles: expected dip angles in degrees within [-90, 180], got {:g}", dip));
+  require_distinct(lengths, "--lengths", [](double l) { return "L" + millimetres(l); });
+  require_distinct(dips, "--angles", [](double d) { return fmt::format("dip{:g}", d); });
   std::vector<std::string> arrangements{"single"};
   if (plan.kind == StudyKind::double_crack) {
     arrangements.clear();
@@ -65,6 +81,7 @@ void plan_crack_models(StudyPlan& plan, const StudySettings& s) {
         DoubleArrangement::distant, DoubleArrangement::collinear, DoubleArrangement::stacked};
     for (DoubleArrangement a : s.arrangements.empty() ? all : s.arrangements)
       arrangements.push_back(to_string(a));
+    require_distinct(arrangements, "--arrangements", [](const std::string& a) { return a; });
   }
   const std::size_t realisations = std::max<std::size_t>(1, s.realisations);
   if (realisations > 1 && plan.base.packing.kind != PackingParams::Kind::polydisperse)

@@ -108,6 +108,9 @@ CONFIGS = {
     "dfn_image_half.toml": '[[dfn]]\nkind = "image"\npath = "half.png"\n',
     "dfn_image_noise.toml": '[[dfn]]\nkind = "image"\npath = "noise.png"\n',
     "dfn_image_missing.toml": '[[dfn]]\nkind = "image"\npath = "nothere.png"\n',
+    "steps_big.toml": "[solver]\nsteps = 1000000000001\n",
+    "work_big.toml": "[sample]\nwidth = 0.1\nheight = 0.1\n[packing]\nradius = 0.5e-4\n"
+                     "[solver]\nsteps = 1000000000000\n",
 }
 
 TINY = """[sample]
