@@ -11,8 +11,6 @@ option(DEMDFN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 # Off by default: the step kernels of every x86-64 instruction set are in the binary and chosen
 # at run time (see below), so a portable build runs at full speed on any x86-64 machine.
 option(DEMDFN_NATIVE "Compile everything for the building machine's processor (-march=native)" OFF)
-# The libFuzzer program of the readers (fuzz/; clang only, with the fuzz preset: scripts/fuzz.sh).
-option(DEMDFN_FUZZ "Build the libFuzzer targets (clang, -fsanitize=fuzzer)" OFF)
 option(DEMDFN_MPI "Build the MPI study runner when MPI (Debian's libopenmpi-dev) is found" ON)
 option(DEMDFN_PYTHON "Build the Python module (python/: import demdfn)" ${DEMDFN_TOP_LEVEL})
 
@@ -37,16 +35,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 
-# OpenCV (core, imgproc, imgcodecs only) from Debian's libopencv-imgproc-dev and
-# libopencv-imgcodecs-dev, which ship no CMake package file: locate the pieces directly.
-find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
-foreach(module core imgproc imgcodecs)
-  find_library(OPENCV_${module}_LIBRARY opencv_${module} REQUIRED)
-  list(APPEND OPENCV_LIBRARIES ${OPENCV_${module}_LIBRARY})
-endforeach()
-add_library(demdfn_opencv INTERFACE)
-target_include_directories(demdfn_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
-target_link_libraries(demdfn_opencv INTERFACE ${OPENCV_LIBRARIES})
+include(${PROJECT_SOURCE_DIR}/cmake/opencv.cmake)
 
 # GDAL/OGR (Debian's libgdal-dev ships GDAL's CMake package): GIS trace maps and target
 # areas (Shapefile, GeoPackage, ...), their CRS, and GIS exports of networks.
@@ -131,12 +120,7 @@ target_include_directories(demdfn PRIVATE ${PROJECT_SOURCE_DIR}/apps/demdfn)
 target_link_libraries(demdfn PRIVATE demdfn::lib demdfn_mpi CLI11::CLI11 demdfn_warnings)
 install(TARGETS demdfn RUNTIME DESTINATION bin)
 
-if(DEMDFN_FUZZ)
-  add_executable(demdfn_fuzz fuzz/libfuzzer_main.cpp fuzz/fuzz_targets.cpp)
-  target_link_libraries(demdfn_fuzz PRIVATE demdfn::lib demdfn_opencv)
-  target_compile_options(demdfn_fuzz PRIVATE -fsanitize=fuzzer)
-  target_link_options(demdfn_fuzz PRIVATE -fsanitize=fuzzer)
-endif()
+# The libFuzzer program of the readers is a project of its own (fuzz/CMakeLists.txt: clang).
 
 if(DEMDFN_BUILD_TESTS)
   enable_testing()

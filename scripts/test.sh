@@ -23,10 +23,12 @@ for preset in release asan; do
     ctest --preset "$preset" -j "$jobs"
   fi
 done
-# libFuzzer on the readers' fuzz targets (fuzz/; clang): opt-in with DEMDFN_LIBFUZZER=1, since
-# it builds the library once more with clang. Both passes above already run the same targets
-# on their seed corpora, the kept regressions and bounded random mutations of the seeds
-# (tests/test_fuzz_targets.cpp, DEMDFN_FUZZ_SECONDS per target).
-if [ "${DEMDFN_LIBFUZZER:-0}" = 1 ]; then
-  bash scripts/fuzz.sh "${DEMDFN_LIBFUZZER_SECONDS:-10}"
+# libFuzzer on the readers' fuzz targets (fuzz/, clang; scripts/fuzz.sh): the readers' sources
+# (21 files) compiled once more with coverage and ASan + UBSan, linked with the release library
+# built above, each target run for DEMDFN_LIBFUZZER_SECONDS (default 8; about 2 minutes in all
+# on 2 cores). A crash is kept in fuzz/regressions/ and fails the run. DEMDFN_LIBFUZZER=0
+# skips it. Both passes above also run the same targets on their seeds, the kept regressions
+# and bounded random mutations (tests/test_fuzz_targets.cpp, DEMDFN_FUZZ_SECONDS per target).
+if [ "${DEMDFN_LIBFUZZER:-1}" != 0 ]; then
+  bash scripts/fuzz.sh "${DEMDFN_LIBFUZZER_SECONDS:-8}"
 fi
