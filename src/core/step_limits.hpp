@@ -8,9 +8,9 @@
 namespace demdfn {
 
 // The most steps any step count or interval may name (solver.steps, test.ramp_steps,
-// output.vtk_interval, run --checkpoint-every, ...): 10^12. Even a model of a few disks takes
-// about 1 us a step, so 10^12 steps are more than 11 days of one model; step counts up to it
-// are exact in a double (the estimates' arithmetic).
+// output.vtk_interval, run --checkpoint-every, ...): 10^12. Even a model of 23 disks takes
+// 3.2 us a step (one thread, AVX-512 kernels, a loaded 2-core machine), so 10^12 steps are more
+// than a month of one model; step counts up to it are exact in a double (the estimates').
 inline constexpr std::int64_t kMaxSteps = 1'000'000'000'000;
 
 // The most work a run may ask for, in particle-steps (estimated disks x solver.steps): 1e17,
