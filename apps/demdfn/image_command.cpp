@@ -122,46 +122,72 @@ void add_dfn_from_image_command(CLI::App& dfn) {
                 "drone-orthomosaic, thin-section, binary-map (other options override it)");
   c->add_option("--pixel-size", args->pixel_size, "pixel size in m");
   c->add_option("--width", args->width, "physical width of the whole image in m");
-  c->add_option("--threshold", args->threshold, "otsu (default), adaptive or a grey level 0..255");
-  c->add_option("--fractures", args->fractures, "fractures are dark (default) or bright");
-  c->add_option("--grey", args->grey,
-                "grey conversion: luminance (default), mean, red, green, blue, min-channel, "
-                "max-channel");
-  c->add_flag("--stretch", args->stretch, "stretch the grey range to 0..255 before thresholding");
-  c->add_option("--smooth", args->smooth, "Gaussian smoothing sigma in px (default 0 = off)");
-  c->add_option("--background-median", args->background_median,
-                "background correction: median kernel in px (odd, 3 to 4095, wider than the "
-                "fractures; default 0 = off)");
-  c->add_option("--adaptive-block", args->adaptive_block,
-                "adaptive threshold: block size in px (odd, 3 to 4095; default 51)");
+  // The defaults the help states are the pipeline's own (no preset): ImagePipelineOptions{}.
+  const ImagePipelineOptions d{};
+  auto off = [](double v) { return v == 0.0 ? fmt::format("{} = off", v) : fmt::format("{}", v); };
+  c->add_option("--threshold", args->threshold,
+                fmt::format("otsu, adaptive or a grey level 0..255 (default {})",
+                            to_string(d.binarise.method)));
   c->add_option(
-      "--adaptive-offset", args->adaptive_offset,
-      "adaptive threshold: grey levels darker (brighter) than the local mean (default 10)");
+      "--fractures", args->fractures,
+      fmt::format("fractures are dark or bright (default {})", to_string(d.binarise.fractures)));
+  c->add_option("--grey", args->grey,
+                fmt::format("grey conversion: luminance, mean, red, green, blue, min-channel, "
+                            "max-channel (default {})",
+                            to_string(d.grey.mode)));
+  c->add_flag("--stretch", args->stretch, "stretch the grey range to 0..255 before thresholding");
+  c->add_option("--smooth", args->smooth,
+                fmt::format("Gaussian smoothing sigma in px (default {})", off(d.binarise.smooth)));
+  c->add_option("--background-median", args->background_median,
+                fmt::format("background correction: median kernel in px (odd, 3 to 4095, wider "
+                            "than the fractures; default {})",
+                            off(d.binarise.background_median)));
+  c->add_option("--adaptive-block", args->adaptive_block,
+                fmt::format("adaptive threshold: block size in px (odd, 3 to 4095; default {})",
+                            d.binarise.adaptive_block));
+  c->add_option("--adaptive-offset", args->adaptive_offset,
+                fmt::format("adaptive threshold: grey levels darker (brighter) than the local "
+                            "mean (default {})",
+                            d.binarise.adaptive_offset));
   c->add_option("--ridge", args->ridge,
-                "line filter for thin cracks: scale in px, about the cracks' half width (default "
-                "0 = off)");
-  c->add_option("--min-component", args->min_component,
-                "remove fracture blobs below this many px (default 10)");
+                fmt::format("line filter for thin cracks: scale in px, about the cracks' half "
+                            "width (default {})",
+                            off(d.binarise.ridge)));
+  c->add_option(
+      "--min-component", args->min_component,
+      fmt::format("remove fracture blobs below this many px (default {})", d.clean.min_component));
   c->add_option("--close", args->close,
-                "close gaps: morphological closing kernel in px (default 0 = off)");
+                fmt::format("close gaps: morphological closing kernel in px (default {})",
+                            off(d.clean.close)));
   c->add_option("--fill-holes", args->fill_holes,
-                "fill rock islands below this many px (default 10; 0 = off)");
+                fmt::format("fill rock islands below this many px (default {}; 0 = off)",
+                            d.clean.fill_holes));
   c->add_option("--max-width", args->max_width,
-                "remove parts wider than this many px: dark grains, water, shadows (default 0 = "
-                "off)");
-  c->add_option("--thinning", args->thinning, "zhang-suen (default) or guo-hall");
-  c->add_option("--spur", args->spur, "prune side branches shorter than this many px (default 10)");
+                fmt::format("remove parts wider than this many px: dark grains, water, shadows "
+                            "(default {})",
+                            off(d.clean.max_width)));
+  c->add_option("--thinning", args->thinning,
+                fmt::format("zhang-suen or guo-hall (default {})", to_string(d.thinning)));
+  c->add_option(
+      "--spur", args->spur,
+      fmt::format("prune side branches shorter than this many px (default {})", d.graph.spur));
   c->add_option("--junction-merge", args->junction_merge,
-                "merge junctions closer than this many px (default -1: 1.5 x local width)");
+                fmt::format("merge junctions closer than this many px (default {}: {} x local "
+                            "width)",
+                            d.graph.junction_merge, d.graph.junction_merge_factor));
   c->add_option("--bridge", args->bridge,
-                "bridge aligned gaps between trace ends up to this many px (default 0 = off)");
+                fmt::format("bridge aligned gaps between trace ends up to this many px "
+                            "(default {})",
+                            off(d.graph.bridge_gap)));
   c->add_flag("--no-join", args->no_join, "keep every branch between junctions as its own trace");
   c->add_option("--join-angle", args->join_angle,
-                "join branches through a junction when they deviate from straight by at most this "
-                "many degrees (default 30)");
-  c->add_option("--tolerance", args->tolerance, "Douglas-Peucker tolerance in px (default 1)");
+                fmt::format("join branches through a junction when they deviate from straight "
+                            "by at most this many degrees (default {})",
+                            d.traces.join_angle_deg));
+  c->add_option("--tolerance", args->tolerance,
+                fmt::format("Douglas-Peucker tolerance in px (default {})", d.traces.tolerance));
   c->add_option("--min-length", args->min_length,
-                "drop traces shorter than this many px (default 10)");
+                fmt::format("drop traces shorter than this many px (default {})", d.min_length));
   c->add_option("--crop", args->crop, "keep the rectangle x0 y0 x1 y1 (px, y down)")
       ->expected(4)
       ->check(finite("px"));

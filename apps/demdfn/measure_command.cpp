@@ -51,35 +51,62 @@ Model load_state(const std::string& where) {
   return m;
 }
 
+// The defaults of the options are a run's [measure] defaults (output/measure_params.hpp).
+const MeasureParams kMeasureDefaults{};
+
 struct CommonArgs {
-  std::string state, out, rule = "paper", form = "itasca", fractures, layout = "square";
-  std::string estimator = "deficit-profile";
+  std::string state, out, fractures;
+  std::string rule = to_string(kMeasureDefaults.rule);
+  std::string form = to_string(kMeasureDefaults.form);
+  std::string layout{name_of(kMeasureDefaults.layout)};
+  std::string estimator{name_of(kMeasureDefaults.length_estimator)};
   std::vector<double> sample;
-  double margin_ratio = 1.0;  // layout margin in particle diameters
-  bool skeleton = false;
+  double margin_ratio = kMeasureDefaults.margin;  // layout margin in particle diameters
+  bool skeleton = false;  // --skeleton: skeleton extraction instead of components
 };
+
+// "a, b or c" of a list of names, the first marked as the default.
+std::string names_with_default(const std::vector<std::string>& names, std::string_view chosen) {
+  std::string out;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    out += k == 0 ? "" : k + 1 == names.size() ? " or " : ", ";
+    out += names[k];
+    if (names[k] == chosen) out += " (default)";
+  }
+  return out;
+}
 
 void add_common(CLI::App* c, CommonArgs& a) {
   c->add_option("STATE", a.state, "state.bin / checkpoint.bin, or a stage or run folder")
       ->required();
   c->add_option("--out", a.out, "output folder (created)")->required();
   c->add_option("--rule", a.rule,
-                "counting rule: paper, bonds-only, touching-only, "
-                "with-joints, with-walls");
-  c->add_option("--form", a.form, "coordination form: itasca (sum M / N) or thornton");
+                "counting rule: " + names_with_default(count_rule_names(), a.rule));
+  c->add_option("--form", a.form,
+                fmt::format("coordination form: {} (sum M / N) or {} (default {})",
+                            to_string(CoordinationForm::itasca),
+                            to_string(CoordinationForm::thornton), a.form));
   c->add_option("--sample", a.sample, "sample rectangle x0 y0 x1 y1 (m); default: disk extent")
       ->expected(4)
       ->check(finite("m"));
   c->add_option("--margin", a.margin_ratio,
-                "windows closer than this many particle diameters to the boundary are cut")
+                fmt::format("windows closer than this many particle diameters to the boundary "
+                            "are cut (default {})",
+                            a.margin_ratio))
       ->check(non_negative("particle diameters"));
   add_memory_limit_option(c);
   c->add_option("--fractures", a.fractures, "true DFN (any format dfn import reads)");
   c->add_flag("--skeleton", a.skeleton, "extract cracks from the skeleton (crossed cracks)");
-  c->add_option("--layout", a.layout, "window centres: square (default) or hexagonal");
+  c->add_option("--layout", a.layout,
+                "window centres: " + names_with_default({to_string(LayoutKind::square),
+                                                         to_string(LayoutKind::hexagonal)},
+                                                        a.layout));
   c->add_option("--estimator", a.estimator,
-                "crack length: deficit-profile (default; ends from the deficit profile along "
-                "each crack), extent (cells' extent plus one spacing) or centres");
+                fmt::format("crack length: {} (ends from the deficit profile along each crack), "
+                            "{} (cells' extent plus one spacing) or {} (default {})",
+                            name_of(MeasureParams::LengthEstimator::deficit_profile),
+                            name_of(MeasureParams::LengthEstimator::extent),
+                            name_of(MeasureParams::LengthEstimator::centres), a.estimator));
 }
 
 LayoutKind layout_of(const CommonArgs& a) {
@@ -154,7 +181,7 @@ void run_measure(const MeasureArgs& a) {
                       sample);
   std::optional<FractureSet> truth;
   if (!a.fractures.empty()) truth = read_fractures(a.fractures);
-  WindowLayoutOptions lo{rw, a.spacing.value_or(0.0), a.margin_ratio * 2.0 * mean_r};
+  WindowLayoutOptions lo{rw, a.spacing.value_or(0.0), a.margin_ratio * 2.0 * mean_r};  // 0: default
   lo.kind = layout_of(a);
   if (a.phase.size() == 2) lo.phase = {a.phase[0], a.phase[1]};
   const InversionOptions io = inversion_options(a, m);
@@ -191,11 +218,11 @@ void run_measure(const MeasureArgs& a) {
 
 struct InvertArgs : CommonArgs {
   std::vector<double> ratios;
-  std::size_t phases = MeasureParams{}.grid_phases;
-  double spacing_factor = 2.0;
-  double tolerance = 0.05;
-  std::string threshold = "matrix";
-  double threshold_margin = 0.25;
+  std::size_t phases = kMeasureDefaults.grid_phases;
+  double spacing_factor = kMeasureDefaults.spacing_factor;
+  double tolerance = kMeasureDefaults.tolerance;
+  std::string threshold = to_string(ThresholdOptions{}.method);
+  double threshold_margin = ThresholdOptions{}.margin;
 };
 
 void run_invert(const InvertArgs& a) {
@@ -218,10 +245,12 @@ void run_invert(const InvertArgs& a) {
   o.layout = layout_of(a);
   o.spacing_factor = a.spacing_factor;
   o.inversion = inversion_options(a, m);
-  if (a.threshold == "otsu")
+  if (a.threshold == to_string(ThresholdMethod::otsu))
     o.inversion.threshold.method = ThresholdMethod::otsu;
-  else if (a.threshold != "matrix")
-    throw Error(fmt::format("--threshold: '{}' is neither matrix nor otsu", a.threshold));
+  else if (a.threshold != to_string(ThresholdMethod::matrix_margin))
+    throw Error(fmt::format("--threshold: '{}' is neither {} nor {}", a.threshold,
+                            to_string(ThresholdMethod::matrix_margin),
+                            to_string(ThresholdMethod::otsu)));
   o.inversion.threshold.margin = a.threshold_margin;
   const SweepResult s = run_window_sweep(m, sample, truth, o);
   const fs::path out = a.out;
@@ -247,7 +276,8 @@ void add_measure_commands(CLI::App& app) {
   m->add_option("--window", ma->window, "window radius R_w (m)")->check(positive("m"));
   m->add_option("--window-ratio", ma->ratio, "window size R_w/2R (R: mean particle radius)")
       ->check(positive("R_w/2R"));
-  m->add_option("--spacing", ma->spacing, "window spacing (m); default 2 R_w")
+  m->add_option("--spacing", ma->spacing,
+                fmt::format("window spacing (m); default {} R_w", kDefaultSpacingFactor))
       ->check(positive("m"));
   m->add_option("--phase", ma->phase, "grid phase fx fy in [0, 1): shift of the grid in spacings")
       ->expected(2)
@@ -257,18 +287,30 @@ void add_measure_commands(CLI::App& app) {
   auto ia = std::make_shared<InvertArgs>();
   CLI::App* i = app.add_subcommand("invert", "window sweep and crack inversion of a saved state");
   add_common(i, *ia);
-  i->add_option("--ratios", ia->ratios, "R_w/2R values (default 0.5 0.6 ... 1.6)")
+  std::string ratios;
+  for (double r : default_window_ratios())
+    ratios += fmt::format("{}{}", ratios.empty() ? "" : " ", r);
+  i->add_option("--ratios", ia->ratios, fmt::format("R_w/2R values (default {})", ratios))
       ->check(positive("R_w/2R"));
-  i->add_option("--tolerance", ia->tolerance, "optimal window: error tolerance")
+  i->add_option("--tolerance", ia->tolerance,
+                fmt::format("optimal window: error tolerance (default {})", ia->tolerance))
       ->check(non_negative("relative length error"));
   i->add_option("--phases", ia->phases,
-                "grid phases per window size (the error is their mean; 1: the centred grid)")
+                fmt::format("grid phases per window size (the error is their mean; 1: the "
+                            "centred grid; default {})",
+                            ia->phases))
       ->check(integer(1, static_cast<std::int64_t>(kMaxGridPhases), "grids per window size"));
   i->add_option("--spacing-factor", ia->spacing_factor,
-                "window spacing / R_w (2: tangent circles; below 2 the windows overlap)")
+                fmt::format("window spacing / R_w (2: tangent circles; below 2 the windows "
+                            "overlap; default {})",
+                            ia->spacing_factor))
       ->check(positive("spacing / R_w"));
-  i->add_option("--threshold", ia->threshold, "binarisation: matrix (median - margin) or otsu");
-  i->add_option("--threshold-margin", ia->threshold_margin, "margin below the matrix value")
+  i->add_option("--threshold", ia->threshold,
+                fmt::format("binarisation: {} (median - margin) or {} (default {})",
+                            to_string(ThresholdMethod::matrix_margin),
+                            to_string(ThresholdMethod::otsu), ia->threshold));
+  i->add_option("--threshold-margin", ia->threshold_margin,
+                fmt::format("margin below the matrix value (default {})", ia->threshold_margin))
       ->check(non_negative("coordination number"));
   i->callback([ia] { run_invert(*ia); });
 }

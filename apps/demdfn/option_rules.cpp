@@ -70,8 +70,9 @@ void add_memory_limit_option(CLI::App* command) {
   command
       ->add_option_function<double>(
           "--memory-limit", [](const double& bytes) { set_memory_limit(bytes); },
-          "bytes a model, map or image may take (default: 3/4 of the machine's memory), e.g. "
-          "32e9")
+          "bytes a model, map or image may take (default: " + default_memory_limit_text() +
+              "), e.g. "
+              "32e9")
       ->check(positive("bytes"));
 }
 

@@ -59,13 +59,15 @@ void add_run_commands(CLI::App& app) {
   };
   auto o = std::make_shared<Options>();
   run->add_option("config", o->config, "TOML run configuration (not with --resume)");
-  run->add_option("--out,-o", o->out, "output folder (created; default ./out)");
+  run->add_option("--out,-o", o->out, fmt::format("output folder (created; default ./{})", o->out));
   run->add_option("--resume", o->resume, "continue the stopped run in this output folder");
   run->add_option("--threads,-j", o->threads,
                   "OpenMP threads (default: solver.threads, then all cores)")
       ->check(thread_count("0: solver.threads, then all cores"));
   run->add_option("--checkpoint-every", o->checkpoint_every,
-                  "steps between checkpoints (default: every 10 % of the run, at least 1000 steps)")
+                  fmt::format("steps between checkpoints (default: every {} % of the run, at "
+                              "least {} steps)",
+                              100 / kCheckpointsPerRun, kMinCheckpointInterval))
       ->check(integer(0, kMaxSteps, "steps; 0: automatic"));
   run->add_option("--time-limit", o->time_limit,
                   "wall-clock seconds after which the run checkpoints and stops")

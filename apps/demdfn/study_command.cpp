@@ -264,6 +264,9 @@ void add_study(CLI::App& app) {
   c->callback([a]() { run_study_command(*a); });
 }
 
+// The study folder of `recommend --run` without --out.
+constexpr const char* kRecommendStudyFolder = "recommend-study";
+
 void add_recommend(CLI::App& app) {
   auto* c = app.add_subcommand(
       "recommend", "which measurement-window radius to use for a particle radius and crack length");
@@ -281,7 +284,7 @@ void add_recommend(CLI::App& app) {
       ->required()
       ->check(positive("m"));
   c->add_option("--arrangement", a->arrangement,
-                "single | distant | collinear | stacked (default single)");
+                fmt::format("single | distant | collinear | stacked (default {})", a->arrangement));
   c->add_option("--dip", a->dip, "crack dip angle (degrees); default: the safest over all dips")
       ->check(in_range(0.0, 90.0,
                        "degrees from the x axis, as the table's dips; a crack at 180 - dip is "
@@ -291,7 +294,8 @@ void add_recommend(CLI::App& app) {
   c->add_option("--stage", a->stage, "measurement stage in the table (default: its first)");
   c->add_flag("--run", a->run,
               "run a small study for this R and L now (four dips, or --dip) and answer from it");
-  c->add_option("--out", a->out, "with --run: the study folder (default ./recommend-study)");
+  c->add_option("--out", a->out,
+                fmt::format("with --run: the study folder (default ./{})", kRecommendStudyFolder));
   c->add_option("--json", a->json, "also write the answer and its evidence as JSON to this file");
   c->callback([a]() {
     RecommendationQuery q{a->radius, a->length, a->arrangement, a->dip, a->stage};
@@ -312,7 +316,7 @@ void add_recommend(CLI::App& app) {
       s.overrides.push_back(ConfigLayer::value("sample.width", ConfigValue::of(side), "recommend"));
       s.overrides.push_back(
           ConfigLayer::value("sample.height", ConfigValue::of(side), "recommend"));
-      const fs::path out = a->out.empty() ? fs::path("recommend-study") : fs::path(a->out);
+      const fs::path out = a->out.empty() ? fs::path(kRecommendStudyFolder) : fs::path(a->out);
       StudyRunOptions options;
       options.stop_requested = install_stop_signal();
       const StudyRunResult r = run_studies(

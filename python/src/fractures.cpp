@@ -348,9 +348,12 @@ FractureSet.from_segments; write it with write() in any of those formats or vtp.
             return copy_of(v);
           },
           "Axial orientation of each chord, degrees in [0, 180).")
-      .def("statistics", &statistics, py::arg("area") = py::none(), py::arg("length_bins") = 20,
-           py::arg("orientation_bins") = 18, py::arg("node_tolerance") = -1.0,
-           py::arg("chain") = false, py::arg("topology") = true,
+      .def("statistics", &statistics, py::arg("area") = py::none(),
+           py::arg("length_bins") = StatisticsOptions{}.length_bins,
+           py::arg("orientation_bins") = StatisticsOptions{}.orientation_bins,
+           py::arg("node_tolerance") = StatisticsOptions{}.node_tolerance,
+           py::arg("chain") = StatisticsOptions{}.chain,
+           py::arg("topology") = StatisticsOptions{}.topology,
            "Count, P20, P21, length and orientation distributions and the topology (I/Y/X "
            "nodes, branches) inside `area` (default: the set's domain), as `demdfn dfn stats "
            "--json` writes them: a dict.")

@@ -336,7 +336,7 @@ to_dict() is window_sweep.json.)")
       [](PyModel& p, const std::string& rule) {
         return tally_dict(global_coordination(p.model(), rule_of(rule)));
       },
-      py::arg("rule") = "paper",
+      py::arg("rule") = to_string(MeasureParams{}.rule),
       "Global coordination numbers: {particles, contact_sum, one_contact, no_contact, itasca, "
       "thornton} (None where undefined).");
   model.def(
@@ -351,8 +351,9 @@ to_dict() is window_sweep.json.)")
             py::arg("stress") = py::make_tuple(w.stress[0], w.stress[1], w.stress[2], w.stress[3]),
             py::arg("tally") = tally_dict(w.tally));
       },
-      py::arg("x"), py::arg("y"), py::arg("radius"), py::arg("rule") = "paper",
-      py::arg("form") = "itasca",
+      py::arg("x"), py::arg("y"), py::arg("radius"),
+      py::arg("rule") = to_string(MeasureParams{}.rule),
+      py::arg("form") = std::string(to_string(MeasureParams{}.form)),
       "One circular window: value, members, porosity, stress (sxx, sxy, syx, syy, Pa).");
   model.def("coordination_map", &coordination_map, py::arg("ratio") = py::none(),
             py::arg("radius") = py::none(), py::arg("truth") = py::none(),

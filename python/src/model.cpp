@@ -16,6 +16,7 @@
 #include "job/run_state.hpp"
 #include "measure/contact_counting.hpp"
 #include "output/lab_outputs.hpp"
+#include "output/measure_params.hpp"
 #include "output/model_summary.hpp"
 
 namespace demdfn::python {
@@ -359,7 +360,7 @@ rebuilt as the model runs).)")
       .def(
           "unbalanced_force_ratio", [](PyModel& m) { return m.model().unbalanced_force_ratio(); },
           "Mean unbalanced force over mean contact force.")
-      .def("contact_counts", &counts, py::arg("rule") = "paper",
+      .def("contact_counts", &counts, py::arg("rule") = to_string(MeasureParams{}.rule),
            "Contacts per particle under a counting rule (paper, bonds-only, touching-only, "
            "with-joints, with-walls; docs/coordination.md): an int32 array (a copy).")
       .def("__repr__", [](PyModel& m) {

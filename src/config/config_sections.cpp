@@ -350,7 +350,7 @@ Section<SolverParams> solver_section() {
            .doc = "the most memory a model may take, estimated before it is built (`demdfn "
                   "validate` prints the estimate); `--memory-limit` overrides it",
            .note = "bytes",
-           .absent = "3/4 of the machine's memory"}),
+           .absent = default_memory_limit_text()}),
       bool_key<S>("density_scaling", &S::density_scaling,
                   {.doc = "`true` requires `time_step`: masses are scaled so that `time_step` is "
                           "stable"}),

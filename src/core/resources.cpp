@@ -41,7 +41,24 @@ double machine_memory_bytes() {
 }
 
 double default_memory_limit() {
-  return 0.75 * machine_memory_bytes();
+  return kDefaultMemoryShare * machine_memory_bytes();
+}
+
+namespace {
+
+// kDefaultMemoryShare as a fraction of small integers ("3/4"), or its decimal.
+std::string memory_share_text() {
+  for (int d = 2; d <= 16; ++d) {
+    const double n = kDefaultMemoryShare * d;
+    if (n == std::floor(n)) return fmt::format("{}/{}", static_cast<int>(n), d);
+  }
+  return fmt::format("{}", kDefaultMemoryShare);
+}
+
+}  // namespace
+
+std::string default_memory_limit_text() {
+  return fmt::format("{} of the machine's memory", memory_share_text());
 }
 
 double memory_limit() {
@@ -60,7 +77,8 @@ void set_config_memory_limit(double bytes) {
 std::string memory_limit_origin() {
   if (set_limit > 0.0) return "set by --memory-limit";
   if (config_limit > 0.0) return "set by solver.memory_limit";
-  return fmt::format("3/4 of this machine's {}", format_bytes(machine_memory_bytes()));
+  return fmt::format("{} of this machine's {}", memory_share_text(),
+                     format_bytes(machine_memory_bytes()));
 }
 
 std::string format_bytes(double bytes) {

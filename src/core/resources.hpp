@@ -33,8 +33,11 @@ class ResourceError : public Error {
 
 // The machine's memory in bytes (physical memory, or the cgroup limit when lower).
 double machine_memory_bytes();
-// The default limit: 3/4 of machine_memory_bytes().
+// The default limit: kDefaultMemoryShare of machine_memory_bytes().
+inline constexpr double kDefaultMemoryShare = 0.75;
 double default_memory_limit();
+// "3/4 of the machine's memory": the default as messages, help and docs state it.
+std::string default_memory_limit_text();
 // The limit in force: the one set, else the default.
 double memory_limit();
 // 0 restores the default; otherwise bytes, > 0 and finite (checked by the caller's rule).

@@ -3,7 +3,8 @@
 //                      differences taken from the starting point;
 //   tolerance          the largest x_k such that every e_j, j <= k, stays within
 //                      e_0 + tolerance (e_0: the smallest window's error; default
-//                      tolerance 0.05, i.e. five percentage points of relative error);
+//                      tolerance kDefaultWindowTolerance, five percentage points of
+//                      relative error);
 //   knee               with x and e scaled to [0, 1] over the curve, the point farthest
 //                      below the chord from the first to the last point (Kneedle, for a
 //                      curve that is flat and then rises); when no point lies below the
@@ -16,6 +17,9 @@
 #include <vector>
 
 namespace demdfn {
+
+// The tolerance criterion's default (the sweep's and a run's [measure] tolerance).
+inline constexpr double kDefaultWindowTolerance = 0.05;
 
 enum class WindowCriterion { tolerance, knee };
 
@@ -30,6 +34,6 @@ struct OptimalWindow {
 
 // Throws demdfn::Error for empty or unequal inputs or x not strictly increasing.
 OptimalWindow select_optimal_window(const std::vector<double>& x, const std::vector<double>& e,
-                                    double tolerance = 0.05);
+                                    double tolerance = kDefaultWindowTolerance);
 
 }  // namespace demdfn

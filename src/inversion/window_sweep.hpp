@@ -16,6 +16,7 @@
 #include "inversion/map_inversion.hpp"
 #include "inversion/optimal_window.hpp"
 #include "inversion/stage_measurement.hpp"
+#include "measure/window_layout.hpp"
 
 namespace demdfn {
 
@@ -23,13 +24,13 @@ std::vector<double> default_window_ratios();  // 0.5, 0.6, ..., 1.6
 
 struct SweepOptions {
   std::vector<double> ratios = default_window_ratios();
-  double spacing_factor = 2.0;  // spacing = factor * R_w
-  double margin = 0.0;          // layout margin, m
+  double spacing_factor = kDefaultSpacingFactor;  // spacing = factor * R_w
+  double margin = 0.0;                            // layout margin, m
   LayoutKind layout = LayoutKind::square;
   std::size_t phases = 1;  // K grid phases per window size (grid_phases)
   WindowOptions window;
   InversionOptions inversion;
-  double tolerance = 0.05;
+  double tolerance = kDefaultWindowTolerance;
   BootstrapOptions bootstrap;
 };
 

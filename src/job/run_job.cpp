@@ -310,9 +310,11 @@ RunJobResult execute(Job& job, const RunJobOptions& options, bool resumed) {
   schedule.guard_interval = job.config.solver.guard_interval;
   schedule.frame_interval = job.config.output.vtk_interval;
   schedule.progress_interval = job.config.output.progress_interval;
-  schedule.checkpoint_interval = options.checkpoint_interval > 0
-                                     ? options.checkpoint_interval
-                                     : std::max<std::uint64_t>(1000, schedule.target_step / 10);
+  schedule.checkpoint_interval =
+      options.checkpoint_interval > 0
+          ? options.checkpoint_interval
+          : std::max<std::uint64_t>(kMinCheckpointInterval,
+                                    schedule.target_step / kCheckpointsPerRun);
   RunCallbacks cb;
   if (job.config.output.state_files) cb.on_frame = [&](const Model&) { job.write_frame(); };
   const StageCallback on_stage = [&](const StageParams& st, const Model& state,

@@ -11,10 +11,14 @@
 
 namespace demdfn {
 
+// The automatic checkpoint interval: a tenth of the run's steps, at least this many steps.
+inline constexpr std::uint64_t kCheckpointsPerRun = 10;
+inline constexpr std::uint64_t kMinCheckpointInterval = 1000;
+
 struct RunJobOptions {
   std::filesystem::path out;              // output folder (created)
   int threads = 0;                        // 0: config's solver.threads, then OpenMP default
-  std::uint64_t checkpoint_interval = 0;  // steps; 0: automatic (about every 10 % of the run)
+  std::uint64_t checkpoint_interval = 0;  // steps; 0: automatic (kCheckpointsPerRun a run)
   double time_limit_seconds = 0.0;        // wall clock; 0: none. On expiry: checkpoint, stop.
   bool progress = true;                   // progress lines on stderr
   std::function<bool()> stop_requested;   // e.g. set by SIGINT/SIGTERM

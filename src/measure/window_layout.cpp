@@ -71,7 +71,8 @@ void require_window_grid(const Box& box, double spacing, double row_spacing) {
 
 WindowLayout grid_layout(const Domain& sample, const WindowLayoutOptions& options) {
   if (!(options.radius > 0.0)) throw Error("window layout: radius must be positive");
-  const double spacing = options.spacing > 0.0 ? options.spacing : 2.0 * options.radius;
+  const double spacing =
+      options.spacing > 0.0 ? options.spacing : kDefaultSpacingFactor * options.radius;
   if (!(spacing > 0.0) || !std::isfinite(spacing))
     throw Error("window layout: spacing must be positive");
   if (!is_fraction(options.phase.x) || !is_fraction(options.phase.y))

@@ -1,6 +1,7 @@
 // Window layouts (SPEC section 5): a grid of circular windows covering the sample.
-//   square     centres spaced `spacing` apart in rows and columns (default 2 R_w: tangent
-//              circles; below 2 R_w the windows overlap), ceil(width / spacing) x
+//   square     centres spaced `spacing` apart in rows and columns (default
+//              kDefaultSpacingFactor R_w = 2 R_w: tangent circles; below 2 R_w the windows
+//              overlap), ceil(width / spacing) x
 //              ceil(height / spacing) windows centred on the sample's bounding box;
 //   hexagonal  rows spacing * sqrt(3) / 2 apart, every other row shifted by spacing / 2
 //              (the densest covering of the plane by equal circles has spacing sqrt(3) R_w).
@@ -26,6 +27,9 @@ namespace demdfn {
 
 inline constexpr std::uint8_t kWindowCut = 1;    // disc leaves the sample
 inline constexpr std::uint8_t kWindowEmpty = 2;  // value undefined (no member)
+// The default window spacing / R_w of every layout (a layout's, a sweep's and a run's
+// [measure] spacing_factor): tangent circles.
+inline constexpr double kDefaultSpacingFactor = 2.0;
 
 enum class LayoutKind { square, hexagonal };
 const char* to_string(LayoutKind kind);
@@ -33,7 +37,7 @@ std::optional<LayoutKind> layout_kind_from_name(std::string_view name);
 
 struct WindowLayoutOptions {
   double radius = 0.0;   // R_w, m (> 0)
-  double spacing = 0.0;  // centre spacing within a row, m; 0: 2 R_w
+  double spacing = 0.0;  // centre spacing within a row, m; 0: kDefaultSpacingFactor R_w
   double margin = 0.0;   // extra distance a window must keep from the boundary, m
   LayoutKind kind = LayoutKind::square;
   Vec2 phase{0.0, 0.0};  // grid shift as fractions of (spacing, row spacing), each in [0, 1)

@@ -18,7 +18,7 @@ struct MeasureParams {
   std::vector<double> map_ratios;       // maps written for these R_w / 2R; empty: window_ratios
   CountRule rule = CountRule::paper();  // which contacts count
   CoordinationForm form = CoordinationForm::itasca;
-  double spacing_factor = 2.0;  // window spacing / R_w (2: tangent circles)
+  double spacing_factor = kDefaultSpacingFactor;  // window spacing / R_w
   // Windows closer than this to the sample boundary (in mean particle diameters) are flagged
   // as cut and kept out of crack detection: boundary disks have fewer contacts.
   double margin = 1.0;
@@ -27,7 +27,7 @@ struct MeasureParams {
   // joined through junctions (for crossed and bent cracks; inversion/skeleton.hpp).
   enum class Extraction { components, skeleton };
   Extraction extraction = Extraction::components;
-  double tolerance = 0.05;  // optimal-window criterion (docs/coordination.md)
+  double tolerance = kDefaultWindowTolerance;  // optimal-window criterion (docs/coordination.md)
   // Grid phases per window size in the sweep: the error of a size is the mean over K grids
   // shifted by sub-spacing offsets (docs/coordination.md); 1: the centred grid alone.
   std::uint64_t grid_phases = 16;

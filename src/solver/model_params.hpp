@@ -43,7 +43,7 @@ struct SolverParams {
   std::optional<double> time_step;     // s; absent: automatic
   double skin = 0.1;                   // neighbour-list skin as a fraction of the mean radius
   int threads = 0;                     // 0: OpenMP default; at most kThreadBound
-  std::optional<double> memory_limit;  // bytes; absent: 3/4 of the machine's (core/resources)
+  std::optional<double> memory_limit;  // bytes; absent: core/resources' default
   bool density_scaling = false;        // scale masses so that the time step is `time_step`
   std::uint64_t guard_interval = 100;  // steps between divergence checks
 
