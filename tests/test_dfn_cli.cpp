@@ -207,7 +207,7 @@ TEST(DfnCli, BadValuesGiveAClearMessageAndNonZeroExit) {
                  dir() + "/y.csv",
              nullptr, &err),
       1);
-  EXPECT_NE(err.find("unknown length distribution 'weird'"), std::string::npos) << err;
+  EXPECT_NE(err.find("--length-dist: expected one of \"constant\""), std::string::npos) << err;
   const std::string ok = dir() + "/ok.csv";
   std::ofstream(ok) << "0,0,1,1\n";
   EXPECT_EQ(demdfn("dfn stats " + ok + " --circle 0.5 0.5 2", nullptr, &err), 1);
@@ -217,6 +217,124 @@ TEST(DfnCli, BadValuesGiveAClearMessageAndNonZeroExit) {
   EXPECT_EQ(
       demdfn("dfn export " + dir() + "/missing.csv --out " + dir() + "/z.json", nullptr, &err), 1);
   EXPECT_NE(err.find("missing.csv: no such fracture file"), std::string::npos) << err;
+}
+
+// The options of `dfn generate --kind ...` are read as the [[dfn]] entry they describe, by the
+// spec reader itself: a bad combination is refused by the same rule either way, the command
+// line naming the options where the spec file names the keys.
+TEST(DfnCli, OptionsAndSpecFilesRefuseTheSameCombinationsByOneRule) {
+  struct Case {
+    std::string options;      // after --kind
+    std::string entry;        // the same entry in a spec file
+    std::string option_rule;  // the program's message for the options
+    std::string key_rule;     // and for the spec file: "KEY: RULE"
+  };
+  const std::vector<Case> cases = {
+      {"double --arrangement stacked --length 0.1 --gap 0.01",
+       "kind = \"double\"\narrangement = \"stacked\"\nlength = 0.1\ngap = 0.01\n",
+       "--gap: applies to --arrangement collinear only",
+       "dfn[0].gap: applies to arrangement = \"collinear\" only"},
+      {"double --arrangement collinear --length 0.1 --along-separation 0.3",
+       "kind = \"double\"\narrangement = \"collinear\"\nlength = 0.1\nalong_separation = 0.3\n",
+       "--along-separation: applies to --arrangement distant only",
+       "dfn[0].along_separation: applies to arrangement = \"distant\" only"},
+      {"double --length 0.1", "kind = \"double\"\nlength = 0.1\n",
+       "--kind double needs --arrangement: distant, collinear or stacked",
+       "dfn[0].arrangement: missing required key (distant, collinear or stacked)"},
+      {"baecher --count 3 --p20 5 --length 0.1",
+       "kind = \"baecher\"\ncount = 3\np20 = 5.0\nlength = 0.1\n",
+       "--kind baecher: give exactly one of --count, --intensity, --p20, --p21 (found 2)",
+       "dfn[0]: give exactly one of count, intensity, p20, p21 (found 2)"},
+      {"single --length 0.1 --intensity 4", "kind = \"single\"\nlength = 0.1\nintensity = 4.0\n",
+       "--intensity: applies to --kind baecher only",
+       "dfn[0].intensity: applies to kind = \"baecher\" only"},
+      {"baecher --count 3 --length-dist power_law --length-min 0.01 --length-max 0.1",
+       "kind = \"baecher\"\ncount = 3\n"
+       "length = { distribution = \"power_law\", min = 0.01, max = 0.1 }\n",
+       "--length-dist power_law needs --length-exponent: a in density ~ L^-a",
+       "dfn[0].length.exponent: missing required key (a in density ~ L^-a)"},
+      {"baecher --count 3 --length-dist exponential --length-mean 0.01 --length-sd 0.002",
+       "kind = \"baecher\"\ncount = 3\n"
+       "length = { distribution = \"exponential\", mean = 0.01, sd = 0.002 }\n",
+       "--length-sd: applies to --length-dist lognormal only",
+       "dfn[0].length.sd: applies to distribution = \"lognormal\" only"},
+      {"baecher --count 3 --length-dist uniform --length-min 0.05 --length-max 0.01",
+       "kind = \"baecher\"\ncount = 3\n"
+       "length = { distribution = \"uniform\", min = 0.05, max = 0.01 }\n",
+       "--length-dist uniform: length: uniform length distribution: --length-max 0.01 must be "
+       "finite and >= --length-min 0.05",
+       "dfn[0].length: length: uniform length distribution: max = 0.01 must be finite and >= "
+       "min = 0.05"},
+      {"baecher --count 3 --length 0.1 --orientation von_mises --dip 30",
+       "kind = \"baecher\"\ncount = 3\nlength = 0.1\n"
+       "orientation = { distribution = \"von_mises\", mean = 30.0 }\n",
+       "--orientation von_mises needs --kappa: concentration, >= 0",
+       "dfn[0].orientation.kappa: missing required key (concentration, >= 0)"},
+      {"baecher --count 3 --length 0.1 --orientation uniform --kappa 2",
+       "kind = \"baecher\"\ncount = 3\nlength = 0.1\n"
+       "orientation = { distribution = \"uniform\", kappa = 2.0 }\n",
+       "--kappa: applies to --orientation von_mises only",
+       "dfn[0].orientation.kappa: applies to distribution = \"von_mises\" only"},
+      {"single --length 0.1 --seed 4", "kind = \"single\"\nlength = 0.1\nseed = 4\n",
+       "--seed: applies to --kind baecher only", "dfn[0].seed: applies to kind = \"baecher\" only"},
+  };
+  const std::string out = " --domain 0 0 1 1 --out " + dir() + "/never.csv";
+  for (const Case& c : cases) {
+    std::string err;
+    EXPECT_EQ(demdfn("dfn generate --kind " + c.options + out, nullptr, &err), 1) << c.options;
+    EXPECT_NE(err.find("demdfn: error: "), std::string::npos) << err;
+    EXPECT_NE(err.find(c.option_rule), std::string::npos) << c.options << "\n" << err;
+    const std::string spec = dir() + "/spec.toml";
+    std::ofstream(spec) << "[[dfn]]\n" << c.entry;
+    EXPECT_EQ(demdfn("dfn generate " + spec + out, nullptr, &err), 1) << c.entry;
+    EXPECT_NE(err.find(spec + ":"), std::string::npos) << err;
+    EXPECT_NE(err.find(c.key_rule), std::string::npos) << c.entry << "\n" << err;
+  }
+}
+
+// Good options and the spec file of the same entry make the same file, bit for bit: the
+// options keep every default of the entry (gap, spacing, offset, separations, orientation,
+// seed).
+TEST(DfnCli, OptionsAndTheSpecFileOfTheSameEntryWriteTheSameFractures) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"single --length 0.03 --dip 30 --set 4",
+       "kind = \"single\"\nlength = 0.03\ndip = 30\nset = 4\n"},
+      {"double --arrangement collinear --length 0.02",
+       "kind = \"double\"\narrangement = \"collinear\"\nlength = 0.02\n"},
+      {"double --arrangement stacked --length 0.02 --offset 0.005 --centre 0.04 0.05",
+       "kind = \"double\"\narrangement = \"stacked\"\nlength = 0.02\noffset = 0.005\n"
+       "centre = [0.04, 0.05]\n"},
+      {"double --arrangement distant --length 0.02",
+       "kind = \"double\"\narrangement = \"distant\"\nlength = 0.02\n"},
+      {"baecher --count 30 --length 0.01", "kind = \"baecher\"\ncount = 30\nlength = 0.01\n"},
+      {"baecher --p21 40 --length-dist lognormal --length-mean 0.01 --length-sd 0.004 "
+       "--length-max 0.05 --orientation von_mises --dip 60 --kappa 4 --seed 9 --no-truncate "
+       "--margin 0.01",
+       "kind = \"baecher\"\np21 = 40\nseed = 9\ntruncate = false\nmargin = 0.01\n"
+       "length = { distribution = \"lognormal\", mean = 0.01, sd = 0.004, max = 0.05 }\n"
+       "orientation = { distribution = \"von_mises\", mean = 60, kappa = 4 }\n"},
+      {"baecher --intensity 3000 --length-dist uniform --length-min 0.005 --length-max 0.02 "
+       "--orientation uniform --dip-min 20 --dip-max 70",
+       "kind = \"baecher\"\nintensity = 3000\n"
+       "length = { distribution = \"uniform\", min = 0.005, max = 0.02 }\n"
+       "orientation = { distribution = \"uniform\", min = 20, max = 70 }\n"},
+  };
+  int k = 0;
+  for (const auto& [options, entry] : cases) {
+    const std::string a = fmt::format("{}/options{}.json", dir(), k);
+    const std::string b = fmt::format("{}/spec{}.json", dir(), k);
+    const std::string spec = fmt::format("{}/spec{}.toml", dir(), k++);
+    std::ofstream(spec) << "[domain]\nrectangle = [0, 0, 0.1, 0.1]\n\n[[dfn]]\n" << entry;
+    std::string err;
+    ASSERT_EQ(demdfn("dfn generate --kind " + options + " --domain 0 0 0.1 0.1 --out " + a, nullptr,
+                     &err),
+              0)
+        << options << "\n"
+        << err;
+    ASSERT_EQ(demdfn("dfn generate " + spec + " --out " + b, nullptr, &err), 0) << entry << err;
+    EXPECT_GT(read_fractures(a).size(), 0u) << options;
+    EXPECT_EQ(slurp(a), slurp(b)) << options;
+  }
 }
 
 }  // namespace

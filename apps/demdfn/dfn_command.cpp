@@ -23,8 +23,10 @@
 #include "dfn/placements.hpp"
 #include "dfn/statistics.hpp"
 #include "dfn/statistics_report.hpp"
+#include "dfn/topology.hpp"
 #include "dfn/transform.hpp"
 #include "dfn_figures/network_figures.hpp"
+#include "dfn_generate_options.hpp"
 #include "imaging/image_dfn_source.hpp"
 #include "io/durable_file.hpp"
 #include "option_rules.hpp"
@@ -58,128 +60,13 @@ std::optional<Domain> domain_option(const std::vector<double>& rect,
 
 // ---------------------------------------------------------------------------------- generate
 struct GenerateArgs {
-  std::string spec, out, kind;
-  std::optional<std::uint64_t> seed;
+  std::string spec, out;
   std::vector<double> domain, domain_circle;
-  // single / double
-  std::optional<double> length, dip;
-  std::vector<double> centre;
-  std::string arrangement;
-  std::optional<double> gap, spacing, offset, normal_separation, along_separation;
-  // baecher
-  std::optional<std::uint64_t> count;
-  std::optional<double> intensity, p20, p21;
-  std::string length_dist = "constant", orientation = "uniform";
-  std::optional<double> length_min, length_max, length_mean, length_sd, length_exponent;
-  std::optional<double> kappa, dip_min, dip_max, margin;
-  bool no_truncate = false;
-  std::optional<std::int32_t> set;
+  EntryOptions entry;  // --kind and the keys of its entry (dfn_generate_options.hpp)
 };
 
-DfnSpec spec_from_options(const GenerateArgs& a) {
-  DfnSpec s;
-  s.source = "command line";
-  if (a.set) s.set = *a.set;  // absent: the spec's default (as every default below)
-  auto need_length = [&](const char* what) {
-    if (!a.length) throw Error(fmt::format("--kind {} needs --length", what));
-    return *a.length;
-  };
-  if (!a.centre.empty()) {
-    s.single.centre = Vec2{a.centre[0], a.centre[1]};
-    s.double_cracks.centre = s.single.centre;
-  }
-  if (a.kind == "single") {
-    s.kind = DfnSpec::Kind::single;
-    s.single.length = need_length("single");
-    if (a.dip) s.single.dip_deg = *a.dip;
-  } else if (a.kind == "double") {
-    s.kind = DfnSpec::Kind::double_cracks;
-    DoubleCrackParams& d = s.double_cracks;
-    if (a.arrangement.empty())
-      throw Error("--kind double needs --arrangement distant|collinear|stacked");
-    d.arrangement = parse_double_arrangement(a.arrangement);
-    d.length = need_length("double");
-    if (a.dip) d.dip_deg = *a.dip;
-    d.gap = a.gap;
-    d.spacing = a.spacing;
-    d.offset = a.offset;
-    d.normal_separation = a.normal_separation;
-    d.along_separation = a.along_separation;
-    if (a.gap && d.arrangement != DoubleArrangement::collinear)
-      throw Error("--gap applies to --arrangement collinear only");
-    if ((a.spacing || a.offset) && d.arrangement != DoubleArrangement::stacked)
-      throw Error("--spacing and --offset apply to --arrangement stacked only");
-    if ((a.normal_separation || a.along_separation) && d.arrangement != DoubleArrangement::distant)
-      throw Error("--normal-separation and --along-separation apply to --arrangement distant only");
-  } else if (a.kind == "baecher") {
-    s.kind = DfnSpec::Kind::baecher;
-    BaecherParams& b = s.baecher;
-    const int stops =
-        a.count.has_value() + a.intensity.has_value() + a.p20.has_value() + a.p21.has_value();
-    if (stops != 1)
-      throw Error("--kind baecher needs exactly one of --count, --intensity, --p20, --p21");
-    if (a.count) {
-      b.stop = BaecherParams::Stop::count;
-      b.count = *a.count;
-    } else if (a.intensity) {
-      b.stop = BaecherParams::Stop::poisson;
-      b.intensity = *a.intensity;
-    } else {
-      b.stop = a.p20 ? BaecherParams::Stop::p20 : BaecherParams::Stop::p21;
-      b.target = a.p20 ? *a.p20 : *a.p21;
-    }
-    LengthDistribution& L = b.length;
-    L.kind = parse_length_kind(a.length_dist);
-    using K = LengthDistribution::Kind;
-    auto req = [&](const std::optional<double>& v, const char* opt) {
-      if (!v) throw Error(fmt::format("--length-dist {} needs {}", a.length_dist, opt));
-      return *v;
-    };
-    switch (L.kind) {
-      case K::constant:
-        L.value = req(a.length, "--length");
-        break;
-      case K::uniform:
-      case K::power_law:
-        L.min = req(a.length_min, "--length-min");
-        L.max = req(a.length_max, "--length-max");
-        if (L.kind == K::power_law) L.exponent = req(a.length_exponent, "--length-exponent");
-        break;
-      case K::exponential:
-      case K::lognormal:
-        L.mean = req(a.length_mean, "--length-mean");
-        if (L.kind == K::lognormal) L.sd = req(a.length_sd, "--length-sd");
-        if (a.length_min) L.min = *a.length_min;
-        if (a.length_max) L.max = *a.length_max;
-        break;
-    }
-    OrientationSet os;
-    os.orientation.kind = parse_orientation_kind(a.orientation);
-    using O = OrientationDistribution::Kind;
-    if (os.orientation.kind == O::constant) {
-      if (!a.dip) throw Error("--orientation constant needs --dip");
-      os.orientation.mean_deg = *a.dip;
-    } else if (os.orientation.kind == O::uniform) {
-      if (a.dip_min) os.orientation.min_deg = *a.dip_min;
-      if (a.dip_max) os.orientation.max_deg = *a.dip_max;
-    } else {
-      if (!a.dip || !a.kappa) throw Error("--orientation von_mises needs --dip (mean) and --kappa");
-      os.orientation.mean_deg = *a.dip;
-      os.orientation.kappa = *a.kappa;
-    }
-    b.sets.push_back(os);
-    b.truncate = !a.no_truncate;
-    if (a.margin) b.margin = *a.margin;
-    if (a.seed) b.seed = *a.seed;
-    b.validate("command line");
-  } else {
-    throw Error(fmt::format("unknown --kind '{}': expected single, double or baecher", a.kind));
-  }
-  return s;
-}
-
 void run_generate(const GenerateArgs& a) {
-  if (a.spec.empty() == a.kind.empty())
+  if (a.spec.empty() == a.entry.kind.empty())
     throw Error(
         "give a spec file (demdfn dfn generate SPEC.toml --out FILE) or --kind "
         "single|double|baecher with its options, not both");
@@ -190,13 +77,13 @@ void run_generate(const GenerateArgs& a) {
     DfnSpecFile file = parse_dfn_spec_file(a.spec);
     if (!domain) domain = file.domain;
     specs = std::move(file.entries);
-    if (a.seed) {
+    if (a.entry.seed) {
       std::uint64_t k = 0;
       for (auto& s : specs)
-        if (s.kind == DfnSpec::Kind::baecher) s.baecher.seed = *a.seed + k++;
+        if (s.kind == DfnSpec::Kind::baecher) s.baecher.seed = *a.entry.seed + k++;
     }
   } else {
-    specs.push_back(spec_from_options(a));
+    specs.push_back(spec_from_options(a.entry));
   }
   if (!domain)
     throw Error(
@@ -283,7 +170,8 @@ void run_import(const ImportArgs& a) {
 struct StatsArgs {
   std::string in, format, json, area_file, layer, network, figures;
   std::vector<double> area, circle_area, circles;
-  std::size_t bins = 20, orientation_bins = 18;
+  std::size_t bins = StatisticsOptions{}.length_bins;
+  std::size_t orientation_bins = StatisticsOptions{}.orientation_bins;
   std::optional<double> tolerance;
   bool chain = false;
 };
@@ -376,66 +264,84 @@ void add_dfn_commands(CLI::App& app) {
       "the output format follows the extension (.csv, .json, .geojson, .vtp, .txt)");
   gen->add_option("spec", g->spec, "TOML spec file");
   gen->add_option("--out,-o", g->out, "output file")->required();
-  gen->add_option("--seed", g->seed, "random seed (baecher; in a spec file entry k gets seed + k)")
+  gen->add_option("--seed", g->entry.seed,
+                  fmt::format("random seed (baecher, default {}; in a spec file entry k gets "
+                              "seed + k)",
+                              BaecherParams{}.seed))
       ->check(integer(0, std::numeric_limits<std::int64_t>::max(), "random seed"));
   gen->add_option("--domain", g->domain, "rectangle x0 y0 x1 y1")->expected(4)->check(finite("m"));
   gen->add_option("--domain-circle", g->domain_circle, "circle cx cy r")
       ->expected(3)
       ->check(finite("m"));
-  gen->add_option("--kind", g->kind, "single | double | baecher");
-  gen->add_option("--set", g->set, "set id of the fractures")
+  gen->add_option("--kind", g->entry.kind, "single | double | baecher");
+  gen->add_option("--set", g->entry.set, "set id of the fractures")
       ->check(integer(std::numeric_limits<std::int32_t>::min(),
                       std::numeric_limits<std::int32_t>::max(), "set id"));
-  gen->add_option("--length", g->length, "crack length (single, double, constant baecher length)")
+  gen->add_option("--length", g->entry.length,
+                  "crack length (single, double, constant baecher length)")
       ->check(positive("m"));
-  gen->add_option("--dip", g->dip, "dip in degrees, counter-clockwise from x (von Mises: mean)")
+  gen->add_option("--dip", g->entry.dip,
+                  "dip in degrees, counter-clockwise from x (von Mises: mean)")
       ->check(finite("degrees"));
-  gen->add_option("--centre", g->centre, "centre x y (default: domain middle)")
+  gen->add_option("--centre", g->entry.centre,
+                  "centre x y (default: " + entry_key_default("centre") + ")")
       ->expected(2)
       ->check(finite("m"));
-  gen->add_option("--arrangement", g->arrangement, "double: distant | collinear | stacked");
-  gen->add_option("--gap", g->gap, "collinear tip gap (default 0.2 L)")->check(non_negative("m"));
-  gen->add_option("--spacing", g->spacing, "stacked normal spacing (default 0.2 L)")
+  gen->add_option("--arrangement", g->entry.arrangement, "double: distant | collinear | stacked");
+  gen->add_option("--gap", g->entry.gap,
+                  "collinear tip gap (default " + entry_key_default("gap") + ")")
+      ->check(non_negative("m"));
+  gen->add_option("--spacing", g->entry.spacing,
+                  "stacked normal spacing (default " + entry_key_default("spacing") + ")")
       ->check(positive("m"));
-  gen->add_option("--offset", g->offset, "stacked shift along the crack (default 0)")
+  gen->add_option("--offset", g->entry.offset,
+                  "stacked shift along the crack (default " + entry_key_default("offset") + ")")
       ->check(finite("m"));
-  gen->add_option("--normal-separation", g->normal_separation, "distant (default D/2)")
+  gen->add_option(
+         "--normal-separation", g->entry.normal_separation,
+         "distant: normal separation (default " + entry_key_default("normal_separation") + ")")
       ->check(finite("m"));
-  gen->add_option("--along-separation", g->along_separation, "distant (default D/4)")
+  gen->add_option("--along-separation", g->entry.along_separation,
+                  "distant: separation along the cracks (default " +
+                      entry_key_default("along_separation") + ")")
       ->check(finite("m"));
-  gen->add_option("--count", g->count, "baecher: number of fractures")
+  gen->add_option("--count", g->entry.count, "baecher: number of fractures")
       ->check(integer(1, static_cast<std::int64_t>(BaecherParams{}.max_fractures), "fractures"));
-  gen->add_option("--intensity", g->intensity, "baecher: Poisson centres per unit area")
+  gen->add_option("--intensity", g->entry.intensity, "baecher: Poisson centres per unit area")
       ->check(positive("fracture centres per m^2"));
-  gen->add_option("--p20", g->p20, "baecher: P20 target (fractures per unit area)")
+  gen->add_option("--p20", g->entry.p20, "baecher: P20 target (fractures per unit area)")
       ->check(positive("fractures per m^2"));
-  gen->add_option("--p21", g->p21, "baecher: P21 target (length per unit area)")
+  gen->add_option("--p21", g->entry.p21, "baecher: P21 target (length per unit area)")
       ->check(positive("m of fracture per m^2"));
-  gen->add_option("--length-dist", g->length_dist,
-                  "constant | uniform | exponential | lognormal | power_law");
-  gen->add_option("--length-min", g->length_min, "uniform/power law min, truncation min")
+  gen->add_option("--length-dist", g->entry.length_dist,
+                  "constant | uniform | exponential | lognormal | power_law (absent: --length is "
+                  "a constant length)");
+  gen->add_option("--length-min", g->entry.length_min, "uniform/power law min, truncation min")
       ->check(non_negative("m"));
-  gen->add_option("--length-max", g->length_max, "uniform/power law max, truncation max")
+  gen->add_option("--length-max", g->entry.length_max, "uniform/power law max, truncation max")
       ->check(positive("m"));
-  gen->add_option("--length-mean", g->length_mean, "exponential/lognormal mean")
+  gen->add_option("--length-mean", g->entry.length_mean, "exponential/lognormal mean")
       ->check(positive("m"));
-  gen->add_option("--length-sd", g->length_sd, "lognormal standard deviation of the length")
+  gen->add_option("--length-sd", g->entry.length_sd, "lognormal standard deviation of the length")
       ->check(non_negative("m"));
-  gen->add_option("--length-exponent", g->length_exponent, "power law: density ~ L^-a")
+  gen->add_option("--length-exponent", g->entry.length_exponent, "power law: density ~ L^-a")
       ->check(finite("exponent a of L^-a"));
-  gen->add_option("--orientation", g->orientation, "constant | uniform | von_mises");
-  gen->add_option("--kappa", g->kappa, "von Mises concentration")
+  gen->add_option(
+      "--orientation", g->entry.orientation,
+      "constant | uniform | von_mises (default: " + entry_key_default("orientation") + ")");
+  gen->add_option("--kappa", g->entry.kappa, "von Mises concentration")
       ->check(non_negative("von Mises concentration"));
   const OrientationDistribution range{};  // the defaults of the uniform range
-  gen->add_option("--dip-min", g->dip_min,
+  gen->add_option("--dip-min", g->entry.dip_min,
                   fmt::format("uniform orientation min (default {})", range.min_deg))
       ->check(finite("degrees"));
-  gen->add_option("--dip-max", g->dip_max,
+  gen->add_option("--dip-max", g->entry.dip_max,
                   fmt::format("uniform orientation max (default {})", range.max_deg))
       ->check(finite("degrees"));
-  gen->add_option("--margin", g->margin, "centres drawn in the domain grown by this margin")
+  gen->add_option("--margin", g->entry.margin, "centres drawn in the domain grown by this margin")
       ->check(non_negative("m"));
-  gen->add_flag("--no-truncate", g->no_truncate, "keep fractures whole at the domain boundary");
+  gen->add_flag("--no-truncate", g->entry.no_truncate,
+                "keep fractures whole at the domain boundary");
   add_memory_limit_option(gen);
   gen->callback([g] { run_generate(*g); });
 
@@ -474,16 +380,19 @@ void add_dfn_commands(CLI::App& app) {
       ->expected(3)
       ->take_all()
       ->check(finite("m"));
-  sta->add_option("--bins", st->bins, "length histogram bins")
+  sta->add_option("--bins", st->bins, fmt::format("length histogram bins (default {})", st->bins))
       ->check(integer(1, 100000, "histogram bins"));
-  sta->add_option("--orientation-bins", st->orientation_bins, "orientation bins over [0, 180)")
+  sta->add_option("--orientation-bins", st->orientation_bins,
+                  fmt::format("orientation bins over [0, 180) (default {})", st->orientation_bins))
       ->check(integer(1, 100000, "histogram bins"));
   sta->add_option("--area-file", st->area_file,
                   "target area: the Polygon/MultiPolygon features of a file (GeoJSON, .shp, "
                   ".gpkg, ...)");
   sta->add_option("--layer", st->layer, "GIS sources: read the traces of this layer only");
   sta->add_option("--tolerance", st->tolerance,
-                  "snapping tolerance of the topology (default 1e-6 of the map's diagonal)")
+                  fmt::format("snapping tolerance of the topology (default {} of the map's "
+                              "diagonal)",
+                              kDefaultRelativeTolerance))
       ->check(non_negative("m"));
   sta->add_flag("--chain", st->chain, "join traces meeting end to end (degree-2 points)");
   sta->add_option("--json", st->json, "write the statistics as JSON");

@@ -450,7 +450,9 @@ Section<DfnSpec> dfn_section() {
       "depend on its `kind`; the Rule column names the kinds a key applies to. Paths of `file` "
       "and `image` entries are relative to the configuration file; the resolved config writes "
       "them absolute. An `image` entry runs the image pipeline on a photograph or fracture map "
-      "and fits it to the sample (`docs/imaging.md`, \"In a run configuration\").";
+      "and fits it to the sample (`docs/imaging.md`, \"In a run configuration\"). In the "
+      "Default column, L is the crack length and D the domain's size (the smaller side of a "
+      "rectangle, or the diameter of a disc).";
   std::vector<Key<S>>& k = sec.keys;
   k.push_back(required(choice_key<S>("kind", &S::kind,
                                      std::vector{Kind::single, Kind::double_cracks, Kind::baecher,
@@ -491,6 +493,10 @@ Section<DfnSpec> dfn_section() {
       s.baecher.length = read_length(v, r, "length");
       return;
     }
+    if (v.is_table())
+      r.fail(v, "length",
+             "a length distribution applies to kind = \"baecher\" only; single and double "
+             "cracks have one length (a number)");
     const double value = r.number(v, "length");
     if (!(value > 0.0)) r.fail(v, "length", "must be > 0");
     (s.kind == Kind::single ? s.single.length : s.double_cracks.length) = value;
@@ -536,30 +542,37 @@ Section<DfnSpec> dfn_section() {
       return s.double_cracks.*member;
     };
   };
-  k.push_back(with(optional_number_key<S>(
-                       "gap", dc(&DoubleCrackParams::gap), D::non_negative(),
-                       {.unit = "m", .doc = "tip gap", .absent = "0.2 L", .absent_comment = "-"}),
+  k.push_back(with(optional_number_key<S>("gap", dc(&DoubleCrackParams::gap), D::non_negative(),
+                                          {.unit = "m",
+                                           .doc = "tip gap",
+                                           .absent = fmt::format("{} L", kDefaultCollinearGap),
+                                           .absent_comment = "-"}),
                    arrangement(DoubleArrangement::collinear), "arrangement = \"collinear\""));
-  k.push_back(with(
-      optional_number_key<S>(
-          "spacing", dc(&DoubleCrackParams::spacing), D::positive(),
-          {.unit = "m", .doc = "normal spacing", .absent = "docs/dfn.md", .absent_comment = "-"}),
-      arrangement(DoubleArrangement::stacked), "arrangement = \"stacked\""));
+  k.push_back(with(optional_number_key<S>("spacing", dc(&DoubleCrackParams::spacing), D::positive(),
+                                          {.unit = "m",
+                                           .doc = "normal spacing",
+                                           .absent = fmt::format("{} L", kDefaultStackedSpacing),
+                                           .absent_comment = "-"}),
+                   arrangement(DoubleArrangement::stacked), "arrangement = \"stacked\""));
   k.push_back(with(optional_number_key<S>("offset", dc(&DoubleCrackParams::offset), D::finite(),
                                           {.unit = "m",
                                            .doc = "shift along the crack; |offset| < length",
-                                           .absent = "0",
+                                           .absent = fmt::format("{}", kDefaultStackedOffset),
                                            .absent_comment = "-"}),
                    arrangement(DoubleArrangement::stacked), "arrangement = \"stacked\""));
   k.push_back(
       with(optional_number_key<S>("normal_separation", dc(&DoubleCrackParams::normal_separation),
                                   D::non_negative(),
-                                  {.unit = "m", .absent = "docs/dfn.md", .absent_comment = "-"}),
+                                  {.unit = "m",
+                                   .absent = fmt::format("{} D", kDefaultDistantNormal),
+                                   .absent_comment = "-"}),
            arrangement(DoubleArrangement::distant), "arrangement = \"distant\""));
   k.push_back(
       with(optional_number_key<S>("along_separation", dc(&DoubleCrackParams::along_separation),
                                   D::non_negative(),
-                                  {.unit = "m", .absent = "docs/dfn.md", .absent_comment = "-"}),
+                                  {.unit = "m",
+                                   .absent = fmt::format("{} D", kDefaultDistantAlong),
+                                   .absent_comment = "-"}),
            arrangement(DoubleArrangement::distant), "arrangement = \"distant\""));
   // baecher
   auto baecher = kinds({Kind::baecher});
@@ -578,7 +591,9 @@ Section<DfnSpec> dfn_section() {
     orientation.doc =
         "{distribution = \"constant\" (dip), \"uniform\" (min, max) or \"von_mises\" (mean, "
         "kappa)}; not with `sets`";
-    orientation.absent = "uniform in [0, 180)";
+    const OrientationDistribution range{};  // the default: uniform over this range
+    orientation.absent =
+        fmt::format("{} in [{}, {})", to_string(range.kind), range.min_deg, range.max_deg);
     orientation.applies = baecher;
     orientation.applies_doc = bdoc;
     orientation.read = [](S& s, const ConfigValue& v, KeyReader& r) {
@@ -794,7 +809,8 @@ Section<DfnSpec> dfn_section() {
 
   sec.unknown_hint = [](std::string_view key, const S& spec) -> std::string {
     if (spec.kind == Kind::baecher && key == "clip")
-      return "baecher fractures are truncated by 'truncate' (default true)";
+      return fmt::format("baecher fractures are truncated by 'truncate' (default {})",
+                         BaecherParams{}.truncate);
     if (spec.kind != Kind::image) return {};
     std::string underscored(key);
     std::replace(underscored.begin(), underscored.end(), '-', '_');

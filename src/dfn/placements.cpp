@@ -78,7 +78,7 @@ FractureSet double_cracks(const DoubleCrackParams& p, const Domain& domain, std:
     }
     case DoubleArrangement::stacked: {
       const double s = p.spacing.value_or(kDefaultStackedSpacing * L);
-      const double o = p.offset.value_or(0.0);
+      const double o = p.offset.value_or(kDefaultStackedOffset);
       if (!(s > 0.0) || !std::isfinite(s))
         throw Error(fmt::format("double cracks (stacked): spacing {} must be positive", s));
       if (!(std::abs(o) < L))

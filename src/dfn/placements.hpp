@@ -3,13 +3,17 @@
 //
 // Angles: dip in degrees from the x axis, counter-clockwise positive. For a crack of dip
 // theta, t = (cos theta, sin theta) is its direction and n = (-sin theta, cos theta) its normal.
-// Defaults (L = crack length, D = domain size: smaller side of a rectangle, or diameter):
+// Defaults (L = crack length, D = domain size: smaller side of a rectangle, or diameter): the
+// constants below, the one place of them (the [[dfn]] descriptors' docs and the command line's
+// help print them):
 //   collinear: the two cracks lie on one line through the centre, tips separated by a gap
-//              g = 0.2 L (centres at c -/+ (L + g)/2 t);
-//   stacked:   parallel cracks offset along n by a spacing s = 0.2 L, shifted along t by an
-//              offset o = 0 (fully overlapping in projection; |o| < L is required);
-//   distant:   centres at c -/+ (a/2 t + b/2 n) with a normal separation b = D/2 and an
-//              along-crack separation a = D/4, far enough apart not to interact.
+//              g = kDefaultCollinearGap L (centres at c -/+ (L + g)/2 t);
+//   stacked:   parallel cracks offset along n by a spacing s = kDefaultStackedSpacing L,
+//              shifted along t by an offset o = kDefaultStackedOffset (fully overlapping in
+//              projection; |o| < L is required);
+//   distant:   centres at c -/+ (a/2 t + b/2 n) with a normal separation
+//              b = kDefaultDistantNormal D and an along-crack separation
+//              a = kDefaultDistantAlong D, far enough apart not to interact.
 #pragma once
 #include <array>
 #include <optional>
@@ -22,6 +26,7 @@ namespace demdfn {
 
 inline constexpr double kDefaultCollinearGap = 0.2;    // g / L
 inline constexpr double kDefaultStackedSpacing = 0.2;  // s / L
+inline constexpr double kDefaultStackedOffset = 0.0;   // o, m
 inline constexpr double kDefaultDistantNormal = 0.5;   // b / D
 inline constexpr double kDefaultDistantAlong = 0.25;   // a / D
 

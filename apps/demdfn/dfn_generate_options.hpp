@@ -1,0 +1,47 @@
+// `demdfn dfn generate --kind ...`: the options are the keys of one [[dfn]] entry. They are
+// written into the table a spec file's entry would be (--gap 0.004 -> gap = 0.004,
+// --length-min 0.005 -> length = {min = 0.005, ...}) and read by the spec reader itself
+// (config/dfn_spec_file.hpp: the entry's descriptors, their rules and the validator), so that
+// which options apply to which kind or arrangement, the one stop rule of a Baecher entry and
+// what each length or orientation distribution needs are stated once, in
+// config/dfn_sections.cpp. The reader's errors are told in the command line's words: the key
+// becomes its option, and so do the keys its rule names:
+//   dfn[0].gap: applies to arrangement = "collinear" only
+//     -> --gap: applies to --arrangement collinear only
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dfn/dfn_spec.hpp"
+
+namespace demdfn::cli {
+
+// The options of an entry; absent ones are absent keys (the spec's defaults).
+struct EntryOptions {
+  std::string kind;
+  std::optional<std::int32_t> set;
+  std::optional<std::uint64_t> seed;
+  // single / double (and a Baecher entry's constant length and orientation dip)
+  std::optional<double> length, dip;
+  std::vector<double> centre;
+  std::string arrangement;
+  std::optional<double> gap, spacing, offset, normal_separation, along_separation;
+  // baecher
+  std::optional<std::uint64_t> count;
+  std::optional<double> intensity, p20, p21;
+  std::optional<std::string> length_dist, orientation;
+  std::optional<double> length_min, length_max, length_mean, length_sd, length_exponent;
+  std::optional<double> kappa, dip_min, dip_max, margin;
+  bool no_truncate = false;
+};
+
+// The entry the options describe, read as a spec file's entry; throws demdfn::Error naming
+// the options.
+DfnSpec spec_from_options(const EntryOptions& options);
+
+// The default of an entry key as the docs state it (its descriptor's `absent`), for the help.
+std::string entry_key_default(const std::string& key);
+
+}  // namespace demdfn::cli
