@@ -50,16 +50,22 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Res
   const std::int32_t disk_count = K.disks.count;
   const V dt = L::set1(K.dt), tan_friction = L::set1(K.tan_friction);
   const V half = L::set1(0.5), one = L::set1(1.0);
-  // Two passes over up to kChunk blocks: the geometry of each block (ends fetched, distance,
-  // normal, arms, slide, turn), then the law of each. In one pass a block's chain of
-  // dependent operations (fetch, root, division, slide, failure) outlasted the out-of-order
-  // window that overlaps it with the next block; the blocks of a pass are independent. The
-  // values pass through an L1 buffer unchanged, so the bits are the one-pass loop's.
-  struct Geometry {
-    V nx, ny, d, arm_a, arm_b, slide, turn;
+  // Three passes over up to kChunk blocks: the ends of each block (fetched, differences),
+  // the root and the division of each, then the rest of the geometry and the law of each. In
+  // one pass a block's chain of dependent operations (fetch, root, division, slide, failure)
+  // outlasted the out-of-order window that overlaps it with the next block; with the roots in
+  // a pass of their own the divider is kept busy with independent work, which matters most
+  // where a vector holds 4 lanes (AVX2). The values pass through an L1 buffer unchanged, so
+  // the bits are the one-pass loop's.
+  struct Ends {
+    V dx, dy, dvx, dvy, om_a, om_b, ra, rb;
+  };
+  struct Root {
+    V d, inv_d;
   };
   constexpr std::size_t kChunk = 16;
-  Geometry chunk[kChunk];
+  Ends ends[kChunk];
+  Root roots[kChunk];
   std::uint64_t broken = 0;
   std::size_t k = begin;
   while (k + L::lanes <= end) {
@@ -67,34 +73,38 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Res
     for (std::size_t n = 0; n < blocks; ++n) {
       const std::size_t kn = k + n * L::lanes;
       with_end_fetches<L>(bi + kn, bj + kn, disk_count, [&](const auto& a, const auto& b) {
-        Geometry& g = chunk[n];
         const V dx = b(x) - a(x), dy = b(y) - a(y);
-        const V d = L::sqrt(dx * dx + dy * dy);
-        const V inv_d = one / d;
-        const V nx = dx * inv_d, ny = dy * inv_d;
-        const V ra = disk_values<L>(C.radius, a), rb = disk_values<L>(C.radius, b);
-        const V half_gap = half * (d - ra - rb);
-        const V arm_a = ra + half_gap, arm_b = rb + half_gap;
-        const V om_a = a(om), om_b = b(om);
-        g = {nx,
-             ny,
-             d,
-             arm_a,
-             arm_b,
-             ((b(vy) - a(vy)) * nx - (b(vx) - a(vx)) * ny - om_b * arm_b - om_a * arm_a) * dt,
-             (om_b - om_a) * dt};
+        ends[n] = {dx,
+                   dy,
+                   b(vx) - a(vx),
+                   b(vy) - a(vy),
+                   a(om),
+                   b(om),
+                   disk_values<L>(C.radius, a),
+                   disk_values<L>(C.radius, b)};
+        roots[n].d = dx * dx + dy * dy;
       });
     }
+    for (std::size_t n = 0; n < blocks; ++n) {
+      const V d = L::sqrt(roots[n].d);
+      roots[n] = {d, one / d};
+    }
     for (std::size_t n = 0; n < blocks; ++n, k += L::lanes) {
-      const Geometry& g = chunk[n];
+      const Ends& e = ends[n];
+      const V d = roots[n].d, inv_d = roots[n].inv_d;
+      const V nx = e.dx * inv_d, ny = e.dy * inv_d;
+      const V half_gap = half * (d - e.ra - e.rb);
+      const V arm_a = e.ra + half_gap, arm_b = e.rb + half_gap;
+      const V slide = (e.dvy * nx - e.dvx * ny - e.om_b * arm_b - e.om_a * arm_a) * dt;
+      const V turn = (e.om_b - e.om_a) * dt;
       const Mask was_intact = L::bytes_equal(reinterpret_cast<const std::uint8_t*>(state + k),
                                              static_cast<std::uint8_t>(BondState::intact));
       // parallel_bond_update
       const V fn_old = L::load(fn_arr + k), fs_old = L::load(fs_arr + k);
       const V moment_old = L::load(mo_arr + k);
-      const V fn = pair_values<L>(C.kn, k) * (g.d - pair_values<L>(rest, k));
-      const V fs = fs_old + pair_values<L>(C.ks, k) * g.slide;
-      const V moment = moment_old + pair_values<L>(C.kb, k) * g.turn;
+      const V fn = pair_values<L>(C.kn, k) * (d - pair_values<L>(rest, k));
+      const V fs = fs_old + pair_values<L>(C.ks, k) * slide;
+      const V moment = moment_old + pair_values<L>(C.kb, k) * turn;
       // parallel_bond_failure, as lane masks: a bond holds unless it fails in tension or shear.
       const Mask tension =
           L::template compare<_CMP_GE_OQ>(fn + L::abs(moment) * pair_values<L>(C.moment_factor, k),
@@ -115,10 +125,10 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Res
                                                  constant_of(C.moment_factor, k + l),
                                                  constant_of(C.shear_limit, k + l), K.tan_friction);
       }
-      L::store_pair_forces(out + k, L::zero_unless(holds, fn * g.nx - fs * g.ny),
-                           L::zero_unless(holds, fn * g.ny + fs * g.nx),
-                           L::zero_unless(holds, g.arm_a * fs + moment),
-                           L::zero_unless(holds, g.arm_b * fs - moment));
+      L::store_pair_forces(out + k, L::zero_unless(holds, fn * nx - fs * ny),
+                           L::zero_unless(holds, fn * ny + fs * nx),
+                           L::zero_unless(holds, arm_a * fs + moment),
+                           L::zero_unless(holds, arm_b * fs - moment));
     }
   }
   return broken + tail(k, end);
