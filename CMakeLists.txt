@@ -40,6 +40,8 @@ include(${PROJECT_SOURCE_DIR}/cmake/opencv.cmake)
 # GDAL/OGR (Debian's libgdal-dev ships GDAL's CMake package): GIS trace maps and target
 # areas (Shapefile, GeoPackage, ...), their CRS, and GIS exports of networks.
 find_package(GDAL CONFIG REQUIRED)
+# libpng (Debian libpng-dev): the figures' PNG files, without row filters (io/png_file.hpp).
+find_package(PNG REQUIRED)
 
 add_library(demdfn_warnings INTERFACE)
 target_compile_options(demdfn_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
@@ -94,7 +96,7 @@ endif()
 target_include_directories(demdfn_lib PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(demdfn_lib
   PUBLIC OpenMP::OpenMP_CXX fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE tomlplusplus::tomlplusplus demdfn_opencv GDAL::GDAL demdfn_warnings)
+  PRIVATE tomlplusplus::tomlplusplus demdfn_opencv GDAL::GDAL PNG::PNG demdfn_warnings)
 target_compile_definitions(demdfn_lib PUBLIC DEMDFN_VERSION="${PROJECT_VERSION}")
 
 # The MPI study runner (study/mpi_queue.cpp) with OpenMPI, or without MPI its stand-in that

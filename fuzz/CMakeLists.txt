@@ -28,6 +28,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 find_package(GDAL CONFIG REQUIRED)
+find_package(PNG REQUIRED)
 include(${root}/cmake/opencv.cmake)
 
 # The readers: what a fuzz target's input reaches before it is read or refused. The config's
@@ -51,4 +52,4 @@ target_compile_options(demdfn_fuzz PRIVATE -O1 -g1 -ffp-contract=off
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
 target_link_options(demdfn_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
 target_link_libraries(demdfn_fuzz PRIVATE ${DEMDFN_LIBRARY} OpenMP::OpenMP_CXX fmt::fmt
-  nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus demdfn_opencv GDAL::GDAL)
+  nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus demdfn_opencv GDAL::GDAL PNG::PNG)

@@ -3,15 +3,14 @@
 #include <fmt/core.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <utility>
 
 #include "core/error.hpp"
+#include "io/png_file.hpp"
 
 namespace demdfn::plot::detail {
 
@@ -351,17 +350,9 @@ void Canvas::blend_mask(const cv::Mat& mask, int x, int y, Rgb c) {
 
 namespace {
 
-// Encodes a BGR picture as PNG and writes it to `path`; errors name the file.
+// Writes a BGR picture to `path` (io/png_file.hpp); errors name the file.
 void write_png(const cv::Mat& picture, const std::string& path) {
-  std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", picture, bytes, {cv::IMWRITE_PNG_COMPRESSION, 6}))
-    throw Error(fmt::format("cannot encode the figure for '{}' as PNG", path));
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw Error(fmt::format("cannot write figure '{}': {}", path, std::strerror(errno)));
-  out.write(reinterpret_cast<const char*>(bytes.data()),
-            static_cast<std::streamsize>(bytes.size()));
-  out.close();
-  if (!out) throw Error(fmt::format("cannot write figure '{}': write failed", path));
+  write_png_file({picture.data, picture.cols, picture.rows, 3, picture.step[0]}, path);
 }
 
 }  // namespace
