@@ -13,7 +13,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <ostream>
 #include <random>
 #include <string>
@@ -418,6 +420,17 @@ TEST_P(KernelPath, MotionSameBitsAsPortableLoop) {
                                {&P.omega, &V.omega}})
       EXPECT_TRUE(same_bits(*p, *v)) << polydisperse;
     EXPECT_TRUE(same_bits(portable.damping_work, vector.damping_work)) << polydisperse;
+    // A NaN velocity (a blown-up model) makes the step ratio infinite on every path, inside a
+    // block and in the tail, and its NaN displacement is ignored by the maximum, as
+    // std::max(m, NaN) ignores it.
+    for (const std::size_t bad : {std::size_t{9}, n - 2}) {
+      portable.particles.vx[bad] = vector.particles.vx[bad] = std::nan("");
+      const MotionMaxima mp = motion_kernel(motion_kernel_of(portable, x_ref, y_ref), 0, n,
+                                            InstructionSet::portable);
+      const MotionMaxima mv = motion_kernel(motion_kernel_of(vector, x_ref, y_ref), 0, n, path());
+      EXPECT_EQ(mp.step_ratio2, std::numeric_limits<double>::infinity());
+      EXPECT_EQ(std::memcmp(&mp, &mv, sizeof mp), 0) << polydisperse << " " << bad;
+    }
   }
 }
 

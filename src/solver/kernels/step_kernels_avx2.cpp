@@ -1,10 +1,10 @@
 // The AVX2 path of the step's kernels, compiled with -march=x86-64-v3: the bond and contact
-// loops in blocks of 4 pairs (vector_traits_avx2.hpp), the gather in intrinsics, and the
-// portable motion loop, which the compiler vectorizes 4 wide. Same bits as the portable path
-// (tests/test_kernel_paths.cpp).
+// loops in blocks of 4 pairs and the motion loop in blocks of 4 disks (vector_traits_avx2.hpp),
+// and the gather in intrinsics. Same bits as the portable path (tests/test_kernel_paths.cpp).
 #include "solver/kernels/bond_loop_blocks.hpp"
 #include "solver/kernels/contact_loop_blocks.hpp"
 #include "solver/kernels/gather_avx2.hpp"
+#include "solver/kernels/motion_loop_blocks.hpp"
 #include "solver/kernels/step_kernels.hpp"
 #include "solver/kernels/step_loops.hpp"
 #include "solver/kernels/vector_traits_avx2.hpp"
@@ -25,7 +25,7 @@ void gather_kernel(const GatherKernel& K, std::size_t begin, std::size_t end) {
 }
 
 MotionMaxima motion_kernel(const MotionKernel& K, std::size_t begin, std::size_t end) {
-  return motion_kernel_of_path(K, begin, end);
+  return motion_kernel_of<Avx2Lanes>(K, begin, end);
 }
 
 }  // namespace demdfn::avx2

@@ -9,6 +9,7 @@
 #endif
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 
@@ -68,6 +69,24 @@ struct Avx2Lanes {
     const __m256i b = _mm256_cvtepu8_epi64(_mm_cvtsi32_si128(four));
     return _mm256_castsi256_pd(_mm256_cmpeq_epi64(b, _mm256_set1_epi64x(value)));
   }
+
+  // The lanes whose byte (4 consecutive bytes at `bytes`) has `bit` clear.
+  static Mask bits_clear(const std::uint8_t* bytes, std::uint8_t bit) {
+    std::int32_t four;
+    std::memcpy(&four, bytes, sizeof four);
+    const __m256i b = _mm256_cvtepu8_epi64(_mm_cvtsi32_si128(four));
+    const __m256i set = _mm256_and_si256(b, _mm256_set1_epi64x(bit));
+    return _mm256_castsi256_pd(_mm256_cmpeq_epi64(set, _mm256_setzero_si256()));
+  }
+  // Lane-wise maximum: b where either is NaN (vmaxpd).
+  static V max(V a, V b) { return _mm256_max_pd(a, b); }
+  // The largest lane (lanes hold no NaN).
+  static double max_lane(V v) {
+    double lane[4];
+    _mm256_storeu_pd(lane, v);
+    return *std::max_element(lane, lane + 4);
+  }
+
 
   // Writes 4 PairForce records {fx, fy, torque_i, torque_j} (a 4 x 4 transpose).
   static void store_pair_forces(PairForce* out, V fx, V fy, V ti, V tj) {

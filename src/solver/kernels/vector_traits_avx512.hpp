@@ -9,6 +9,7 @@
 #endif
 #include <immintrin.h>
 
+#include <algorithm>
 #include <cstdint>
 
 #include "bonds/bond_store.hpp"
@@ -66,6 +67,20 @@ struct Avx512Lanes {
     const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes));
     return static_cast<Mask>(_mm_cmpeq_epi8_mask(b, _mm_set1_epi8(static_cast<char>(value))));
   }
+  // The lanes whose byte (8 consecutive bytes at `bytes`) has `bit` clear.
+  static Mask bits_clear(const std::uint8_t* bytes, std::uint8_t bit) {
+    const __m128i b = _mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes));
+    return static_cast<Mask>(_mm_testn_epi8_mask(b, _mm_set1_epi8(static_cast<char>(bit))));
+  }
+  // Lane-wise maximum: b where either is NaN (vmaxpd).
+  static V max(V a, V b) { return _mm512_max_pd(a, b); }
+  // The largest lane (lanes hold no NaN).
+  static double max_lane(V v) {
+    double lane[8];
+    _mm512_storeu_pd(lane, v);
+    return *std::max_element(lane, lane + 8);
+  }
+
 
   // Writes 8 PairForce records {fx, fy, torque_i, torque_j}.
   static void store_pair_forces(PairForce* out, V fx, V fy, V ti, V tj) {
