@@ -40,7 +40,8 @@ include(${PROJECT_SOURCE_DIR}/cmake/opencv.cmake)
 # GDAL/OGR (Debian's libgdal-dev ships GDAL's CMake package): GIS trace maps and target
 # areas (Shapefile, GeoPackage, ...), their CRS, and GIS exports of networks.
 find_package(GDAL CONFIG REQUIRED)
-# libpng (Debian libpng-dev): the figures' PNG files, without row filters (io/png_file.hpp).
+# libpng (Debian libpng-dev): the figures' PNG files without row filters
+# (plot/detail/png_file.hpp).
 find_package(PNG REQUIRED)
 
 add_library(demdfn_warnings INTERFACE)

@@ -425,8 +425,8 @@ TEST_P(KernelPath, MotionSameBitsAsPortableLoop) {
     // std::max(m, NaN) ignores it.
     for (const std::size_t bad : {std::size_t{9}, n - 2}) {
       portable.particles.vx[bad] = vector.particles.vx[bad] = std::nan("");
-      const MotionMaxima mp = motion_kernel(motion_kernel_of(portable, x_ref, y_ref), 0, n,
-                                            InstructionSet::portable);
+      const MotionMaxima mp =
+          motion_kernel(motion_kernel_of(portable, x_ref, y_ref), 0, n, InstructionSet::portable);
       const MotionMaxima mv = motion_kernel(motion_kernel_of(vector, x_ref, y_ref), 0, n, path());
       EXPECT_EQ(mp.step_ratio2, std::numeric_limits<double>::infinity());
       EXPECT_EQ(std::memcmp(&mp, &mv, sizeof mp), 0) << polydisperse << " " << bad;

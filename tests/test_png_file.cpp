@@ -1,8 +1,6 @@
-// The figures' PNG writer (io/png_file.hpp): what it writes reads back with OpenCV's decoder
-// pixel for pixel, grey and colour, with row padding; bad pictures and unwritable paths give
-// an error naming the file and leave no file behind.
-#include "io/png_file.hpp"
-
+// The figures' PNG writer (plot/detail/png_file.hpp): what it writes reads back with OpenCV's
+// decoder pixel for pixel, grey and colour, with row padding; bad pictures and unwritable paths
+// give an error naming the file and leave no file behind.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -14,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "plot/detail/png_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace demdfn;
@@ -38,10 +37,10 @@ std::vector<std::uint8_t> random_rows(int width, int height, int channels, int p
 void expect_reads_back(int width, int height, int channels, int padding) {
   const auto bytes = random_rows(width, height, channels, padding, 7u + width + 13u * height);
   const std::size_t stride = static_cast<std::size_t>(width * channels + padding);
-  const std::string path = (output_dir() / ("p" + std::to_string(width) + "x" +
-                                            std::to_string(height) + "c" +
-                                            std::to_string(channels) + ".png"))
-                               .string();
+  const std::string path =
+      (output_dir() / ("p" + std::to_string(width) + "x" + std::to_string(height) + "c" +
+                       std::to_string(channels) + ".png"))
+          .string();
   write_png_file({bytes.data(), width, height, channels, stride}, path);
   const cv::Mat back = cv::imread(path, cv::IMREAD_UNCHANGED);
   ASSERT_EQ(back.cols, width);

@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "core/error.hpp"
-#include "io/png_file.hpp"
+#include "plot/detail/png_file.hpp"
 
 namespace demdfn::plot::detail {
 
@@ -350,7 +350,7 @@ void Canvas::blend_mask(const cv::Mat& mask, int x, int y, Rgb c) {
 
 namespace {
 
-// Writes a BGR picture to `path` (io/png_file.hpp); errors name the file.
+// Writes a BGR picture to `path` (plot/detail/png_file.hpp); errors name the file.
 void write_png(const cv::Mat& picture, const std::string& path) {
   write_png_file({picture.data, picture.cols, picture.rows, 3, picture.step[0]}, path);
 }

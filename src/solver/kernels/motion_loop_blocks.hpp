@@ -47,9 +47,9 @@ MotionMaxima motion_loop_blocks(const MotionKernel& K, const Constants C, std::s
   const V half = L::set1(0.5), infinity = L::set1(std::numeric_limits<double>::infinity());
   // f - alpha |f| sign(v), sign(v) in {-1, 0, 1} as (v > 0) - (v < 0) (NaN: 0).
   auto damped = [&](V f, V v) {
-    const V sign = L::blend(L::template compare<_CMP_LT_OQ>(v, zero),
-                            L::zero_unless(L::template compare<_CMP_GT_OQ>(v, zero), one),
-                            minus_one);
+    const V sign =
+        L::blend(L::template compare<_CMP_LT_OQ>(v, zero),
+                 L::zero_unless(L::template compare<_CMP_GT_OQ>(v, zero), one), minus_one);
     return f - alpha * L::abs(f) * sign;
   };
   V max_disp2 = zero, max_ratio2 = zero;

@@ -87,7 +87,6 @@ struct Avx2Lanes {
     return *std::max_element(lane, lane + 4);
   }
 
-
   // Writes 4 PairForce records {fx, fy, torque_i, torque_j} (a 4 x 4 transpose).
   static void store_pair_forces(PairForce* out, V fx, V fy, V ti, V tj) {
     const V f_even = _mm256_unpacklo_pd(fx, fy);  // fx0 fy0 fx2 fy2

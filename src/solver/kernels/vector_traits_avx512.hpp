@@ -81,7 +81,6 @@ struct Avx512Lanes {
     return *std::max_element(lane, lane + 8);
   }
 
-
   // Writes 8 PairForce records {fx, fy, torque_i, torque_j}.
   static void store_pair_forces(PairForce* out, V fx, V fy, V ti, V tj) {
     const __m512i low_pairs = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);

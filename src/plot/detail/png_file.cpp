@@ -1,6 +1,7 @@
 // PNG files of drawn pictures, written with libpng (png_file.hpp).
-#include "io/png_file.hpp"
+#include "plot/detail/png_file.hpp"
 
+#include <fmt/format.h>
 #include <png.h>
 #include <zlib.h>
 
@@ -8,7 +9,6 @@
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
-#include <fmt/format.h>
 
 #include "core/error.hpp"
 
@@ -33,8 +33,8 @@ void on_png_warning(png_structp, png_const_charp) {}
 // The libpng calls between setjmp and the end, with no C++ object that a longjmp would skip
 // the destructor of. Returns false with errors->message set when libpng failed.
 bool encode(const PngPicture& p, std::FILE* file, PngErrors* errors) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, errors, on_png_error,
-                                            on_png_warning);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, errors, on_png_error, on_png_warning);
   if (png == nullptr) {
     std::snprintf(errors->message, sizeof errors->message, "out of memory");
     return false;
@@ -47,8 +47,8 @@ bool encode(const PngPicture& p, std::FILE* file, PngErrors* errors) {
     return false;
   }
   png_init_io(png, file);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(p.width), static_cast<png_uint_32>(p.height),
-               8, p.channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+  png_set_IHDR(png, info, static_cast<png_uint_32>(p.width), static_cast<png_uint_32>(p.height), 8,
+               p.channels == 1 ? PNG_COLOR_TYPE_GRAY : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_set_compression_level(png, kDeflateLevel);
@@ -77,8 +77,8 @@ void write_png_file(const PngPicture& picture, const std::string& path) {
   const bool closed = std::fclose(file) == 0;
   if (encoded && stream_ok && closed) return;
   std::remove(path.c_str());  // no half-written figure
-  throw Error(fmt::format("cannot write figure '{}': {}", path,
-                          encoded ? "write failed" : errors.message));
+  throw Error(
+      fmt::format("cannot write figure '{}': {}", path, encoded ? "write failed" : errors.message));
 }
 
 }  // namespace demdfn
