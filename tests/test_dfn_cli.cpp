@@ -337,5 +337,173 @@ TEST(DfnCli, OptionsAndTheSpecFileOfTheSameEntryWriteTheSameFractures) {
   }
 }
 
+// The number domains of the options are the [[dfn]] descriptors' (config/dfn_sections.cpp):
+// a bad value is refused by the same rule through an option and through a spec file, the
+// message naming the option or the key and what was expected; a value on the edge of its
+// domain is taken by both alike. Each case's "{}" is where the value goes.
+TEST(DfnCli, OptionsAndSpecFilesRefuseBadNumbersByTheDescriptorsDomains) {
+  struct Case {
+    std::string options;   // after --kind
+    std::string entry;     // the same entry in a spec file
+    std::string option;    // named in the message for the options
+    std::string key;       // and for the spec file
+    std::string expected;  // the domain, as both say it
+    std::vector<std::string> bad;
+  };
+  const std::vector<Case> cases = {
+      {"double --arrangement distant --length 0.01 --normal-separation {}",
+       "kind = \"double\"\narrangement = \"distant\"\nlength = 0.01\nnormal_separation = {}\n",
+       "--normal-separation",
+       "dfn[0].normal_separation",
+       "expected a number >= 0 (m)",
+       {"-0.001", "-1e300"}},
+      {"double --arrangement distant --length 0.01 --along-separation {}",
+       "kind = \"double\"\narrangement = \"distant\"\nlength = 0.01\nalong_separation = {}\n",
+       "--along-separation",
+       "dfn[0].along_separation",
+       "expected a number >= 0 (m)",
+       {"-0.25", "-1e300"}},
+      {"baecher --count 3 --length-dist lognormal --length-mean 0.01 --length-sd {}",
+       "kind = \"baecher\"\ncount = 3\n"
+       "length = { distribution = \"lognormal\", mean = 0.01, sd = {} }\n",
+       "--length-sd",
+       "dfn[0].length.sd",
+       "expected a positive number (m)",
+       {"0", "-0.004", "-1e300"}},
+      {"baecher --count 3 --length-dist exponential --length-mean 0.01 --length-max {}",
+       "kind = \"baecher\"\ncount = 3\n"
+       "length = { distribution = \"exponential\", mean = 0.01, max = {} }\n",
+       "--length-max",
+       "dfn[0].length.max",
+       "expected a number >= 0 (m)",
+       {"-0.05", "-1e300"}},
+      {"baecher --count 3 --length-dist exponential --length-mean {}",
+       "kind = \"baecher\"\ncount = 3\nlength = { distribution = \"exponential\", mean = {} }\n",
+       "--length-mean",
+       "dfn[0].length.mean",
+       "expected a positive number (m)",
+       {"0", "-0.01"}},
+      {"single --length {}",
+       "kind = \"single\"\nlength = {}\n",
+       "--length",
+       "dfn[0].length",
+       "expected a positive number (m)",
+       {"0", "-0.1", "-1e300"}},
+      {"baecher --count 3 --length {}",
+       "kind = \"baecher\"\ncount = 3\nlength = {}\n",
+       "--length",
+       "dfn[0].length",
+       "expected a positive number (m)",
+       {"0", "-0.1"}},
+      {"double --arrangement collinear --length 0.01 --gap {}",
+       "kind = \"double\"\narrangement = \"collinear\"\nlength = 0.01\ngap = {}\n",
+       "--gap",
+       "dfn[0].gap",
+       "expected a number >= 0 (m)",
+       {"-0.002", "-1e300"}},
+      {"double --arrangement stacked --length 0.01 --spacing {}",
+       "kind = \"double\"\narrangement = \"stacked\"\nlength = 0.01\nspacing = {}\n",
+       "--spacing",
+       "dfn[0].spacing",
+       "expected a positive number (m)",
+       {"0", "-0.002"}},
+      {"baecher --count 3 --length 0.01 --orientation von_mises --dip 30 --kappa {}",
+       "kind = \"baecher\"\ncount = 3\nlength = 0.01\n"
+       "orientation = { distribution = \"von_mises\", mean = 30, kappa = {} }\n",
+       "--kappa",
+       "dfn[0].orientation.kappa",
+       "expected a number >= 0 (von Mises concentration)",
+       {"-1", "-1e300"}},
+      {"baecher --count 3 --length 0.01 --margin {}",
+       "kind = \"baecher\"\ncount = 3\nlength = 0.01\nmargin = {}\n",
+       "--margin",
+       "dfn[0].margin",
+       "expected a number >= 0 (m)",
+       {"-0.01"}},
+      {"baecher --intensity {} --length 0.01",
+       "kind = \"baecher\"\nintensity = {}\nlength = 0.01\n",
+       "--intensity",
+       "dfn[0].intensity",
+       "expected a positive number (fracture centres per m^2)",
+       {"0", "-5"}},
+      {"baecher --p21 {} --length 0.01",
+       "kind = \"baecher\"\np21 = {}\nlength = 0.01\n",
+       "--p21",
+       "dfn[0].p21",
+       "expected a positive number (m of fracture per m^2)",
+       {"0", "-1e300"}},
+      {"baecher --count {} --length 0.01",
+       "kind = \"baecher\"\ncount = {}\nlength = 0.01\n",
+       "--count",
+       "dfn[0].count",
+       "expected an integer >= 1 (fractures)",
+       {"0"}},
+  };
+  auto with = [](std::string text, const std::string& v) {
+    return text.replace(text.find("{}"), 2, v);
+  };
+  const std::string out = " --domain 0 0 1 1 --out " + dir() + "/never.csv";
+  const std::string spec = dir() + "/spec.toml";
+  auto refused = [&](const std::string& options, const std::string& entry,
+                     const std::string& option_rule, const std::string& key_rule) {
+    std::string err;
+    EXPECT_EQ(demdfn("dfn generate --kind " + options + out, nullptr, &err), 1) << options;
+    EXPECT_NE(err.find("demdfn: error: " + option_rule), std::string::npos)
+        << options << "\n  wanted: " << option_rule << "\n  got: " << err;
+    std::ofstream(spec) << "[[dfn]]\n" << entry;
+    EXPECT_EQ(demdfn("dfn generate " + spec + out, nullptr, &err), 1) << entry;
+    EXPECT_NE(err.find(spec + ":"), std::string::npos) << err;
+    EXPECT_NE(err.find(key_rule), std::string::npos)
+        << entry << "\n  wanted: " << key_rule << "\n  got: " << err;
+  };
+  for (const Case& c : cases) {
+    for (const std::string& v : c.bad) {
+      const std::string got = fmt::format("{}, got {}", c.expected, std::stod(v));
+      refused(with(c.options, v), with(c.entry, v), c.option + ": " + got, c.key + ": " + got);
+    }
+    // Not finite: TOML spells the values as the command line does; both readers refuse them
+    // before any domain, by the reader's one rule for numbers.
+    if (c.option != "--count")
+      for (const std::string v : {"nan", "inf", "-inf"})
+        refused(with(c.options, v), with(c.entry, v),
+                c.option + ": expected a finite number, got " + v,
+                c.key + ": expected a finite number, got " + v);
+  }
+  // Text that is no number is refused by the command line before it reaches the reader.
+  std::string err;
+  EXPECT_EQ(demdfn("dfn generate --kind single --length 1x" + out, nullptr, &err), 1);
+  EXPECT_NE(err.find("--length: expected a number, got '1x'"), std::string::npos) << err;
+
+  // On the edge of the domain, and huge: taken alike (the same file either way).
+  const std::vector<std::pair<std::string, std::string>> taken = {
+      {"double --arrangement collinear --length 0.01 --gap 0",
+       "kind = \"double\"\narrangement = \"collinear\"\nlength = 0.01\ngap = 0\n"},
+      {"double --arrangement distant --length 0.01 --normal-separation 0 --along-separation 0.02",
+       "kind = \"double\"\narrangement = \"distant\"\nlength = 0.01\nnormal_separation = 0\n"
+       "along_separation = 0.02\n"},
+      {"baecher --count 5 --length-dist exponential --length-mean 0.01 --length-max 0 --margin 0",
+       "kind = \"baecher\"\ncount = 5\nmargin = 0\n"
+       "length = { distribution = \"exponential\", mean = 0.01, max = 0 }\n"},
+      {"baecher --count 5 --length 0.01 --orientation von_mises --dip 30 --kappa 0",
+       "kind = \"baecher\"\ncount = 5\nlength = 0.01\n"
+       "orientation = { distribution = \"von_mises\", mean = 30, kappa = 0 }\n"},
+      {"single --length 1e300", "kind = \"single\"\nlength = 1e300\n"},
+      {"double --arrangement distant --length 0.01 --along-separation 1e300",
+       "kind = \"double\"\narrangement = \"distant\"\nlength = 0.01\nalong_separation = 1e300\n"},
+  };
+  int k = 0;
+  for (const auto& [options, entry] : taken) {
+    const std::string a = fmt::format("{}/options{}.csv", dir(), k);
+    const std::string b = fmt::format("{}/spec{}.csv", dir(), k++);
+    std::ofstream(spec) << "[domain]\nrectangle = [0, 0, 1, 1]\n\n[[dfn]]\n" << entry;
+    ASSERT_EQ(
+        demdfn("dfn generate --kind " + options + " --domain 0 0 1 1 --out " + a, nullptr, &err), 0)
+        << options << "\n"
+        << err;
+    ASSERT_EQ(demdfn("dfn generate " + spec + " --out " + b, nullptr, &err), 0) << entry << err;
+    EXPECT_EQ(slurp(a), slurp(b)) << options;
+  }
+}
+
 }  // namespace
 }  // namespace demdfn

@@ -201,7 +201,8 @@ TEST(DfnSpec, BadEntriesNameFileLineKeyAndRule) {
                "cfg.toml:3:1: dfn[0].lenght: unknown key (did you mean 'length'?)");
   expect_error("kind = \"single\"\nlength = \"long\"\n",
                "cfg.toml:2:10: dfn[0].length: expected a number, got \"long\"");
-  expect_error("kind = \"single\"\nlength = -1\n", "cfg.toml:2:10: dfn[0].length: must be > 0");
+  expect_error("kind = \"single\"\nlength = -1\n",
+               "cfg.toml:2:10: dfn[0].length: expected a positive number (m), got -1");
   expect_error("kind = \"single\"\n", "cfg.toml:1:1: dfn[0].length: missing required key");
   expect_error("kind = \"triple\"\n",
                "cfg.toml:1:8: dfn[0].kind: expected one of \"single\", \"double\", \"baecher\", "

@@ -279,67 +279,66 @@ void add_dfn_commands(CLI::App& app) {
                       std::numeric_limits<std::int32_t>::max(), "set id"));
   gen->add_option("--length", g->entry.length,
                   "crack length (single, double, constant baecher length)")
-      ->check(positive("m"));
+      ->check(number_text());
   gen->add_option("--dip", g->entry.dip,
                   "dip in degrees, counter-clockwise from x (von Mises: mean)")
-      ->check(finite("degrees"));
+      ->check(number_text());
   gen->add_option("--centre", g->entry.centre,
                   "centre x y (default: " + entry_key_default("centre") + ")")
       ->expected(2)
-      ->check(finite("m"));
+      ->check(number_text());
   gen->add_option("--arrangement", g->entry.arrangement, "double: distant | collinear | stacked");
   gen->add_option("--gap", g->entry.gap,
                   "collinear tip gap (default " + entry_key_default("gap") + ")")
-      ->check(non_negative("m"));
+      ->check(number_text());
   gen->add_option("--spacing", g->entry.spacing,
                   "stacked normal spacing (default " + entry_key_default("spacing") + ")")
-      ->check(positive("m"));
+      ->check(number_text());
   gen->add_option("--offset", g->entry.offset,
                   "stacked shift along the crack (default " + entry_key_default("offset") + ")")
-      ->check(finite("m"));
+      ->check(number_text());
   gen->add_option(
          "--normal-separation", g->entry.normal_separation,
          "distant: normal separation (default " + entry_key_default("normal_separation") + ")")
-      ->check(finite("m"));
+      ->check(number_text());
   gen->add_option("--along-separation", g->entry.along_separation,
                   "distant: separation along the cracks (default " +
                       entry_key_default("along_separation") + ")")
-      ->check(finite("m"));
+      ->check(number_text());
   gen->add_option("--count", g->entry.count, "baecher: number of fractures")
-      ->check(integer(1, static_cast<std::int64_t>(BaecherParams{}.max_fractures), "fractures"));
+      ->check(integer(0, std::numeric_limits<std::int64_t>::max(), "fractures"));
   gen->add_option("--intensity", g->entry.intensity, "baecher: Poisson centres per unit area")
-      ->check(positive("fracture centres per m^2"));
+      ->check(number_text());
   gen->add_option("--p20", g->entry.p20, "baecher: P20 target (fractures per unit area)")
-      ->check(positive("fractures per m^2"));
+      ->check(number_text());
   gen->add_option("--p21", g->entry.p21, "baecher: P21 target (length per unit area)")
-      ->check(positive("m of fracture per m^2"));
+      ->check(number_text());
   gen->add_option("--length-dist", g->entry.length_dist,
                   "constant | uniform | exponential | lognormal | power_law (absent: --length is "
                   "a constant length)");
   gen->add_option("--length-min", g->entry.length_min, "uniform/power law min, truncation min")
-      ->check(non_negative("m"));
+      ->check(number_text());
   gen->add_option("--length-max", g->entry.length_max, "uniform/power law max, truncation max")
-      ->check(positive("m"));
+      ->check(number_text());
   gen->add_option("--length-mean", g->entry.length_mean, "exponential/lognormal mean")
-      ->check(positive("m"));
+      ->check(number_text());
   gen->add_option("--length-sd", g->entry.length_sd, "lognormal standard deviation of the length")
-      ->check(non_negative("m"));
+      ->check(number_text());
   gen->add_option("--length-exponent", g->entry.length_exponent, "power law: density ~ L^-a")
-      ->check(finite("exponent a of L^-a"));
+      ->check(number_text());
   gen->add_option(
       "--orientation", g->entry.orientation,
       "constant | uniform | von_mises (default: " + entry_key_default("orientation") + ")");
-  gen->add_option("--kappa", g->entry.kappa, "von Mises concentration")
-      ->check(non_negative("von Mises concentration"));
+  gen->add_option("--kappa", g->entry.kappa, "von Mises concentration")->check(number_text());
   const OrientationDistribution range{};  // the defaults of the uniform range
   gen->add_option("--dip-min", g->entry.dip_min,
                   fmt::format("uniform orientation min (default {})", range.min_deg))
-      ->check(finite("degrees"));
+      ->check(number_text());
   gen->add_option("--dip-max", g->entry.dip_max,
                   fmt::format("uniform orientation max (default {})", range.max_deg))
-      ->check(finite("degrees"));
+      ->check(number_text());
   gen->add_option("--margin", g->entry.margin, "centres drawn in the domain grown by this margin")
-      ->check(non_negative("m"));
+      ->check(number_text());
   gen->add_flag("--no-truncate", g->entry.no_truncate,
                 "keep fractures whole at the domain boundary");
   add_memory_limit_option(gen);

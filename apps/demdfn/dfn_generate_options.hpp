@@ -4,8 +4,9 @@
 // (config/dfn_spec_file.hpp: the entry's descriptors, their rules and the validator), so that
 // which options apply to which kind or arrangement, the one stop rule of a Baecher entry and
 // what each length or orientation distribution needs are stated once, in
-// config/dfn_sections.cpp. The reader's errors are told in the command line's words: the key
-// becomes its option, and so do the keys its rule names:
+// config/dfn_sections.cpp, with each option's number domain (its key's descriptor, checked
+// by the spec reader's validator). The reader's errors are told in the command line's words:
+// the key becomes its option, and so do the keys its rule names:
 //   dfn[0].gap: applies to arrangement = "collinear" only
 //     -> --gap: applies to --arrangement collinear only
 #pragma once

@@ -49,6 +49,20 @@ CLI::Validator number(NumberDomain rule, const std::string& what) {
       "NUMBER");
 }
 
+CLI::Validator number_text() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::string_view t = text;
+        if (!t.empty() && t.front() == '+') t.remove_prefix(1);
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        const bool number = !t.empty() && end == t.data() + t.size() &&
+                            (ec == std::errc() || ec == std::errc::result_out_of_range);
+        return number ? std::string() : fmt::format("expected a number, got {}", shown(text));
+      },
+      "NUMBER");
+}
+
 CLI::Validator integer(std::int64_t lo, std::int64_t hi, const std::string& what) {
   return CLI::Validator(
       [lo, hi, what](std::string& text) -> std::string {

@@ -1,7 +1,8 @@
-// The domain of every numeric command-line option, checked in one place: each option gets
+// The domain of the numeric command-line options, checked in one place: each option gets
 // one of these validators when it is declared, so a value outside its domain is refused
 // before any work with a message naming the option, the rule and the value, worded as the
-// configuration's "key: rule" messages:
+// configuration's "key: rule" messages (the options of a `dfn generate` entry are the keys of
+// a [[dfn]] entry instead, whose descriptors check them: number_text()):
 //   demdfn: error: measure: --spacing: expected a positive number (m), got 0
 //   demdfn: error: run: --threads: expected an integer in [0, 8] (0: all cores), got 100000
 // The value is parsed strictly here (the whole text, a finite number; integers without a
@@ -32,6 +33,12 @@ inline CLI::Validator in_range(double lo, double hi, const std::string& what, bo
                                bool closed_high = true) {
   return number(NumberDomain::range(lo, hi, open_low, closed_high), what);
 }
+
+// A number, any value: for options whose domain is checked where they are read (the options
+// of a `dfn generate` entry, by the [[dfn]] descriptors: dfn_generate_options.hpp). The whole
+// text must be a number (infinities and NaN pass, for that reader to refuse with the message
+// it gives a spec file).
+CLI::Validator number_text();
 
 // An integer in [lo, hi] (no fraction, no exponent).
 CLI::Validator integer(std::int64_t lo, std::int64_t hi, const std::string& what);

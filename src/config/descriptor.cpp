@@ -24,18 +24,19 @@ bool NumberDomain::holds(double v) const {
 }
 
 std::string NumberDomain::expected(std::string_view what) const {
+  const std::string meaning = what.empty() ? std::string() : fmt::format(" ({})", what);
   switch (kind) {
     case Kind::finite:
-      return fmt::format("expected a finite number ({})", what);
+      return fmt::format("expected a finite number{}", meaning);
     case Kind::positive:
-      return fmt::format("expected a positive number ({})", what);
+      return fmt::format("expected a positive number{}", meaning);
     case Kind::non_negative:
-      return fmt::format("expected a number >= 0 ({})", what);
+      return fmt::format("expected a number >= 0{}", meaning);
     case Kind::at_least:
-      return fmt::format("expected a number >= {} ({})", lo, what);
+      return fmt::format("expected a number >= {}{}", lo, meaning);
     case Kind::range:
-      return fmt::format("expected a number in {}{}, {}{} ({})", open_low ? '(' : '[', lo, hi,
-                         closed_high ? ']' : ')', what);
+      return fmt::format("expected a number in {}{}, {}{}{}", open_low ? '(' : '[', lo, hi,
+                         closed_high ? ']' : ')', meaning);
   }
   return {};
 }

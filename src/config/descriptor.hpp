@@ -63,6 +63,7 @@ enum class KeyType {
 std::string_view to_string(KeyType type);
 
 class KeyReader;
+class KeyChecker;
 
 // One key of a section whose values live in a struct S.
 template <class S>
@@ -114,6 +115,10 @@ struct Section {
   std::function<void(S&, const std::vector<std::string>& given, KeyReader&)> finish{};
   // Hints for keys of the table that no descriptor names ("write join = false").
   std::function<std::string(std::string_view key, const S&)> unknown_hint{};
+  // The domains of the tables nested in an entry (read by its keys with their own sections:
+  // a [[dfn]] entry's length, orientation and sets), checked after its own keys by the
+  // validator; `path` is the entry's full key ("dfn[0]").
+  std::function<void(const S&, const std::string& path, const KeyChecker&)> check_nested{};
 };
 
 // What the docs and bindings see of a key and a section, without the struct type.

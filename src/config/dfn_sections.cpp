@@ -68,6 +68,13 @@ namespace {
 
 using LK = LengthDistribution::Kind;
 
+// The domains of a nested table's keys, checked as the table is read, before the
+// distribution's own rules (which take them for granted), with the validator's message.
+template <class S>
+void check_table_domains(const Section<S>& section, const S& s, const KeyReader& r) {
+  check_section(section, s, r.path(), KeyChecker(r.source(), r.locations()));
+}
+
 std::function<bool(const LengthDistribution&)> lengths(std::initializer_list<LK> list) {
   std::vector<LK> k(list);
   return
@@ -105,7 +112,7 @@ const Section<LengthDistribution>& length_section() {
                       lengths({LK::lognormal}), "distribution = \"lognormal\""),
                  "standard deviation of the length"),
         required(with(number_key<S>("exponent", &S::exponent, D::finite(),
-                                    {.doc = "a in density ~ L^-a"}),
+                                    {.doc = "a in density ~ L^-a", .what = "exponent a of L^-a"}),
                       lengths({LK::power_law}), "distribution = \"power_law\""),
                  "a in density ~ L^-a"),
     };
@@ -115,6 +122,7 @@ const Section<LengthDistribution>& length_section() {
         if (!has(given, "min")) r.missing("min", "smallest length");
         if (!has(given, "max")) r.missing("max", "largest length");
       }
+      check_table_domains(length_section(), d, r);
       try {
         d.validate("length");
       } catch (const Error& e) {
@@ -148,12 +156,13 @@ const Section<OrientationDistribution>& orientation_section() {
         required(with(number_key<S>("mean", &S::mean_deg, D::finite(), {.unit = "degrees"}),
                       only(OK::von_mises), "distribution = \"von_mises\""),
                  "mean dip in degrees"),
-        required(
-            with(number_key<S>("kappa", &S::kappa, D::non_negative(), {.doc = "concentration"}),
-                 only(OK::von_mises), "distribution = \"von_mises\""),
-            "concentration, >= 0"),
+        required(with(number_key<S>("kappa", &S::kappa, D::non_negative(),
+                                    {.doc = "concentration", .what = "von Mises concentration"}),
+                      only(OK::von_mises), "distribution = \"von_mises\""),
+                 "concentration, " + D::non_negative().text()),
     };
     sec.finish = [](S& o, const std::vector<std::string>&, KeyReader& r) {
+      check_table_domains(orientation_section(), o, r);
       try {
         o.validate("orientation");
       } catch (const Error& e) {
@@ -168,11 +177,7 @@ const Section<OrientationDistribution>& orientation_section() {
 // `length`: a number (a constant length) or a table.
 LengthDistribution read_length(const ConfigValue& v, const KeyReader& parent,
                                std::string_view key) {
-  if (v.is_number()) {
-    const double value = parent.number(v, key);
-    if (!(value > 0.0)) parent.fail(v, key, "a constant length must be > 0");
-    return LengthDistribution::constant(value);
-  }
+  if (v.is_number()) return LengthDistribution::constant(parent.number(v, key));
   if (!v.is_table())
     parent.fail(v, key, "expected a number (constant length) or a table {distribution = ...}");
   LengthDistribution d;
@@ -203,6 +208,15 @@ ConfigValue orientation_value(const OrientationDistribution& o) {
     if (k.applies_to(o))
       if (auto v = k.get(o)) t.set(k.name, *v);
   return t;
+}
+
+// The domains of a length read from the key `parent`.length: a number is the constant's value.
+void check_length(const LengthDistribution& d, const std::string& parent, const KeyChecker& c) {
+  if (d.kind != LK::constant) return check_section(length_section(), d, parent + ".length", c);
+  for (const Key<LengthDistribution>& k : length_section().keys)
+    if (k.name == "value")
+      c.check_value("length", parent, KeyType::number, k.domain, {}, {}, {}, k.message_what(),
+                    ConfigValue::of(d.value));
 }
 
 const Section<OrientationSet>& set_section() {
@@ -246,6 +260,10 @@ const Section<OrientationSet>& set_section() {
     sec.keys = {number_key<S>("weight", &S::weight, D::non_negative(),
                               {.doc = "relative proportion of the fractures in this set"}),
                 id, orientation, length};
+    sec.check_nested = [](const S& set, const std::string& path, const KeyChecker& c) {
+      check_section(orientation_section(), set.orientation, path + ".orientation", c);
+      if (set.length) check_length(*set.length, path, c);
+    };
     return sec;
   }();
   return section;
@@ -253,7 +271,9 @@ const Section<OrientationSet>& set_section() {
 
 // ---- the entry ----------------------------------------------------------------------------
 
-Key<DfnSpec> baecher_stop(std::string name, BaecherParams::Stop stop, std::string doc) {
+// `what`: the value's meaning in messages.
+Key<DfnSpec> baecher_stop(std::string name, BaecherParams::Stop stop, std::string doc,
+                          std::string what) {
   using S = DfnSpec;
   using Stop = BaecherParams::Stop;
   Key<S> k;
@@ -261,7 +281,8 @@ Key<DfnSpec> baecher_stop(std::string name, BaecherParams::Stop stop, std::strin
   k.type = stop == Stop::count ? KeyType::count : KeyType::number;
   k.domain = D::positive();
   if (stop == Stop::count) k.min_integer = 1;
-  k.min_integer_what = "fractures";
+  k.what = std::move(what);
+  if (stop == Stop::count) k.min_integer_what = k.what;
   k.doc = std::move(doc);
   k.absent = "one of count, intensity, p20, p21";
   k.applies = kinds({Kind::baecher});
@@ -497,9 +518,7 @@ Section<DfnSpec> dfn_section() {
       r.fail(v, "length",
              "a length distribution applies to kind = \"baecher\" only; single and double "
              "cracks have one length (a number)");
-    const double value = r.number(v, "length");
-    if (!(value > 0.0)) r.fail(v, "length", "must be > 0");
-    (s.kind == Kind::single ? s.single.length : s.double_cracks.length) = value;
+    (s.kind == Kind::single ? s.single.length : s.double_cracks.length) = r.number(v, "length");
   };
   length.get = [](const S& s) -> std::optional<ConfigValue> {
     if (s.kind == Kind::baecher) return length_value(s.baecher.length);
@@ -577,11 +596,13 @@ Section<DfnSpec> dfn_section() {
   // baecher
   auto baecher = kinds({Kind::baecher});
   const std::string bdoc = "kind = \"baecher\"";
-  k.push_back(baecher_stop("count", BaecherParams::Stop::count, "fractures drawn"));
+  k.push_back(baecher_stop("count", BaecherParams::Stop::count, "fractures drawn", "fractures"));
   k.push_back(baecher_stop("intensity", BaecherParams::Stop::poisson,
-                           "Poisson centres per unit area, 1/m^2"));
-  k.push_back(baecher_stop("p20", BaecherParams::Stop::p20, "target fractures per area, 1/m^2"));
-  k.push_back(baecher_stop("p21", BaecherParams::Stop::p21, "target length per area, 1/m"));
+                           "Poisson centres per unit area, 1/m^2", "fracture centres per m^2"));
+  k.push_back(baecher_stop("p20", BaecherParams::Stop::p20, "target fractures per area, 1/m^2",
+                           "fractures per m^2"));
+  k.push_back(baecher_stop("p21", BaecherParams::Stop::p21, "target length per area, 1/m",
+                           "m of fracture per m^2"));
   k.push_back(with(count_key<S>("seed", [](auto& s) -> auto& { return s.baecher.seed; }, {}),
                    baecher, bdoc));
   {
@@ -819,6 +840,14 @@ Section<DfnSpec> dfn_section() {
                          underscored);
     if (key == "no_join") return "unknown key; write join = false";
     return {};
+  };
+  // A baecher entry's length table and sets (its `orientation` is read as one of the sets; a
+  // constant length, a number, is the `length` key's).
+  sec.check_nested = [](const S& spec, const std::string& path, const KeyChecker& c) {
+    if (spec.kind != Kind::baecher) return;
+    if (spec.baecher.length.kind != LK::constant) check_length(spec.baecher.length, path, c);
+    for (std::size_t i = 0; i < spec.baecher.sets.size(); ++i)
+      check_section(set_section(), spec.baecher.sets[i], fmt::format("{}.sets[{}]", path, i), c);
   };
   sec.finish = [](S& spec, const std::vector<std::string>& given, KeyReader& r) {
     spec.source = r.source();

@@ -4,6 +4,7 @@
 
 #include "config/config_rules.hpp"
 #include "config/dfn_sections.hpp"
+#include "config/section_io.hpp"
 #include "config/toml_reader.hpp"
 #include "dfn/text_input.hpp"
 
@@ -30,9 +31,14 @@ Domain read_domain(const KeyReader& r) {
   }
 }
 
+// The validator of run configurations on the entries: every key's domain (the descriptors',
+// nested tables included), then the rules between keys.
 void check(const std::vector<DfnSpec>& entries, const std::string& source,
            const KeyLocations& locations) {
-  check_dfn_entries(KeyChecker(source, &locations), entries);
+  const KeyChecker checker(source, &locations);
+  for (std::size_t k = 0; k < entries.size(); ++k)
+    check_section(dfn_entry_section(), entries[k], fmt::format("dfn[{}]", k), checker);
+  check_dfn_entries(checker, entries);
 }
 
 }  // namespace

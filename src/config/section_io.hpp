@@ -57,6 +57,7 @@ void check_section(const Section<S>& section, const S& s, const std::string& pat
     c.check_value(key.name, path, key.type, key.domain, key.min_integer, key.max_integer,
                   key.min_integer_what, key.message_what(), *value);
   }
+  if (section.check_nested) section.check_nested(s, path, c);
 }
 
 // Writes `s`: the keys that apply, with their notes; an absent optional key as a comment.

@@ -195,14 +195,13 @@ void LengthDistribution::validate(const std::string& context) const {
     case LK::exponential:
     case LK::lognormal:
       if (!finite_positive(mean)) fail(fmt::format("mean = {} must be > 0", mean));
-      if (kind == LK::lognormal && !(sd >= 0.0 && std::isfinite(sd)))
-        fail(fmt::format("sd = {} must be >= 0", sd));
+      // sd = 0 would be a constant length (distribution = "constant"), not a log-normal.
+      if (kind == LK::lognormal && !(sd > 0.0 && std::isfinite(sd)))
+        fail(fmt::format("sd = {} must be > 0", sd));
       if (!(min >= 0.0) || !std::isfinite(min)) fail(fmt::format("min = {} must be >= 0", min));
       if (max != 0.0 && !(max > min && std::isfinite(max)))
         fail(fmt::format("max = {} must be > min = {} (or 0 for no upper bound)", max, min));
-      if (kind == LK::lognormal && sd == 0.0 && truncated(*this))
-        fail("a log-normal with sd = 0 cannot be truncated (use constant)");
-      if (truncated(*this) && !(kind == LK::lognormal && sd == 0.0) && kept_mass(*this) < 1e-3)
+      if (truncated(*this) && kept_mass(*this) < 1e-3)
         fail(fmt::format("truncation to [{}, {}] keeps only {:.3g} of the distribution; widen it",
                          min, max > 0.0 ? max : kInf, kept_mass(*this)));
       break;
