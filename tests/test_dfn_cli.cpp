@@ -505,5 +505,92 @@ TEST(DfnCli, OptionsAndSpecFilesRefuseBadNumbersByTheDescriptorsDomains) {
   }
 }
 
+// --domain / --domain-circle are read as the [domain] table of a spec file, by the spec reader
+// (config/dfn_spec_file.hpp): a bad domain is refused by the same rule either way, the command
+// line naming the options where the spec file names the keys; a good one writes the same file.
+TEST(DfnCli, DomainOptionsAndTheSpecFilesDomainTableFollowOneRule) {
+  struct Case {
+    std::string options;  // the domain options
+    std::string table;    // the same [domain] table
+    std::string option;   // named for the options
+    std::string key;      // named for the spec file
+    std::string rule;     // as both say it
+  };
+  const std::vector<Case> cases = {
+      {"--domain 0 0 1 nan", "rectangle = [0, 0, 1, nan]", "--domain", "domain.rectangle",
+       "expected a finite number, got nan"},
+      {"--domain inf 0 1 1", "rectangle = [inf, 0, 1, 1]", "--domain", "domain.rectangle",
+       "expected a finite number, got inf"},
+      {"--domain 1 0 0 1", "rectangle = [1, 0, 0, 1]", "--domain", "domain.rectangle",
+       "domain: rectangle [1, 0] x [0, 1] is empty: give x0 < x1 and y0 < y1"},
+      {"--domain 0 0 1 0", "rectangle = [0, 0, 1, 0]", "--domain", "domain.rectangle",
+       "domain: rectangle [0, 1] x [0, 0] is empty: give x0 < x1 and y0 < y1"},
+      {"--domain-circle 0 nan 1", "circle = [0, nan, 1]", "--domain-circle", "domain.circle",
+       "expected a finite number, got nan"},
+      {"--domain-circle 0 0 inf", "circle = [0, 0, inf]", "--domain-circle", "domain.circle",
+       "expected a finite number, got inf"},
+      {"--domain-circle 0 0 0", "circle = [0, 0, 0]", "--domain-circle", "domain.circle",
+       "domain: circle radius 0 must be positive and finite"},
+  };
+  const std::string entry = "\n[[dfn]]\nkind = \"single\"\nlength = 0.01\n";
+  const std::string out = " --out " + dir() + "/never.csv";
+  const std::string spec = dir() + "/spec.toml";
+  std::string err;
+  for (const Case& c : cases) {
+    EXPECT_EQ(demdfn("dfn generate --kind single --length 0.01 " + c.options + out, nullptr, &err),
+              1)
+        << c.options;
+    EXPECT_NE(err.find("demdfn: error: " + c.option + ": " + c.rule), std::string::npos)
+        << c.options << "\n  got: " << err;
+    std::ofstream(spec) << "[domain]\n" << c.table << "\n" << entry;
+    EXPECT_EQ(demdfn("dfn generate " + spec + out, nullptr, &err), 1) << c.table;
+    EXPECT_NE(err.find(spec + ":"), std::string::npos) << err;
+    EXPECT_NE(err.find(c.key + ": " + c.rule), std::string::npos) << c.table << "\n  got: " << err;
+  }
+  // Both shapes: the one rule of the table, in the options' words.
+  EXPECT_EQ(
+      demdfn(
+          "dfn generate --kind single --length 0.01 --domain 0 0 1 1 --domain-circle 0 0 1" + out,
+          nullptr, &err),
+      1);
+  EXPECT_NE(err.find("demdfn: error: give exactly one of --domain x0 y0 x1 y1 or --domain-circle "
+                     "cx cy r"),
+            std::string::npos)
+      << err;
+  std::ofstream(spec) << "[domain]\nrectangle = [0, 0, 1, 1]\ncircle = [0, 0, 1]\n" << entry;
+  EXPECT_EQ(demdfn("dfn generate " + spec + out, nullptr, &err), 1);
+  EXPECT_NE(err.find("domain: give exactly one of rectangle = [x0, y0, x1, y1] or circle = "
+                     "[cx, cy, r]"),
+            std::string::npos)
+      << err;
+  // dfn stats reads its target area the same way, under its own option names.
+  const std::string traces = dir() + "/traces.csv";
+  std::ofstream(traces) << "0,0,1,1\n";
+  EXPECT_EQ(demdfn("dfn stats " + traces + " --circle-area 0.5 0.5 0", nullptr, &err), 1);
+  EXPECT_NE(err.find("demdfn: error: --circle-area: domain: circle radius 0 must be positive"),
+            std::string::npos)
+      << err;
+
+  // Good domains: the same fractures either way.
+  const std::vector<std::pair<std::string, std::string>> taken = {
+      {"--domain 0 0 0.1 0.05", "rectangle = [0, 0, 0.1, 0.05]"},
+      {"--domain 0.5 0.25 2.5 1.25", "rectangle = [0.5, 0.25, 2.5, 1.25]"},
+      {"--domain-circle 0.05 0.05 0.05", "circle = [0.05, 0.05, 0.05]"},
+  };
+  int k = 0;
+  for (const auto& [options, table] : taken) {
+    const std::string a = fmt::format("{}/options{}.csv", dir(), k);
+    const std::string b = fmt::format("{}/spec{}.csv", dir(), k++);
+    std::ofstream(spec) << "[domain]\n" << table << "\n" << entry;
+    ASSERT_EQ(demdfn("dfn generate --kind single --length 0.01 " + options + " --out " + a, nullptr,
+                     &err),
+              0)
+        << options << "\n"
+        << err;
+    ASSERT_EQ(demdfn("dfn generate " + spec + " --out " + b, nullptr, &err), 0) << table << err;
+    EXPECT_EQ(slurp(a), slurp(b)) << options;
+  }
+}
+
 }  // namespace
 }  // namespace demdfn

@@ -44,20 +44,6 @@ void write_text(const std::string& path, const std::string& text) {
   write_file_durably(path, text);
 }
 
-std::optional<Domain> domain_option(const std::vector<double>& rect,
-                                    const std::vector<double>& circle, const char* rect_name,
-                                    const char* circle_name) {
-  if (!rect.empty() && !circle.empty())
-    throw Error(fmt::format("give either {} or {}, not both", rect_name, circle_name));
-  try {
-    if (!rect.empty()) return Domain::rectangle(rect[0], rect[1], rect[2], rect[3]);
-    if (!circle.empty()) return Domain::circle({circle[0], circle[1]}, circle[2]);
-  } catch (const Error& e) {
-    throw Error(fmt::format("{}: {}", rect.empty() ? circle_name : rect_name, e.what()));
-  }
-  return std::nullopt;
-}
-
 // ---------------------------------------------------------------------------------- generate
 struct GenerateArgs {
   std::string spec, out;
@@ -70,8 +56,7 @@ void run_generate(const GenerateArgs& a) {
     throw Error(
         "give a spec file (demdfn dfn generate SPEC.toml --out FILE) or --kind "
         "single|double|baecher with its options, not both");
-  std::optional<Domain> domain =
-      domain_option(a.domain, a.domain_circle, "--domain", "--domain-circle");
+  std::optional<Domain> domain = domain_from_options(a.domain, a.domain_circle);
   std::vector<DfnSpec> specs;
   if (!a.spec.empty()) {
     DfnSpecFile file = parse_dfn_spec_file(a.spec);
@@ -197,12 +182,14 @@ Domain area_from_file(const std::string& path, const FractureSet& traces) {
 
 void run_stats(const StatsArgs& a) {
   if (a.circles.size() % 3 != 0) throw Error("--circle takes three numbers each time: cx cy r");
+  std::optional<Domain> area =
+      domain_from_options(a.area, a.circle_area, "--area", "--circle-area");
   ImportReport rep;
   const FractureSet set =
       read_fractures(a.in, format_option(a.format), import_options(false, a.layer), &rep);
   if (rep.crs) fmt::print("CRS: {}\n", rep.crs->describe());
   StatisticsOptions opt;
-  opt.area = domain_option(a.area, a.circle_area, "--area", "--circle-area");
+  opt.area = area;
   if (!a.area_file.empty()) {
     if (opt.area) throw Error("give one of --area, --circle-area and --area-file");
     opt.area = area_from_file(a.area_file, set);
@@ -269,10 +256,13 @@ void add_dfn_commands(CLI::App& app) {
                               "seed + k)",
                               BaecherParams{}.seed))
       ->check(integer(0, std::numeric_limits<std::int64_t>::max(), "random seed"));
-  gen->add_option("--domain", g->domain, "rectangle x0 y0 x1 y1")->expected(4)->check(finite("m"));
+  // The numbers' rules are the [domain] table's (domain_from_options).
+  gen->add_option("--domain", g->domain, "rectangle x0 y0 x1 y1")
+      ->expected(4)
+      ->check(number_text());
   gen->add_option("--domain-circle", g->domain_circle, "circle cx cy r")
       ->expected(3)
-      ->check(finite("m"));
+      ->check(number_text());
   gen->add_option("--kind", g->entry.kind, "single | double | baecher");
   gen->add_option("--set", g->entry.set, "set id of the fractures")
       ->check(integer(std::numeric_limits<std::int32_t>::min(),
@@ -371,10 +361,10 @@ void add_dfn_commands(CLI::App& app) {
   sta->add_option("--format", st->format, formats);
   sta->add_option("--area", st->area, "rectangle x0 y0 x1 y1 (default: domain or bounding box)")
       ->expected(4)
-      ->check(finite("m"));
+      ->check(number_text());
   sta->add_option("--circle-area", st->circle_area, "circular area cx cy r")
       ->expected(3)
-      ->check(finite("m"));
+      ->check(number_text());
   sta->add_option("--circle", st->circles, "Mauldon circle cx cy r (repeatable)")
       ->expected(3)
       ->take_all()

@@ -247,6 +247,37 @@ DfnSpec spec_from_options(const EntryOptions& options) {
   }
 }
 
+std::optional<Domain> domain_from_options(const std::vector<double>& rectangle,
+                                          const std::vector<double>& circle,
+                                          const std::string& rectangle_option,
+                                          const std::string& circle_option) {
+  if (rectangle.empty() && circle.empty()) return std::nullopt;
+  auto numbers = [](const std::vector<double>& values) {
+    std::vector<ConfigValue> items;
+    for (double v : values) items.push_back(ConfigValue::of(v));
+    return ConfigValue::array(std::move(items));
+  };
+  ConfigValue table = ConfigValue::table();
+  if (!rectangle.empty()) table.set("rectangle", numbers(rectangle));
+  if (!circle.empty()) table.set("circle", numbers(circle));
+  try {
+    return dfn_spec_domain(table, "command line");
+  } catch (const ConfigError& e) {
+    // The keys and their shapes in the options' words:
+    //   rectangle = [x0, y0, x1, y1] -> --domain x0 y0 x1 y1
+    std::string rule = e.rule();
+    const std::pair<std::string, std::string> words[] = {
+        {"rectangle = [x0, y0, x1, y1]", rectangle_option + " x0 y0 x1 y1"},
+        {"circle = [cx, cy, r]", circle_option + " cx cy r"}};
+    for (const auto& [key, option] : words)
+      if (const std::size_t at = rule.find(key); at != std::string::npos)
+        rule.replace(at, key.size(), option);
+    if (e.key() == "domain.rectangle") throw Error(fmt::format("{}: {}", rectangle_option, rule));
+    if (e.key() == "domain.circle") throw Error(fmt::format("{}: {}", circle_option, rule));
+    throw Error(rule);
+  }
+}
+
 std::string entry_key_default(const std::string& key) {
   for (const auto& k : dfn_entry_section().keys)
     if (k.name == key) return k.absent;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "dfn/dfn_spec.hpp"
+#include "dfn/fracture.hpp"
 
 namespace demdfn::cli {
 
@@ -41,6 +42,16 @@ struct EntryOptions {
 // The entry the options describe, read as a spec file's entry; throws demdfn::Error naming
 // the options.
 DfnSpec spec_from_options(const EntryOptions& options);
+
+// The domain the options --domain x0 y0 x1 y1 / --domain-circle cx cy r give (none when
+// neither is given), read as a spec file's [domain] table by the spec reader
+// (config/dfn_spec_file.hpp: exactly one shape, finite numbers, a non-empty shape); its errors
+// name the options. `rectangle_option` and `circle_option` are the options' names
+// (dfn stats reads --area / --circle-area the same way).
+std::optional<Domain> domain_from_options(const std::vector<double>& rectangle,
+                                          const std::vector<double>& circle,
+                                          const std::string& rectangle_option = "--domain",
+                                          const std::string& circle_option = "--domain-circle");
 
 // The default of an entry key as the docs state it (its descriptor's `absent`), for the help.
 std::string entry_key_default(const std::string& key);

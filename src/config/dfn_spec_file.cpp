@@ -78,6 +78,11 @@ DfnSpecFile dfn_spec_document(const ConfigValue& root, const std::string& source
   return out;
 }
 
+Domain dfn_spec_domain(const ConfigValue& table, const std::string& source) {
+  KeyLocations locations;
+  return read_domain(KeyReader(source, &locations, &table, "domain"));
+}
+
 DfnSpecFile parse_dfn_spec_file(const std::string& path) {
   return parse_dfn_spec_document(read_text_file(path), path);
 }

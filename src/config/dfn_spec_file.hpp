@@ -26,5 +26,10 @@ DfnSpecFile parse_dfn_spec_document(std::string_view toml_text, const std::strin
 // The same from a document tree made from other data (a binding's dict).
 DfnSpecFile dfn_spec_document(const ConfigValue& root, const std::string& source);
 DfnSpecFile parse_dfn_spec_file(const std::string& path);
+// A [domain] table on its own (exactly one of rectangle = [x0, y0, x1, y1] or
+// circle = [cx, cy, r], finite numbers, a non-empty shape): the one statement of that rule,
+// also read by the command line's --domain / --domain-circle. Throws ConfigError (key
+// "domain" or "domain.rectangle" / "domain.circle").
+Domain dfn_spec_domain(const ConfigValue& table, const std::string& source);
 
 }  // namespace demdfn
