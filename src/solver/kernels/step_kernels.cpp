@@ -28,7 +28,7 @@ void gather_kernel(const GatherKernel& K, std::size_t begin, std::size_t end) {
 }
 
 MotionMaxima motion_kernel(const MotionKernel& K, std::size_t begin, std::size_t end) {
-  return motion_kernel_of_path(K, begin, end);
+  return portable_motion_kernel(K, begin, end);
 }
 
 }  // namespace portable

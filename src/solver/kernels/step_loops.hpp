@@ -296,9 +296,10 @@ MotionMaxima with_disk_constants(const MotionKernel& K, Loop loop) {
   return loop(DiskConstants<const double*>{K.inv_mass.data, K.inv_inertia.data, K.radius.data});
 }
 
-// The motion kernel of every path: the portable loop, compiled for the path's registers.
-inline MotionMaxima motion_kernel_of_path(const MotionKernel& K, std::size_t begin,
-                                          std::size_t end) {
+// The portable path's motion kernel (the AVX2 and AVX-512 paths run motion_loop_blocks.hpp,
+// which runs this loop for the disks after its last block).
+inline MotionMaxima portable_motion_kernel(const MotionKernel& K, std::size_t begin,
+                                           std::size_t end) {
   if (begin >= end) return {};
   return with_disk_constants(K,
                              [&](auto constants) { return motion_loop(K, constants, begin, end); });
