@@ -1,7 +1,10 @@
 // Throughput of a full DEM step (bonds, contacts, gather, integration with damping) in
 // particle-steps per second, on the models of bench_models.hpp (the paper model and about
-// 10^6 disks, bonded and all-contact variants), for 1 and 2 threads, on the kernel path that
-// DEMDFN_ISA forces (else the best this processor runs), which each result's label names.
+// 10^6 disks, bonded and all-contact variants), for 1 and 2 threads, and on bonded lattices
+// of the sizes between them (BM_BondedBySide, side in mm, one thread: about 26,000, 72,000,
+// 141,000 and 288,000 disks, where the pair kernels start to stream their force records,
+// solver/kernels/step_kernels.hpp), on the kernel path that DEMDFN_ISA forces (else the best this
+// processor runs), which each result's label names.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -16,8 +19,11 @@ namespace {
 using demdfn::Model;
 using demdfn::bench::prototype;
 
-void run_steps(benchmark::State& state, double side, bool contacts) {
-  const int threads = static_cast<int>(state.range(0));
+int threads(const benchmark::State& s) {
+  return static_cast<int>(s.range(0));
+}
+
+void run_steps(benchmark::State& state, double side, bool contacts, int threads) {
   demdfn::set_thread_count(threads);
   Model m = prototype(side, contacts);
   m.step();  // warm up (first rebuild, page faults)
@@ -32,16 +38,21 @@ void run_steps(benchmark::State& state, double side, bool contacts) {
 }
 
 void BM_PaperModelBonded(benchmark::State& s) {
-  run_steps(s, demdfn::bench::kPaperSide, false);
+  run_steps(s, demdfn::bench::kPaperSide, false, threads(s));
 }
 void BM_PaperModelContacts(benchmark::State& s) {
-  run_steps(s, demdfn::bench::kPaperSide, true);
+  run_steps(s, demdfn::bench::kPaperSide, true, threads(s));
 }
 void BM_MillionBonded(benchmark::State& s) {
-  run_steps(s, demdfn::bench::kMillionSide, false);
+  run_steps(s, demdfn::bench::kMillionSide, false, threads(s));
 }
 void BM_MillionContacts(benchmark::State& s) {
-  run_steps(s, demdfn::bench::kMillionSide, true);
+  run_steps(s, demdfn::bench::kMillionSide, true, threads(s));
+}
+void BM_BondedBySide(benchmark::State& s) {
+  const double side = static_cast<double>(s.range(0)) * 1e-3;
+  s.counters["side_mm"] = static_cast<double>(s.range(0));
+  run_steps(s, side, false, 1);
 }
 
 }  // namespace
@@ -70,6 +81,14 @@ BENCHMARK(BM_MillionContacts)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(5.0);
+BENCHMARK(BM_BondedBySide)
+    ->Arg(150)
+    ->Arg(250)
+    ->Arg(350)
+    ->Arg(500)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
 
 // As BENCHMARK_MAIN, after checking the kernel path DEMDFN_ISA asks for (an unknown or, on
 // this processor, missing path is an error before any benchmark runs).

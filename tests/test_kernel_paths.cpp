@@ -14,11 +14,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <limits>
 #include <ostream>
 #include <random>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -71,7 +73,7 @@ DiskMotion disks_of(const Model& m) {
                     p.vy.data(), p.omega.data(), static_cast<std::int32_t>(p.size())};
 }
 
-BondKernel kernel_of(Model& m) {
+BondKernel kernel_of(Model& m, bool stream_forces = false) {
   BondStore& b = m.bonds;
   return BondKernel{disks_of(m),
                     uniform(m.particles.radius),
@@ -90,7 +92,8 @@ BondKernel kernel_of(Model& m) {
                     b.fs.data(),
                     b.moment.data(),
                     b.state.data(),
-                    b.force.data()};
+                    b.force.data(),
+                    stream_forces};
 }
 
 template <class T>
@@ -111,13 +114,14 @@ class KernelPath : public ::testing::TestWithParam<InstructionSet> {
 
 // Runs the portable loop and the path's on copies of `m` over [begin, end), three times
 // (states carry over), and expects identical bits; returns the number of failures counted.
+// stream_forces: the path writes its force records with non-temporal stores where aligned.
 std::uint64_t expect_same_as_generic(const Model& m, std::size_t begin, std::size_t end,
-                                     InstructionSet path) {
+                                     InstructionSet path, bool stream_forces = false) {
   Model generic = m, vector = m;
   std::uint64_t failures = 0;
   for (int pass = 0; pass < 3; ++pass) {
     const std::uint64_t g = bond_kernel(kernel_of(generic), begin, end, InstructionSet::portable);
-    const std::uint64_t v = bond_kernel(kernel_of(vector), begin, end, path);
+    const std::uint64_t v = bond_kernel(kernel_of(vector, stream_forces), begin, end, path);
     EXPECT_EQ(g, v) << "pass " << pass;
     failures += g;
   }
@@ -143,13 +147,20 @@ TEST_P(KernelPath, BondsHexagonalLatticeSameBitsAsGenericLoop) {
       build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.012, 0.01, 0.25e-3)),
       1);
   ASSERT_GT(m.bonds.size(), 1000u);
-  const std::uint64_t failures = expect_same_as_generic(m, 0, m.bonds.size(), path());
-  EXPECT_GT(failures, 0u);  // the failure path is exercised
-  // Ranges that start off a block boundary and end in a tail, as thread ranges do.
-  for (std::size_t begin : {1, 3, 6, 101})
-    for (std::size_t length : {0, 1, 5, 17, 64})
-      expect_same_as_generic(m, begin, std::min(m.bonds.size(), begin + length), path());
-  expect_same_as_generic(m, 3, m.bonds.size() - 5, path());
+  // Columns are 64-byte aligned, so from bond 0 (and 6, 192 bytes on) the streamed stores run;
+  // from the odd starts they are refused (not aligned) and the loop stores through the cache.
+  ASSERT_EQ(reinterpret_cast<std::uintptr_t>(m.bonds.force.data()) % 64, 0u);
+  for (const bool streamed : {false, true}) {
+    SCOPED_TRACE(streamed ? "streamed force records" : "cached force records");
+    const std::uint64_t failures = expect_same_as_generic(m, 0, m.bonds.size(), path(), streamed);
+    EXPECT_GT(failures, 0u);  // the failure path is exercised
+    // Ranges that start off a block boundary and end in a tail, as thread ranges do.
+    for (std::size_t begin : {1, 3, 6, 101})
+      for (std::size_t length : {0, 1, 5, 17, 64})
+        expect_same_as_generic(m, begin, std::min(m.bonds.size(), begin + length), path(),
+                               streamed);
+    expect_same_as_generic(m, 3, m.bonds.size() - 5, path(), streamed);
+  }
 }
 
 TEST_P(KernelPath, BondsPolydispersePackingPerItemConstantsSameBits) {
@@ -215,11 +226,12 @@ Model contact_case(std::uint64_t seed, double shrink) {
   return m;
 }
 
-ContactKernel contact_kernel_of(Model& m) {
+ContactKernel contact_kernel_of(Model& m, bool stream_forces = false) {
   ContactList& c = m.contacts;
   return ContactKernel{
       disks_of(m),         m.particles.radius.data(), &c,          uniform(c.kn), uniform(c.ks),
-      uniform(c.friction), uniform(c.touch_distance), m.time_step, 0.0,           c.force.data()};
+      uniform(c.friction), uniform(c.touch_distance), m.time_step, 0.0,           c.force.data(),
+      stream_forces};
 }
 
 TEST_P(KernelPath, ContactsSameBitsAsPortableLoopApartTouchingSliding) {
@@ -228,9 +240,15 @@ TEST_P(KernelPath, ContactsSameBitsAsPortableLoopApartTouchingSliding) {
     ASSERT_GT(start.contacts.size(), 500u);
     Model portable = start, vector = start;
     const std::size_t n = start.contacts.size();
-    for (const auto& [begin, end] : {std::pair<std::size_t, std::size_t>{0, n}, {5, n - 3}}) {
+    // Each range runs on the state the one before left; the last two write their records with
+    // non-temporal stores (aligned from contact 0 and from contact 8).
+    for (const auto& [begin, end, streamed] :
+         {std::tuple<std::size_t, std::size_t, bool>{0, n, false},
+          {5, n - 3, false},
+          {8, n - 3, true},
+          {0, n, true}}) {
       contact_kernel(contact_kernel_of(portable), begin, end, false, InstructionSet::portable);
-      contact_kernel(contact_kernel_of(vector), begin, end, false, path());
+      contact_kernel(contact_kernel_of(vector, streamed), begin, end, false, path());
     }
     EXPECT_TRUE(same_bits(portable.contacts.fn, vector.contacts.fn)) << shrink;
     EXPECT_TRUE(same_bits(portable.contacts.fs, vector.contacts.fs)) << shrink;

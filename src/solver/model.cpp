@@ -259,7 +259,8 @@ BondKernel Model::bond_kernel_arguments() {
                     bonds.fs.data(),
                     bonds.moment.data(),
                     bonds.state.data(),
-                    bonds.force.data()};
+                    bonds.force.data(),
+                    stream_pair_forces(particles.size())};
 }
 
 void Model::bond_forces() {
@@ -313,7 +314,8 @@ ContactKernel Model::contact_kernel_arguments() {
                        {contacts.touch_distance.data(), mask.touch},
                        time_step,
                        joint_law.tan_dilation,
-                       contacts.force.data()};
+                       contacts.force.data(),
+                       stream_pair_forces(particles.size())};
 }
 
 void Model::disk_contact_forces() {

@@ -26,9 +26,10 @@
 namespace demdfn {
 namespace {
 
-// Bonds [begin, end) in blocks (the rest by `tail`, the portable loop). Same contract and
-// same bits as bond_loop.
-template <class L, class Constants, class Rest, class Tail>
+// Bonds [begin, end) in blocks (the rest by `tail`, the portable loop), the force records
+// written with non-temporal stores where Streamed (streams_records). Same contract and same
+// bits as bond_loop.
+template <class L, bool Streamed, class Constants, class Rest, class Tail>
 std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Rest rest,
                                std::size_t begin, std::size_t end, Tail tail) {
   static_assert(sizeof(BondState) == 1 && sizeof(PairForce) == 4 * sizeof(double));
@@ -125,12 +126,13 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Res
                                                  constant_of(C.moment_factor, k + l),
                                                  constant_of(C.shear_limit, k + l), K.tan_friction);
       }
-      L::store_pair_forces(out + k, L::zero_unless(holds, fn * nx - fs * ny),
-                           L::zero_unless(holds, fn * ny + fs * nx),
-                           L::zero_unless(holds, arm_a * fs + moment),
-                           L::zero_unless(holds, arm_b * fs - moment));
+      L::template store_pair_forces<Streamed>(out + k, L::zero_unless(holds, fn * nx - fs * ny),
+                                              L::zero_unless(holds, fn * ny + fs * nx),
+                                              L::zero_unless(holds, arm_a * fs + moment),
+                                              L::zero_unless(holds, arm_b * fs - moment));
     }
   }
+  if constexpr (Streamed) _mm_sfence();
   return broken + tail(k, end);
 }
 
@@ -145,7 +147,9 @@ std::uint64_t bond_kernel_of(const BondKernel& K, std::size_t begin, std::size_t
       return bond_loop(K, constants, rest, tail_begin, e);
     };
     if (K.disks.count < L::lanes) return tail(begin, end);
-    return bond_loop_blocks<L>(K, constants, rest, begin, end, tail);
+    if (streams_records<L>(K.stream_forces, K.force + begin))
+      return bond_loop_blocks<L, true>(K, constants, rest, begin, end, tail);
+    return bond_loop_blocks<L, false>(K, constants, rest, begin, end, tail);
   });
 }
 

@@ -23,8 +23,9 @@
 namespace demdfn {
 namespace {
 
-// Contacts [begin, end) in blocks (the rest by `tail`, the portable loop).
-template <class L, class Tail>
+// Contacts [begin, end) in blocks (the rest by `tail`, the portable loop), the force records
+// written with non-temporal stores where Streamed (streams_records).
+template <class L, bool Streamed, class Tail>
 void contact_loop_blocks(const ContactKernel& K, std::size_t begin, std::size_t end, Tail tail) {
   using V = typename L::V;
   using Mask = typename L::Mask;
@@ -79,12 +80,13 @@ void contact_loop_blocks(const ContactKernel& K, std::size_t begin, std::size_t 
     if (L::bits(slipped)) L::add_where(slip_arr + k, slipped, slip);
     // Compression pushes i away from j (along -n).
     const V minus_fn = L::negate(fn);
-    L::store_pair_forces(out + k, L::zero_unless(touching, minus_fn * nx - fs * ny),
-                         L::zero_unless(touching, minus_fn * ny + fs * nx),
-                         L::zero_unless(touching, arm_a * fs),
-                         L::zero_unless(touching, arm_b * fs));
+    L::template store_pair_forces<Streamed>(
+        out + k, L::zero_unless(touching, minus_fn * nx - fs * ny),
+        L::zero_unless(touching, minus_fn * ny + fs * nx), L::zero_unless(touching, arm_a * fs),
+        L::zero_unless(touching, arm_b * fs));
   };
   for (; k + L::lanes <= end; k += L::lanes) with_end_fetches<L>(ci + k, cj + k, disk_count, block);
+  if constexpr (Streamed) _mm_sfence();
   tail(k, end);
 }
 
@@ -96,7 +98,9 @@ void contact_kernel_of(const ContactKernel& K, std::size_t begin, std::size_t en
   if (smooth_joints) return contact_loop<true>(K, begin, end);
   auto tail = [&](std::size_t tail_begin, std::size_t e) { contact_loop<false>(K, tail_begin, e); };
   if (K.disks.count < L::lanes) return tail(begin, end);
-  contact_loop_blocks<L>(K, begin, end, tail);
+  if (streams_records<L>(K.stream_forces, K.force + begin))
+    return contact_loop_blocks<L, true>(K, begin, end, tail);
+  contact_loop_blocks<L, false>(K, begin, end, tail);
 }
 
 }  // namespace

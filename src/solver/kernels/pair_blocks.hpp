@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "bonds/bond_store.hpp"
 #include "core/uniform_array.hpp"
 
 namespace demdfn {
@@ -129,6 +130,15 @@ typename L::V disk_values(const double* values, const Fetch& fetch) {
 template <class L>
 typename L::V uniform_values(const UniformArray& values, std::size_t k) {
   return values.mask == 0 ? L::set1(values.data[0]) : L::load(values.data + k);
+}
+
+// Whether a block loop writes its force records from `first` on with non-temporal stores
+// (L::store_pair_forces<true>): where the kernel asks for it (stream_forces, step_kernels.hpp)
+// and the stores' alignment holds. The loop then ends with a store fence, so that the records
+// are in memory before another thread's gather reads them.
+template <class L>
+bool streams_records(bool stream_forces, const PairForce* first) {
+  return stream_forces && reinterpret_cast<std::uintptr_t>(first) % L::stream_alignment == 0;
 }
 
 }  // namespace

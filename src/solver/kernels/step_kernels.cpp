@@ -35,12 +35,22 @@ MotionMaxima motion_kernel(const MotionKernel& K, std::size_t begin, std::size_t
 
 namespace {
 
+// Bonded lattices, one thread, streamed against cached stores (bench/results/
+// paired_streamed_records.summary.txt): on AVX-512 5 to 10 % slower at 26,000 and 72,000
+// disks, 10 to 14 % faster from 141,000 to 10^6; on AVX2 (whose bond loop is bound by its
+// instructions, not by memory) 6 % slower below and even above.
+inline constexpr std::size_t kStreamPairForcesFrom = 100000;  // disks
+
 // The x86-64 paths are compiled only into x86-64 builds (instruction_set_built).
 [[noreturn]] void not_built(InstructionSet set) {
   throw Error(std::string("step kernels: the ") + name_of(set) + " path is not in this build");
 }
 
 }  // namespace
+
+bool stream_pair_forces(std::size_t disks) {
+  return disks >= kStreamPairForcesFrom;
+}
 
 std::uint64_t bond_kernel(const BondKernel& K, std::size_t begin, std::size_t end,
                           InstructionSet set) {

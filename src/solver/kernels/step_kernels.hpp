@@ -43,6 +43,7 @@ struct BondKernel {
   double* moment;
   BondState* state;
   PairForce* force;
+  bool stream_forces;  // write `force` past the cache (stream_pair_forces)
 };
 
 struct ContactKernel {
@@ -53,6 +54,7 @@ struct ContactKernel {
   double dt;
   double tan_dilation;  // smooth joints
   PairForce* force;
+  bool stream_forces;  // write `force` past the cache (stream_pair_forces)
 };
 
 struct GatherKernel {
@@ -94,6 +96,14 @@ struct MotionMaxima {
   double displacement2 = 0.0;
   double step_ratio2 = 0.0;
 };
+
+// Whether the pair kernels of a model of `disks` disks write their force records with
+// non-temporal stores, on the AVX2 and AVX-512 paths (pair_blocks.hpp): that changes where the
+// records are, never a value. Once a step's arrays outgrow the cache, a store through the
+// cache first reads the record's line from memory, and the gather then reads it again; a
+// streamed store writes it without that read (a quarter of the bond loop's memory traffic).
+// In a smaller model the gather finds the records in the cache.
+bool stream_pair_forces(std::size_t disks);
 
 // Parallel-bond forces and failure (bonds/parallel_bond_law.hpp) of bonds [begin, end).
 // A bond that is not intact keeps its (zero) forces, state and force slot. Returns the number

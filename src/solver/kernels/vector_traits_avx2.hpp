@@ -10,6 +10,7 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -87,17 +88,27 @@ struct Avx2Lanes {
     return *std::max_element(lane, lane + 4);
   }
 
-  // Writes 4 PairForce records {fx, fy, torque_i, torque_j} (a 4 x 4 transpose).
+  // Writes 4 PairForce records {fx, fy, torque_i, torque_j} (a 4 x 4 transpose); Streamed:
+  // with non-temporal stores, to a 32-byte aligned `out` (pair_blocks.hpp, RecordStores).
+  template <bool Streamed>
   static void store_pair_forces(PairForce* out, V fx, V fy, V ti, V tj) {
     const V f_even = _mm256_unpacklo_pd(fx, fy);  // fx0 fy0 fx2 fy2
     const V f_odd = _mm256_unpackhi_pd(fx, fy);   // fx1 fy1 fx3 fy3
     const V t_even = _mm256_unpacklo_pd(ti, tj);
     const V t_odd = _mm256_unpackhi_pd(ti, tj);
     double* o = reinterpret_cast<double*>(out);
-    store(o, _mm256_permute2f128_pd(f_even, t_even, 0x20));
-    store(o + 4, _mm256_permute2f128_pd(f_odd, t_odd, 0x20));
-    store(o + 8, _mm256_permute2f128_pd(f_even, t_even, 0x31));
-    store(o + 12, _mm256_permute2f128_pd(f_odd, t_odd, 0x31));
+    put<Streamed>(o, _mm256_permute2f128_pd(f_even, t_even, 0x20));
+    put<Streamed>(o + 4, _mm256_permute2f128_pd(f_odd, t_odd, 0x20));
+    put<Streamed>(o + 8, _mm256_permute2f128_pd(f_even, t_even, 0x31));
+    put<Streamed>(o + 12, _mm256_permute2f128_pd(f_odd, t_odd, 0x31));
+  }
+  static constexpr std::size_t stream_alignment = 32;
+  template <bool Streamed>
+  static void put(double* p, V v) {
+    if constexpr (Streamed)
+      _mm256_stream_pd(p, v);
+    else
+      store(p, v);
   }
 
   // Reading values[index[l]] (pair_blocks.hpp, EndWindows).

@@ -10,6 +10,7 @@
 #include <immintrin.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 
 #include "bonds/bond_store.hpp"
@@ -81,7 +82,9 @@ struct Avx512Lanes {
     return *std::max_element(lane, lane + 8);
   }
 
-  // Writes 8 PairForce records {fx, fy, torque_i, torque_j}.
+  // Writes 8 PairForce records {fx, fy, torque_i, torque_j}; Streamed: with non-temporal
+  // stores, to a 64-byte aligned `out` (pair_blocks.hpp, RecordStores).
+  template <bool Streamed>
   static void store_pair_forces(PairForce* out, V fx, V fy, V ti, V tj) {
     const __m512i low_pairs = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
     const __m512i high_pairs = _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15);
@@ -92,10 +95,18 @@ struct Avx512Lanes {
     const V t_low = _mm512_permutex2var_pd(ti, low_pairs, tj);
     const V t_high = _mm512_permutex2var_pd(ti, high_pairs, tj);
     double* o = reinterpret_cast<double*>(out);
-    store(o, _mm512_permutex2var_pd(f_low, first_records, t_low));
-    store(o + 8, _mm512_permutex2var_pd(f_low, next_records, t_low));
-    store(o + 16, _mm512_permutex2var_pd(f_high, first_records, t_high));
-    store(o + 24, _mm512_permutex2var_pd(f_high, next_records, t_high));
+    put<Streamed>(o, _mm512_permutex2var_pd(f_low, first_records, t_low));
+    put<Streamed>(o + 8, _mm512_permutex2var_pd(f_low, next_records, t_low));
+    put<Streamed>(o + 16, _mm512_permutex2var_pd(f_high, first_records, t_high));
+    put<Streamed>(o + 24, _mm512_permutex2var_pd(f_high, next_records, t_high));
+  }
+  static constexpr std::size_t stream_alignment = 64;
+  template <bool Streamed>
+  static void put(double* p, V v) {
+    if constexpr (Streamed)
+      _mm512_stream_pd(p, v);
+    else
+      store(p, v);
   }
 
   // Reading values[index[l]] (pair_blocks.hpp, EndWindows).
