@@ -51,7 +51,6 @@ void BM_MillionContacts(benchmark::State& s) {
 }
 void BM_BondedBySide(benchmark::State& s) {
   const double side = static_cast<double>(s.range(0)) * 1e-3;
-  s.counters["side_mm"] = static_cast<double>(s.range(0));
   run_steps(s, side, false, 1);
 }
 
