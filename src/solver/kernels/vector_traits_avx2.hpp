@@ -121,9 +121,11 @@ struct Avx2Lanes {
     const __m128i offset = _mm_sub_epi32(index, _mm_set1_epi32(start));
     // 0 <= offset < 4 as unsigned numbers: offset is its own minimum with 3.
     const __m128i inside = _mm_cmpeq_epi32(offset, _mm_min_epu32(offset, _mm_set1_epi32(3)));
-    const __m256i twice = _mm256_slli_epi64(_mm256_cvtepu32_epi64(offset), 1);
-    position = _mm256_or_si256(
-        twice, _mm256_slli_epi64(_mm256_add_epi64(twice, _mm256_set1_epi64x(1)), 32));
+    // Lane l reads the two halves 2 o_l and 2 o_l + 1 of the double at offset o_l.
+    const __m256i twice =
+        _mm256_permutevar8x32_epi32(_mm256_castsi128_si256(_mm_add_epi32(offset, offset)),
+                                    _mm256_setr_epi32(0, 0, 1, 1, 2, 2, 3, 3));
+    position = _mm256_add_epi32(twice, _mm256_setr_epi32(0, 1, 0, 1, 0, 1, 0, 1));
     mask = _mm256_castsi256_pd(_mm256_cvtepi32_epi64(inside));
     return static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(inside)));
   }
