@@ -35,10 +35,13 @@ MotionMaxima motion_kernel(const MotionKernel& K, std::size_t begin, std::size_t
 
 namespace {
 
-// Bonded lattices, one thread, streamed against cached stores (bench/results/
-// paired_streamed_records.summary.txt): on AVX-512 5 to 10 % slower at 26,000 and 72,000
-// disks, 10 to 14 % faster from 141,000 to 10^6; on AVX2 (whose bond loop is bound by its
-// instructions, not by memory) 6 % slower below and even above.
+// Bonded lattices, one thread, records streamed against stored through the cache (median of
+// 3 paired rounds, bench/results/paired_streamed_records.summary.txt): unchanged up to 72,000
+// disks, where nothing streams; 0.83x the CPU time per step at 141,000 disks on AVX-512,
+// 0.85x at 288,000, 0.93x at 1.15 x 10^6 (AVX2: 1.00x, 0.95x, 0.94x; its bond loop is bound
+// by its instructions more than by memory). Streamed at 26,000 and 72,000 disks (with a switch
+// made for the test), the step took 1.06-1.10x the time on either path: there the gather
+// finds the records in the cache.
 inline constexpr std::size_t kStreamPairForcesFrom = 100000;  // disks
 
 // The x86-64 paths are compiled only into x86-64 builds (instruction_set_built).
