@@ -89,7 +89,7 @@ struct Avx2Lanes {
   }
 
   // Writes 4 PairForce records {fx, fy, torque_i, torque_j} (a 4 x 4 transpose); Streamed:
-  // with non-temporal stores, to a 32-byte aligned `out` (pair_blocks.hpp, RecordStores).
+  // with non-temporal stores, to a 32-byte aligned `out` (pair_blocks.hpp, streams_records).
   template <bool Streamed>
   static void store_pair_forces(PairForce* out, V fx, V fy, V ti, V tj) {
     const V f_even = _mm256_unpacklo_pd(fx, fy);  // fx0 fy0 fx2 fy2

@@ -83,7 +83,7 @@ struct Avx512Lanes {
   }
 
   // Writes 8 PairForce records {fx, fy, torque_i, torque_j}; Streamed: with non-temporal
-  // stores, to a 64-byte aligned `out` (pair_blocks.hpp, RecordStores).
+  // stores, to a 64-byte aligned `out` (pair_blocks.hpp, streams_records).
   template <bool Streamed>
   static void store_pair_forces(PairForce* out, V fx, V fy, V ti, V tj) {
     const __m512i low_pairs = _mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11);
