@@ -147,8 +147,9 @@ TEST_P(KernelPath, BondsHexagonalLatticeSameBitsAsGenericLoop) {
       build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.012, 0.01, 0.25e-3)),
       1);
   ASSERT_GT(m.bonds.size(), 1000u);
-  // Columns are 64-byte aligned, so from bond 0 (and 6, 192 bytes on) the streamed stores run;
-  // from the odd starts they are refused (not aligned) and the loop stores through the cache.
+  // Columns are 64-byte aligned, so the streamed stores run from every start on AVX2 (each
+  // 32-byte record is aligned) and from the even ones on AVX-512 (64 bytes); from the odd
+  // starts AVX-512 refuses them (not aligned) and stores through the cache.
   ASSERT_EQ(reinterpret_cast<std::uintptr_t>(m.bonds.force.data()) % 64, 0u);
   for (const bool streamed : {false, true}) {
     SCOPED_TRACE(streamed ? "streamed force records" : "cached force records");
