@@ -3,7 +3,8 @@
 // bits. Each path runs where this processor runs it; elsewhere its tests skip with a message.
 // - bond loop: forces, force slots, states and number of failures, for regular and
 //   polydisperse packings, bonds in any order, ranges that start anywhere, failures in both
-//   modes, models smaller than a block;
+//   modes, models smaller than a block, block windows found each step or read from the bond
+//   list's table;
 // - contact loop: normal and shear forces, slip work and force slots of pairs apart,
 //   touching, sticking and sliding, and the smooth-joint variant;
 // - gather: the summed forces and torques of every particle, with bonds, contacts and walls,
@@ -73,7 +74,7 @@ DiskMotion disks_of(const Model& m) {
                     p.vy.data(), p.omega.data(), static_cast<std::int32_t>(p.size())};
 }
 
-BondKernel kernel_of(Model& m, bool stream_forces = false) {
+BondKernel kernel_of(Model& m, bool stream_forces = false, const PairBlockTable* blocks = nullptr) {
   BondStore& b = m.bonds;
   return BondKernel{disks_of(m),
                     uniform(m.particles.radius),
@@ -93,7 +94,8 @@ BondKernel kernel_of(Model& m, bool stream_forces = false) {
                     b.moment.data(),
                     b.state.data(),
                     b.force.data(),
-                    stream_forces};
+                    stream_forces,
+                    blocks};
 }
 
 template <class T>
@@ -112,16 +114,30 @@ class KernelPath : public ::testing::TestWithParam<InstructionSet> {
   InstructionSet path() const { return GetParam(); }
 };
 
+// How the path's bond loop finds the windows of its blocks' ends: each step, or from the
+// table of the bond list (pair_block_windows.hpp), as Model runs it.
+// (another_path: a table for the other path's blocks, which the loop must not read.)
+enum class Windows { found, tabled, another_path };
+
 // Runs the portable loop and the path's on copies of `m` over [begin, end), three times
 // (states carry over), and expects identical bits; returns the number of failures counted.
 // stream_forces: the path writes its force records with non-temporal stores where aligned.
 std::uint64_t expect_same_as_generic(const Model& m, std::size_t begin, std::size_t end,
-                                     InstructionSet path, bool stream_forces = false) {
+                                     InstructionSet path, bool stream_forces = false,
+                                     Windows windows = Windows::found) {
   Model generic = m, vector = m;
+  const int lanes = pair_block_lanes(path);
+  const PairBlockTable table =
+      windows == Windows::found
+          ? PairBlockTable{}
+          : pair_block_table(m.bonds.i.data(), m.bonds.j.data(), m.bonds.size(),
+                             static_cast<std::int32_t>(m.particles.size()),
+                             windows == Windows::tabled ? lanes : 12 - lanes);
   std::uint64_t failures = 0;
   for (int pass = 0; pass < 3; ++pass) {
     const std::uint64_t g = bond_kernel(kernel_of(generic), begin, end, InstructionSet::portable);
-    const std::uint64_t v = bond_kernel(kernel_of(vector, stream_forces), begin, end, path);
+    const std::uint64_t v =
+        bond_kernel(kernel_of(vector, stream_forces, &table), begin, end, path);
     EXPECT_EQ(g, v) << "pass " << pass;
     failures += g;
   }
@@ -151,17 +167,24 @@ TEST_P(KernelPath, BondsHexagonalLatticeSameBitsAsGenericLoop) {
   // 32-byte record is aligned) and from the even ones on AVX-512 (64 bytes); from the odd
   // starts AVX-512 refuses them (not aligned) and stores through the cache.
   ASSERT_EQ(reinterpret_cast<std::uintptr_t>(m.bonds.force.data()) % 64, 0u);
-  for (const bool streamed : {false, true}) {
-    SCOPED_TRACE(streamed ? "streamed force records" : "cached force records");
-    const std::uint64_t failures = expect_same_as_generic(m, 0, m.bonds.size(), path(), streamed);
-    EXPECT_GT(failures, 0u);  // the failure path is exercised
-    // Ranges that start off a block boundary and end in a tail, as thread ranges do.
-    for (std::size_t begin : {1, 3, 6, 101})
-      for (std::size_t length : {0, 1, 5, 17, 64})
-        expect_same_as_generic(m, begin, std::min(m.bonds.size(), begin + length), path(),
-                               streamed);
-    expect_same_as_generic(m, 3, m.bonds.size() - 5, path(), streamed);
-  }
+  for (const Windows windows : {Windows::found, Windows::tabled})
+    for (const bool streamed : {false, true}) {
+      SCOPED_TRACE(::testing::Message()
+                   << (streamed ? "streamed force records, " : "cached force records, ")
+                   << (windows == Windows::tabled ? "tabled windows" : "windows found"));
+      const std::uint64_t failures =
+          expect_same_as_generic(m, 0, m.bonds.size(), path(), streamed, windows);
+      EXPECT_GT(failures, 0u);  // the failure path is exercised
+      // Ranges that start off a block boundary (the table is then not read) or on one, and
+      // end in a tail, as thread ranges do.
+      for (std::size_t begin : {1, 3, 6, 8, 64, 101})
+        for (std::size_t length : {0, 1, 5, 17, 64})
+          expect_same_as_generic(m, begin, std::min(m.bonds.size(), begin + length), path(),
+                                 streamed, windows);
+      expect_same_as_generic(m, 3, m.bonds.size() - 5, path(), streamed, windows);
+      expect_same_as_generic(m, 64, m.bonds.size() - 5, path(), streamed, windows);
+    }
+  expect_same_as_generic(m, 0, m.bonds.size(), path(), false, Windows::another_path);
 }
 
 TEST_P(KernelPath, BondsPolydispersePackingPerItemConstantsSameBits) {
@@ -169,7 +192,8 @@ TEST_P(KernelPath, BondsPolydispersePackingPerItemConstantsSameBits) {
       build_model(testing::lattice_config(PackingParams::Kind::polydisperse, 0.012, 0.012, 0.3e-3)),
       2);
   ASSERT_NE(uniform_mask(m.particles.radius), 0u);  // radii read per disk
-  EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size(), path()), 0u);
+  for (const Windows windows : {Windows::found, Windows::tabled})
+    EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size(), path(), false, windows), 0u);
 }
 
 TEST_P(KernelPath, BondsShuffledBondsFallBackToGathersSameBits) {
@@ -182,7 +206,8 @@ TEST_P(KernelPath, BondsShuffledBondsFallBackToGathersSameBits) {
     std::swap(m.bonds.i[k - 1], m.bonds.i[o]);
     std::swap(m.bonds.j[k - 1], m.bonds.j[o]);
   }
-  EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size(), path()), 0u);
+  for (const Windows windows : {Windows::found, Windows::tabled})
+    EXPECT_GT(expect_same_as_generic(m, 0, m.bonds.size(), path(), false, windows), 0u);
 }
 
 TEST_P(KernelPath, BondsFailureModesAgreeBondByBond) {
@@ -196,6 +221,7 @@ TEST_P(KernelPath, BondsFailureModesAgreeBondByBond) {
   }
   Model vector = m;
   expect_same_as_generic(m, 0, m.bonds.size(), path());
+  expect_same_as_generic(m, 0, m.bonds.size(), path(), false, Windows::tabled);
   bond_kernel(kernel_of(vector), 0, vector.bonds.size(), path());
   EXPECT_GT(count_state(vector, BondState::broken_shear), 0u);
   EXPECT_GT(count_state(vector, BondState::broken_tension), 0u);

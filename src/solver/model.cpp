@@ -220,6 +220,7 @@ const Model::ConstantMasks& Model::constant_masks() {
         masks_.grip_disks.push_back(static_cast<std::uint32_t>(p));
     }
     masks_.grips = grips.size();
+    bond_blocks_ = {};
     masks_.valid = true;
     masks_.contacts_valid = false;
   }
@@ -238,6 +239,17 @@ DiskMotion Model::disk_motion() const {
   return DiskMotion{particles.x.data(),     particles.y.data(),
                     particles.vx.data(),    particles.vy.data(),
                     particles.omega.data(), static_cast<std::int32_t>(particles.size())};
+}
+
+const PairBlockTable* Model::bond_block_table() {
+  const int lanes = pair_block_lanes(kernel_instruction_set());
+  const std::size_t disks = particles.size();
+  if (lanes == 0 || disks < static_cast<std::size_t>(lanes)) return nullptr;
+  if (bond_blocks_.lanes != lanes || bond_blocks_.disks != static_cast<std::int32_t>(disks) ||
+      bond_blocks_.blocks.size() != bonds.size() / static_cast<std::size_t>(lanes))
+    bond_blocks_ = pair_block_table(bonds.i.data(), bonds.j.data(), bonds.size(),
+                                    static_cast<std::int32_t>(disks), lanes);
+  return &bond_blocks_;
 }
 
 BondKernel Model::bond_kernel_arguments() {
@@ -260,7 +272,8 @@ BondKernel Model::bond_kernel_arguments() {
                     bonds.moment.data(),
                     bonds.state.data(),
                     bonds.force.data(),
-                    stream_pair_forces(particles.size())};
+                    stream_pair_forces(particles.size()),
+                    bond_block_table()};
 }
 
 void Model::bond_forces() {

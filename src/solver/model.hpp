@@ -16,6 +16,7 @@
 #include "contact/state_view.hpp"
 #include "contact/wall.hpp"
 #include "particles/particle_store.hpp"
+#include "solver/kernels/pair_block_windows.hpp"
 #include "solver/step_stages.hpp"
 
 namespace demdfn {
@@ -187,6 +188,10 @@ class Model {
   };
   const ConstantMasks& constant_masks();
   ConstantMasks masks_;
+  // The windows of the bond loop's blocks for the kernel path in use (pair_block_windows.hpp),
+  // dropped with the constant masks.
+  const PairBlockTable* bond_block_table();
+  PairBlockTable bond_blocks_;
 
   // Adds the time since the last lap to `stage` (one clock reading per stage).
   void lap(StepStage stage);

@@ -29,9 +29,10 @@ namespace {
 // Bonds [begin, end) in blocks (the rest by `tail`, the portable loop), the force records
 // written with non-temporal stores where Streamed (streams_records). Same contract and same
 // bits as bond_loop.
-template <class L, bool Streamed, class Constants, class Rest, class Tail>
-std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Rest rest,
-                               std::size_t begin, std::size_t end, Tail tail) {
+template <class L, bool Streamed, bool Tabled, class Constants, class Rest, class Tail>
+std::uint64_t bond_loop_blocks(const BondKernel& K, const PairBlockWindows* __restrict table,
+                               const Constants C, const Rest rest, std::size_t begin,
+                               std::size_t end, Tail tail) {
   static_assert(sizeof(BondState) == 1 && sizeof(PairForce) == 4 * sizeof(double));
   using V = typename L::V;
   using Mask = typename L::Mask;
@@ -73,7 +74,7 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Res
     const std::size_t blocks = std::min(kChunk, (end - k) / L::lanes);
     for (std::size_t n = 0; n < blocks; ++n) {
       const std::size_t kn = k + n * L::lanes;
-      with_end_fetches<L>(bi + kn, bj + kn, disk_count, [&](const auto& a, const auto& b) {
+      auto fetch = [&](const auto& a, const auto& b) {
         const V dx = b(x) - a(x), dy = b(y) - a(y);
         ends[n] = {dx,
                    dy,
@@ -84,7 +85,11 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const Constants C, const Res
                    disk_values<L>(C.radius, a),
                    disk_values<L>(C.radius, b)};
         roots[n].d = dx * dx + dy * dy;
-      });
+      };
+      if constexpr (Tabled)
+        with_table_fetches<L>(table[(kn - begin) / L::lanes], bi + kn, bj + kn, fetch);
+      else
+        with_end_fetches<L>(bi + kn, bj + kn, disk_count, fetch);
     }
     for (std::size_t n = 0; n < blocks; ++n) {
       const V d = L::sqrt(roots[n].d);
@@ -147,9 +152,12 @@ std::uint64_t bond_kernel_of(const BondKernel& K, std::size_t begin, std::size_t
       return bond_loop(K, constants, rest, tail_begin, e);
     };
     if (K.disks.count < L::lanes) return tail(begin, end);
-    if (streams_records<L>(K.stream_forces, K.force + begin))
-      return bond_loop_blocks<L, true>(K, constants, rest, begin, end, tail);
-    return bond_loop_blocks<L, false>(K, constants, rest, begin, end, tail);
+    const bool streamed = streams_records<L>(K.stream_forces, K.force + begin);
+    if (const PairBlockWindows* table = blocks_of<L>(K.blocks, K.disks.count, begin, end))
+      return streamed ? bond_loop_blocks<L, true, true>(K, table, constants, rest, begin, end, tail)
+                      : bond_loop_blocks<L, false, true>(K, table, constants, rest, begin, end, tail);
+    return streamed ? bond_loop_blocks<L, true, false>(K, nullptr, constants, rest, begin, end, tail)
+                    : bond_loop_blocks<L, false, false>(K, nullptr, constants, rest, begin, end, tail);
   });
 }
 

@@ -14,6 +14,7 @@
 
 #include "bonds/bond_store.hpp"
 #include "core/uniform_array.hpp"
+#include "solver/kernels/pair_block_windows.hpp"
 
 namespace demdfn {
 namespace {
@@ -55,6 +56,8 @@ template <class L>
 class OneWindow {
  public:
   explicit OneWindow(const EndWindows<L>& w) : first_(w.first), position_(w.first_position) {}
+  OneWindow(std::int32_t first, typename L::Position position)
+      : first_(first), position_(position) {}
   typename L::V operator()(const double* values) const {
     return L::permute(L::load(values + first_), position_);
   }
@@ -84,10 +87,26 @@ class TwoWindows {
   typename L::Mask second_mask_;
 };
 
+// Two windows as a table entry gives them (pair_block_windows.hpp): one index for both.
+template <class L>
+class TableTwoWindows {
+ public:
+  TableTwoWindows(std::int32_t first, std::int32_t second, typename L::Position index)
+      : first_(first), second_(second), index_(index) {}
+  typename L::V operator()(const double* values) const {
+    return L::from_windows(L::load(values + first_), L::load(values + second_), index_);
+  }
+
+ private:
+  std::int32_t first_, second_;
+  typename L::Position index_;
+};
+
 template <class L>
 class GatherFetch {
  public:
   explicit GatherFetch(const EndWindows<L>& w) : index_(w.index) {}
+  explicit GatherFetch(typename L::Index index) : index_(index) {}
   typename L::V operator()(const double* values) const { return L::gather(values, index_); }
 
  private:
@@ -105,6 +124,42 @@ void with_end_fetches(const std::int32_t* i, const std::int32_t* j, std::int32_t
   if (a.windows == 2 && b.windows == 2) return block(TwoWindows<L>(a), TwoWindows<L>(b));
   if (a.windows == 2 && b.windows == 1) return block(TwoWindows<L>(a), OneWindow<L>(b));
   block(GatherFetch<L>(a), GatherFetch<L>(b));
+}
+
+// with_end_fetches with the windows of the block's table entry `e` (pair_block_windows.hpp),
+// for the pairs at i and j.
+template <class L, class Block>
+void with_table_fetches(const PairBlockWindows& e, const std::int32_t* i, const std::int32_t* j,
+                        Block block) {
+  using One = OneWindow<L>;
+  using Two = TableTwoWindows<L>;
+  switch (e.kind) {
+    case block_kind(1, 2):
+      return block(One(e.i_first, L::table_index(e.i_index)),
+                   Two(e.j_first, e.j_second, L::table_index(e.j_index)));
+    case block_kind(1, 1):
+      return block(One(e.i_first, L::table_index(e.i_index)),
+                   One(e.j_first, L::table_index(e.j_index)));
+    case block_kind(2, 2):
+      return block(Two(e.i_first, e.i_second, L::table_index(e.i_index)),
+                   Two(e.j_first, e.j_second, L::table_index(e.j_index)));
+    case block_kind(2, 1):
+      return block(Two(e.i_first, e.i_second, L::table_index(e.i_index)),
+                   One(e.j_first, L::table_index(e.j_index)));
+    default:
+      return block(GatherFetch<L>(L::load_index(i)), GatherFetch<L>(L::load_index(j)));
+  }
+}
+
+// The table of the blocks of a loop over pairs [begin, end), where `table` (may be null) holds
+// those blocks for this path and these disks: a loop from a multiple of L::lanes; else null.
+template <class L>
+const PairBlockWindows* blocks_of(const PairBlockTable* table, std::int32_t disks,
+                                  std::size_t begin, std::size_t end) {
+  if (!table || table->lanes != L::lanes || table->disks != disks || begin % L::lanes != 0 ||
+      end / L::lanes > table->blocks.size())
+    return nullptr;
+  return table->blocks.data() + begin / L::lanes;
 }
 
 // Constants of a block's pairs or of their end disks: one value in a register, or read per

@@ -55,6 +55,17 @@ bool stream_pair_forces(std::size_t disks) {
   return disks >= kStreamPairForcesFrom;
 }
 
+int pair_block_lanes(InstructionSet set) {
+  switch (set) {
+    case InstructionSet::avx512:
+      return 8;
+    case InstructionSet::avx2:
+      return 4;
+    default:
+      return 0;
+  }
+}
+
 std::uint64_t bond_kernel(const BondKernel& K, std::size_t begin, std::size_t end,
                           InstructionSet set) {
   switch (set) {

@@ -17,6 +17,7 @@
 #include "core/incidence.hpp"
 #include "core/instruction_set.hpp"
 #include "core/uniform_array.hpp"
+#include "solver/kernels/pair_block_windows.hpp"
 
 namespace demdfn {
 
@@ -44,6 +45,9 @@ struct BondKernel {
   BondState* state;
   PairForce* force;
   bool stream_forces;  // write `force` past the cache (stream_pair_forces)
+  // Where the ends of each block lie (pair_block_windows.hpp), for the path with that many
+  // lanes; null, or a table for another path or another disk count: found each step.
+  const PairBlockTable* blocks;
 };
 
 struct ContactKernel {
@@ -104,6 +108,10 @@ struct MotionMaxima {
 // streamed store writes it without that read (a quarter of the bond loop's memory traffic).
 // In a smaller model the gather finds the records in the cache.
 bool stream_pair_forces(std::size_t disks);
+
+// The pairs in a block of the bond loop of a path (pair_block_windows.hpp): 4 on AVX2, 8 on
+// AVX-512; 0 on the portable path, which has no blocks.
+int pair_block_lanes(InstructionSet set);
 
 // Parallel-bond forces and failure (bonds/parallel_bond_law.hpp) of bonds [begin, end).
 // A bond that is not intact keeps its (zero) forces, state and force slot. Returns the number

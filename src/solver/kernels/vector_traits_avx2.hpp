@@ -140,6 +140,17 @@ struct Avx2Lanes {
   static V gather(const double* values, Index index) {
     return _mm256_i32gather_pd(values, index, 8);
   }
+  // Reading a block's windows from its table entry (pair_block_windows.hpp): 8 index bytes,
+  // two per lane (the halves of its double); a half's bit 3 says the second window.
+  static Position table_index(const std::uint8_t* bytes) {
+    return _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes)));
+  }
+  static V from_windows(V first, V second, Position index) {
+    // permute reads the index's low 3 bits; bit 3 of the lower half, shifted to the lane's
+    // sign bit, picks the second window.
+    const Mask from_second = _mm256_castsi256_pd(_mm256_slli_epi64(index, 60));
+    return _mm256_blendv_pd(permute(first, index), permute(second, index), from_second);
+  }
 };
 
 }  // namespace

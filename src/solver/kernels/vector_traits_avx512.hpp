@@ -130,6 +130,14 @@ struct Avx512Lanes {
   static V gather(const double* values, Index index) {
     return _mm512_i32gather_pd(index, values, 8);
   }
+  // Reading a block's windows from its table entry (pair_block_windows.hpp): one index byte
+  // per lane, its bit 3 the second window.
+  static Position table_index(const std::uint8_t* bytes) {
+    return _mm512_cvtepu8_epi64(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(bytes)));
+  }
+  static V from_windows(V first, V second, Position index) {
+    return _mm512_permutex2var_pd(first, index, second);
+  }
 };
 
 }  // namespace
