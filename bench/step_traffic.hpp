@@ -13,7 +13,9 @@
 #pragma once
 #include <cstddef>
 
+#include "core/instruction_set.hpp"
 #include "core/uniform_array.hpp"
+#include "solver/kernels/step_kernels.hpp"
 #include "solver/model.hpp"
 
 namespace demdfn::bench {
@@ -38,9 +40,15 @@ inline Traffic bond_traffic(const Model& m) {
   const auto& B = m.bonds;
   const double bonds = static_cast<double>(B.size()),
                disks = static_cast<double>(m.particles.size());
-  // i, j; state; fn written; fs and moment read and written; the force record written; the
-  // rest length and the constants where they differ between bonds.
-  double per_bond = 8.0 + 1.0 + 8.0 + 16.0 + 16.0 + 32.0 + per_item(B.rest_length) +
+  // The ends: i and j, or on the block paths the block's table entry instead
+  // (solver/kernels/pair_block_windows.hpp); state; fn written; fs and moment read and
+  // written; the force record written; the rest length and the constants where they differ
+  // between bonds.
+  const int lanes = pair_block_lanes(kernel_instruction_set());
+  const double ends = lanes > 0 && m.particles.size() >= static_cast<std::size_t>(lanes)
+                          ? static_cast<double>(sizeof(PairBlockWindows)) / lanes
+                          : 8.0;
+  double per_bond = ends + 1.0 + 8.0 + 16.0 + 16.0 + 32.0 + per_item(B.rest_length) +
                     per_item(B.kn) + per_item(B.ks) + per_item(B.kb) + per_item(B.tension_limit) +
                     per_item(B.moment_factor) + per_item(B.shear_limit);
   const double per_disk = 40.0 + per_item(m.particles.radius);  // x, y, vx, vy, omega (+ r)
