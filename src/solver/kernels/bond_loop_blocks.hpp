@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "bonds/bond_store.hpp"
 #include "bonds/parallel_bond_law.hpp"
@@ -60,8 +61,14 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const PairBlockWindows* __re
   // where a vector holds 4 lanes (AVX2). The values pass through an L1 buffer unchanged, so
   // the bits are the one-pass loop's.
   struct Ends {
-    V dx, dy, dvx, dvy, om_a, om_b, ra, rb;
+    V dx, dy, dvx, dvy, om_a, om_b, ra, rb;  // ra, rb: radii read per disk
   };
+  // A radius shared by every disk stays in a register instead of passing through the buffer.
+  constexpr bool kSharedRadius = std::is_same_v<decltype(C.radius), double>;
+  const V shared_radius = [&] {
+    if constexpr (kSharedRadius) return L::set1(C.radius);
+    return L::zero();
+  }();
   struct Root {
     V d, inv_d;
   };
@@ -76,14 +83,17 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const PairBlockWindows* __re
       const std::size_t kn = k + n * L::lanes;
       auto fetch = [&](const auto& a, const auto& b) {
         const V dx = b(x) - a(x), dy = b(y) - a(y);
-        ends[n] = {dx,
-                   dy,
-                   b(vx) - a(vx),
-                   b(vy) - a(vy),
-                   a(om),
-                   b(om),
-                   disk_values<L>(C.radius, a),
-                   disk_values<L>(C.radius, b)};
+        Ends& e = ends[n];
+        e.dx = dx;
+        e.dy = dy;
+        e.dvx = b(vx) - a(vx);
+        e.dvy = b(vy) - a(vy);
+        e.om_a = a(om);
+        e.om_b = b(om);
+        if constexpr (!kSharedRadius) {
+          e.ra = disk_values<L>(C.radius, a);
+          e.rb = disk_values<L>(C.radius, b);
+        }
         roots[n].d = dx * dx + dy * dy;
       };
       if constexpr (Tabled)
@@ -99,8 +109,9 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const PairBlockWindows* __re
       const Ends& e = ends[n];
       const V d = roots[n].d, inv_d = roots[n].inv_d;
       const V nx = e.dx * inv_d, ny = e.dy * inv_d;
-      const V half_gap = half * (d - e.ra - e.rb);
-      const V arm_a = e.ra + half_gap, arm_b = e.rb + half_gap;
+      const V ra = kSharedRadius ? shared_radius : e.ra, rb = kSharedRadius ? shared_radius : e.rb;
+      const V half_gap = half * (d - ra - rb);
+      const V arm_a = ra + half_gap, arm_b = rb + half_gap;
       const V slide = (e.dvy * nx - e.dvx * ny - e.om_b * arm_b - e.om_a * arm_a) * dt;
       const V turn = (e.om_b - e.om_a) * dt;
       const Mask was_intact = L::bytes_equal(reinterpret_cast<const std::uint8_t*>(state + k),
