@@ -79,6 +79,7 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const PairBlockWindows* __re
   std::size_t k = begin;
   while (k + L::lanes <= end) {
     const std::size_t blocks = std::min(kChunk, (end - k) / L::lanes);
+    const PairBlockWindows* const chunk_table = Tabled ? table + (k - begin) / L::lanes : nullptr;
     for (std::size_t n = 0; n < blocks; ++n) {
       const std::size_t kn = k + n * L::lanes;
       auto fetch = [&](const auto& a, const auto& b) {
@@ -97,7 +98,7 @@ std::uint64_t bond_loop_blocks(const BondKernel& K, const PairBlockWindows* __re
         roots[n].d = dx * dx + dy * dy;
       };
       if constexpr (Tabled)
-        with_table_fetches<L>(table[(kn - begin) / L::lanes], bi + kn, bj + kn, fetch);
+        with_table_fetches<L>(chunk_table[n], bi + kn, bj + kn, fetch);
       else
         with_end_fetches<L>(bi + kn, bj + kn, disk_count, fetch);
     }
