@@ -136,8 +136,7 @@ std::uint64_t expect_same_as_generic(const Model& m, std::size_t begin, std::siz
   std::uint64_t failures = 0;
   for (int pass = 0; pass < 3; ++pass) {
     const std::uint64_t g = bond_kernel(kernel_of(generic), begin, end, InstructionSet::portable);
-    const std::uint64_t v =
-        bond_kernel(kernel_of(vector, stream_forces, &table), begin, end, path);
+    const std::uint64_t v = bond_kernel(kernel_of(vector, stream_forces, &table), begin, end, path);
     EXPECT_EQ(g, v) << "pass " << pass;
     failures += g;
   }

@@ -89,10 +89,10 @@ std::size_t expect_table_reads_back(const std::vector<std::int32_t>& i,
 TEST(PairBlockWindows, HandPickedBlocks) {
   // Blocks of 4: one window (in any lane order), two, none, and windows kept inside the
   // last disks; the pairs beyond the last whole block have no entry.
-  const std::vector<std::int32_t> i = {10, 11, 12, 13, 13, 10, 12, 11, 10, 40, 11, 41,
-                                       5,  30, 60, 90, 98, 99, 97, 99, 1,  2};
-  const std::vector<std::int32_t> j = {20, 21, 50, 51, 14, 15, 16, 17, 12, 13, 44, 42,
-                                       6,  7,  8,  9,  0,  1,  99, 98, 3,  4};
+  const std::vector<std::int32_t> i = {10, 11, 12, 13, 13, 10, 12, 11, 10, 40, 11,
+                                       41, 5,  30, 60, 90, 98, 99, 97, 99, 1,  2};
+  const std::vector<std::int32_t> j = {20, 21, 50, 51, 14, 15, 16, 17, 12, 13, 44,
+                                       42, 6,  7,  8,  9,  0,  1,  99, 98, 3,  4};
   EXPECT_EQ(expect_table_reads_back(i, j, 100, 4), 1u);
   const PairBlockTable t = pair_block_table(i.data(), j.data(), i.size(), 100, 4);
   EXPECT_EQ(t.blocks[0].kind, block_kind(1, 2));
@@ -100,7 +100,7 @@ TEST(PairBlockWindows, HandPickedBlocks) {
   EXPECT_EQ(t.blocks[2].kind, block_kind(2, 2));
   EXPECT_EQ(t.blocks[3].kind, 0);  // i spans 4 windows
   EXPECT_EQ(t.blocks[4].kind, block_kind(1, 2));
-  EXPECT_EQ(t.blocks[4].i_first, 96);  // from 97, kept inside the 100 disks
+  EXPECT_EQ(t.blocks[4].i_first, 96);                    // from 97, kept inside the 100 disks
   EXPECT_EQ(expect_table_reads_back(i, j, 100, 8), 1u);  // the second block: i spans 6
   EXPECT_THROW(pair_block_table(i.data(), j.data(), i.size(), 3, 4), Error);
   EXPECT_THROW(pair_block_table(i.data(), j.data(), i.size(), 100, 6), Error);
@@ -147,7 +147,8 @@ TEST(PairBlockWindows, ALoadedModelStepsWithItsOwnBonds) {
     std::swap(other.bonds.i[k - 1], other.bonds.i[o]);
     std::swap(other.bonds.j[k - 1], other.bonds.j[o]);
   }
-  for (std::size_t p = 0; p < other.particles.size(); ++p) other.particles.vx[p] = 1e-3 * static_cast<double>(p % 7);
+  for (std::size_t p = 0; p < other.particles.size(); ++p)
+    other.particles.vx[p] = 1e-3 * static_cast<double>(p % 7);
   other.bonds.build_incidence(other.particles.size());
   Model m = built;
   m.step();

@@ -166,10 +166,12 @@ std::uint64_t bond_kernel_of(const BondKernel& K, std::size_t begin, std::size_t
     if (K.disks.count < L::lanes) return tail(begin, end);
     const bool streamed = streams_records<L>(K.stream_forces, K.force + begin);
     if (const PairBlockWindows* table = blocks_of<L>(K.blocks, K.disks.count, begin, end))
-      return streamed ? bond_loop_blocks<L, true, true>(K, table, constants, rest, begin, end, tail)
-                      : bond_loop_blocks<L, false, true>(K, table, constants, rest, begin, end, tail);
-    return streamed ? bond_loop_blocks<L, true, false>(K, nullptr, constants, rest, begin, end, tail)
-                    : bond_loop_blocks<L, false, false>(K, nullptr, constants, rest, begin, end, tail);
+      return streamed
+                 ? bond_loop_blocks<L, true, true>(K, table, constants, rest, begin, end, tail)
+                 : bond_loop_blocks<L, false, true>(K, table, constants, rest, begin, end, tail);
+    return streamed
+               ? bond_loop_blocks<L, true, false>(K, nullptr, constants, rest, begin, end, tail)
+               : bond_loop_blocks<L, false, false>(K, nullptr, constants, rest, begin, end, tail);
   });
 }
 
