@@ -42,6 +42,20 @@ inline const Model& prototype(double side, bool contacts) {
   return *slot;
 }
 
+// A bonded polydisperse packing (the packing's default radius ratio, mean radius 0.5 mm) of a
+// square sample of `side` m: its disks are numbered in no spatial order, so most bond blocks
+// read their far ends with gathers (solver/kernels/pair_block_windows.hpp).
+inline const Model& polydisperse_prototype(double side) {
+  static std::map<double, std::unique_ptr<Model>> cache;
+  auto& slot = cache[side];
+  if (!slot) {
+    Config c = sample_config(side);
+    c.packing.kind = PackingParams::Kind::polydisperse;
+    slot = std::make_unique<Model>(build_model(c));
+  }
+  return *slot;
+}
+
 inline constexpr double kPaperSide = 0.1;    // m
 inline constexpr double kMillionSide = 1.0;  // m
 

@@ -3,8 +3,9 @@
 // 10^6 disks, bonded and all-contact variants), for 1 and 2 threads, and on bonded lattices
 // of the sizes between them (BM_BondedBySide, side in mm, one thread: about 26,000, 72,000,
 // 141,000 and 288,000 disks, where the pair kernels start to stream their force records,
-// solver/kernels/step_kernels.hpp), on the kernel path that DEMDFN_ISA forces (else the best this
-// processor runs), which each result's label names.
+// solver/kernels/step_kernels.hpp), and on bonded polydisperse packings (BM_PolydisperseBonded,
+// side in mm, one thread: about 2,900 and 11,600 disks), on the kernel path that DEMDFN_ISA
+// forces (else the best this processor runs), which each result's label names.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -23,9 +24,8 @@ int threads(const benchmark::State& s) {
   return static_cast<int>(s.range(0));
 }
 
-void run_steps(benchmark::State& state, double side, bool contacts, int threads) {
+void run_steps(benchmark::State& state, Model m, int threads) {
   demdfn::set_thread_count(threads);
-  Model m = prototype(side, contacts);
   m.step();  // warm up (first rebuild, page faults)
   for (auto _ : state) m.step();
   const double n = static_cast<double>(m.particles.size());
@@ -38,20 +38,23 @@ void run_steps(benchmark::State& state, double side, bool contacts, int threads)
 }
 
 void BM_PaperModelBonded(benchmark::State& s) {
-  run_steps(s, demdfn::bench::kPaperSide, false, threads(s));
+  run_steps(s, prototype(demdfn::bench::kPaperSide, false), threads(s));
 }
 void BM_PaperModelContacts(benchmark::State& s) {
-  run_steps(s, demdfn::bench::kPaperSide, true, threads(s));
+  run_steps(s, prototype(demdfn::bench::kPaperSide, true), threads(s));
 }
 void BM_MillionBonded(benchmark::State& s) {
-  run_steps(s, demdfn::bench::kMillionSide, false, threads(s));
+  run_steps(s, prototype(demdfn::bench::kMillionSide, false), threads(s));
 }
 void BM_MillionContacts(benchmark::State& s) {
-  run_steps(s, demdfn::bench::kMillionSide, true, threads(s));
+  run_steps(s, prototype(demdfn::bench::kMillionSide, true), threads(s));
 }
 void BM_BondedBySide(benchmark::State& s) {
   const double side = static_cast<double>(s.range(0)) * 1e-3;
-  run_steps(s, side, false, 1);
+  run_steps(s, prototype(side, false), 1);
+}
+void BM_PolydisperseBonded(benchmark::State& s) {
+  run_steps(s, demdfn::bench::polydisperse_prototype(static_cast<double>(s.range(0)) * 1e-3), 1);
 }
 
 }  // namespace
@@ -85,6 +88,12 @@ BENCHMARK(BM_BondedBySide)
     ->Arg(250)
     ->Arg(350)
     ->Arg(500)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(2.0);
+BENCHMARK(BM_PolydisperseBonded)
+    ->Arg(50)
+    ->Arg(100)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(2.0);

@@ -1,7 +1,7 @@
 // The bond loop's table of block windows (solver/kernels/pair_block_windows.hpp) against a
 // brute-force reading: every entry reads back each lane's end, its windows lie in the disk
-// arrays, a side has one window where one holds its ends, and a block is left to gathers
-// only where no two windows hold a side's ends. And the model drops the table when its bonds
+// arrays, a side has one window where one holds its ends, and a side is left to a gather
+// only where no two windows hold its ends. And the model drops the table when its bonds
 // are replaced by a load, so a step never reads the ends of bonds it no longer has.
 #include <gtest/gtest.h>
 
@@ -54,7 +54,8 @@ int expect_side_reads_back(const std::int32_t* ends, int lanes, std::int32_t dis
   return windows;
 }
 
-// Every entry of the table of (i, j) for `lanes` lanes; returns the number of gather blocks.
+// Every entry of the table of (i, j) for `lanes` lanes; returns the number of blocks with a
+// side read with a gather.
 std::size_t expect_table_reads_back(const std::vector<std::int32_t>& i,
                                     const std::vector<std::int32_t>& j, std::int32_t disks,
                                     int lanes) {
@@ -62,28 +63,23 @@ std::size_t expect_table_reads_back(const std::vector<std::int32_t>& i,
   EXPECT_EQ(t.lanes, lanes);
   EXPECT_EQ(t.disks, disks);
   EXPECT_EQ(t.blocks.size(), i.size() / static_cast<std::size_t>(lanes));
-  std::size_t gathers = 0;
+  std::size_t gathered = 0;
   for (std::size_t b = 0; b < t.blocks.size(); ++b) {
     SCOPED_TRACE(::testing::Message() << lanes << " lanes, block " << b);
     const PairBlockWindows& e = t.blocks[b];
     const std::int32_t* bi = i.data() + b * lanes;
     const std::int32_t* bj = j.data() + b * lanes;
-    const int i_fewest = fewest_windows(bi, lanes, disks);
-    const int j_fewest = fewest_windows(bj, lanes, disks);
-    if (e.kind == 0) {
-      EXPECT_TRUE(i_fewest == 0 || j_fewest == 0);
-      ++gathers;
-      continue;
-    }
     EXPECT_LE(e.kind, block_kind(2, 2));
-    if (e.kind > block_kind(2, 2)) continue;
-    const int i_windows = (e.kind - 1) % 2 + 1, j_windows = (e.kind - 1) / 2 + 1;
-    EXPECT_EQ(i_windows, i_fewest);
-    EXPECT_EQ(j_windows, j_fewest);
-    expect_side_reads_back(bi, lanes, disks, e.i_first, e.i_second, e.i_index, i_windows);
-    expect_side_reads_back(bj, lanes, disks, e.j_first, e.j_second, e.j_index, j_windows);
+    const int i_windows = e.kind % 3, j_windows = e.kind / 3;
+    EXPECT_EQ(i_windows, fewest_windows(bi, lanes, disks));
+    EXPECT_EQ(j_windows, fewest_windows(bj, lanes, disks));
+    if (i_windows > 0)
+      expect_side_reads_back(bi, lanes, disks, e.i_first, e.i_second, e.i_index, i_windows);
+    if (j_windows > 0)
+      expect_side_reads_back(bj, lanes, disks, e.j_first, e.j_second, e.j_index, j_windows);
+    gathered += i_windows == 0 || j_windows == 0;
   }
-  return gathers;
+  return gathered;
 }
 
 TEST(PairBlockWindows, HandPickedBlocks) {
@@ -98,7 +94,7 @@ TEST(PairBlockWindows, HandPickedBlocks) {
   EXPECT_EQ(t.blocks[0].kind, block_kind(1, 2));
   EXPECT_EQ(t.blocks[1].kind, block_kind(1, 1));
   EXPECT_EQ(t.blocks[2].kind, block_kind(2, 2));
-  EXPECT_EQ(t.blocks[3].kind, 0);  // i spans 4 windows
+  EXPECT_EQ(t.blocks[3].kind, block_kind(0, 1));  // i spans 4 windows
   EXPECT_EQ(t.blocks[4].kind, block_kind(1, 2));
   EXPECT_EQ(t.blocks[4].i_first, 96);                    // from 97, kept inside the 100 disks
   EXPECT_EQ(expect_table_reads_back(i, j, 100, 8), 1u);  // the second block: i spans 6
@@ -115,11 +111,11 @@ TEST(PairBlockWindows, PackingsAndShuffledBonds) {
     const auto disks = static_cast<std::int32_t>(m.particles.size());
     ASSERT_GT(i.size(), 1000u);
     for (const int lanes : {4, 8}) {
-      // In a lattice nearly every block's ends lie in windows; a polydisperse packing places
-      // its disks in no spatial order, so there most blocks are gathered.
-      const std::size_t gathers = expect_table_reads_back(i, j, disks, lanes);
+      // In a lattice nearly every block's ends lie in windows; a polydisperse packing numbers
+      // its disks in no spatial order, so there most blocks gather their j ends.
+      const std::size_t gathered = expect_table_reads_back(i, j, disks, lanes);
       if (kind != PackingParams::Kind::polydisperse) {
-        EXPECT_LT(gathers, i.size() / 100);
+        EXPECT_LT(gathered, i.size() / 100);
       }
     }
     std::mt19937_64 rng(7);

@@ -12,6 +12,7 @@ namespace {
 // windows, 0 where two do not hold them.
 int place_ends(const std::int32_t* ends, int lanes, std::int32_t disks, std::int32_t& first,
                std::int32_t& second, int* slot) {
+  first = second = 0;
   const std::int32_t last_start = disks - lanes;
   int windows = 0;
   unsigned placed = 0;
@@ -62,12 +63,8 @@ PairBlockTable pair_block_table(const std::int32_t* i, const std::int32_t* j, st
     int i_slot[8], j_slot[8];
     const int i_windows = place_ends(i + b * n, lanes, disks, e.i_first, e.i_second, i_slot);
     const int j_windows = place_ends(j + b * n, lanes, disks, e.j_first, e.j_second, j_slot);
-    if (i_windows == 0 || j_windows == 0) {
-      e = PairBlockWindows{};
-      continue;
-    }
-    index_bytes(i_slot, lanes, e.i_index);
-    index_bytes(j_slot, lanes, e.j_index);
+    if (i_windows > 0) index_bytes(i_slot, lanes, e.i_index);
+    if (j_windows > 0) index_bytes(j_slot, lanes, e.j_index);
     e.kind = block_kind(i_windows, j_windows);
   }
   return table;

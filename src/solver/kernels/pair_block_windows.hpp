@@ -13,20 +13,22 @@
 namespace demdfn {
 
 // The ends of the block of `lanes` consecutive pairs from a multiple of `lanes`: side i from
-// one or two windows of `lanes` consecutive disks (i_first, i_second), side j likewise, or
-// neither (kind 0: the loop reads them with gathers). A lane's slot s lies in [0, 2 lanes):
+// one or two windows of `lanes` consecutive disks (i_first, i_second), side j likewise; a side
+// that two windows do not hold is read with a gather (a polydisperse packing numbers its disks
+// in no spatial order, so there the j ends are). A lane's slot s lies in [0, 2 lanes):
 // window s / lanes, disk s % lanes of it. The index bytes are the permute indices of the
 // lane's path as they are loaded: with 8 lanes (AVX-512) byte l is s; with 4 (AVX2), whose
 // permute moves 32-bit halves, bytes 2 l and 2 l + 1 are 2 s and 2 s + 1.
 struct PairBlockWindows {
   std::int32_t i_first = 0, i_second = 0, j_first = 0, j_second = 0;
   std::uint8_t i_index[8] = {}, j_index[8] = {};
-  std::uint8_t kind = 0;  // 0: gathers; else i_windows + 2 * (j_windows - 1), from 1 to 4
+  std::uint8_t kind = 0;  // block_kind of the sides' windows
 };
 
-// How many windows each side of a block has (kind of PairBlockWindows).
+// How many windows each side of a block has, 0 for a side read with a gather (the kind of
+// PairBlockWindows; 0: both gathered).
 constexpr std::uint8_t block_kind(int i_windows, int j_windows) {
-  return static_cast<std::uint8_t>(i_windows + 2 * (j_windows - 1));
+  return static_cast<std::uint8_t>(i_windows + 3 * j_windows);
 }
 
 // The table of a pair list's blocks for a path of `lanes` lanes (4 or 8), ends i and j among

@@ -146,7 +146,13 @@ void with_table_fetches(const PairBlockWindows& e, const std::int32_t* i, const 
     case block_kind(2, 1):
       return block(Two(e.i_first, e.i_second, L::table_index(e.i_index)),
                    One(e.j_first, L::table_index(e.j_index)));
-    default:
+    case block_kind(1, 0):
+      return block(One(e.i_first, L::table_index(e.i_index)), GatherFetch<L>(L::load_index(j)));
+    case block_kind(2, 0):
+      return block(Two(e.i_first, e.i_second, L::table_index(e.i_index)),
+                   GatherFetch<L>(L::load_index(j)));
+    default:  // both gathered, or a j side in windows beside an i side gathered (rare: pairs
+              // are stored by their first disk)
       return block(GatherFetch<L>(L::load_index(i)), GatherFetch<L>(L::load_index(j)));
   }
 }
