@@ -159,5 +159,30 @@ TEST(PairBlockWindows, ALoadedModelStepsWithItsOwnBonds) {
   EXPECT_EQ(m.state_hash(), other.state_hash());
 }
 
+TEST(PairBlockWindows, BondsWithNewEndsStepWithThem) {
+  // Bonds whose ends are changed in place, then the particles' bond table rebuilt (as
+  // BondStore asks), step as a model built with those ends does.
+  Model m =
+      build_model(testing::lattice_config(PackingParams::Kind::hexagonal, 0.012, 0.01, 0.25e-3));
+  m.step();
+  std::mt19937_64 rng(13);
+  for (std::size_t k = m.bonds.size(); k > 1; --k) {
+    const std::size_t o = rng() % k;
+    std::swap(m.bonds.i[k - 1], m.bonds.i[o]);
+    std::swap(m.bonds.j[k - 1], m.bonds.j[o]);
+  }
+  m.bonds.build_incidence(m.particles.size());
+  BinaryWriter w;
+  m.save(w);
+  BinaryReader r(w.bytes().data(), w.bytes().size());
+  Model fresh;
+  fresh.load(r);
+  for (int s = 0; s < 3; ++s) {
+    m.step();
+    fresh.step();
+  }
+  EXPECT_EQ(m.state_hash(), fresh.state_hash());
+}
+
 }  // namespace
 }  // namespace demdfn

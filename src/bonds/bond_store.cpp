@@ -25,6 +25,7 @@ std::size_t BondStore::intact_count() const {
 void BondStore::add(std::int32_t a, std::int32_t b, double rest, double kn_link, double ks_link,
                     double kb_link, double area_value, double radius_value,
                     double second_moment_value, double sigma_c, double c) {
+  ++ends_version_;
   i.push_back(a);
   j.push_back(b);
   rest_length.push_back(rest);
@@ -47,6 +48,7 @@ void BondStore::add(std::int32_t a, std::int32_t b, double rest, double kn_link,
 }
 
 void BondStore::build_incidence(std::size_t particle_count) {
+  ++ends_version_;
   incidence.build(particle_count, i, j);
 }
 

@@ -57,8 +57,13 @@ struct BondStore {
   void add(std::int32_t a, std::int32_t b, double rest, double kn_link, double ks_link,
            double kb_link, double area_value, double radius_value, double second_moment_value,
            double sigma_c, double c);
-  // Rebuilds the particle -> bond table (after creation or after loading a state).
+  // Rebuilds the particle -> bond table (after creation, after loading a state, or after
+  // changing the ends i, j in place), and so renews ends_version.
   void build_incidence(std::size_t particle_count);
+  // Changes whenever the bonds' ends may have changed (add, build_incidence): tables derived
+  // from the ends (the bond loop's block windows, solver/kernels/pair_block_windows.hpp)
+  // compare it with the version they were built from.
+  std::uint64_t ends_version() const { return ends_version_; }
   // Index of the bond between a and b in any state, -1 when none (needs the incidence).
   std::int64_t bond_between(std::int32_t a, std::int32_t b) const {
     for (std::uint32_t e = incidence.offsets[a]; e < incidence.offsets[a + 1]; ++e) {
@@ -74,6 +79,9 @@ struct BondStore {
   double touch_distance(double radius_sum, std::int64_t bond) const {
     return bond >= 0 ? std::min(radius_sum, rest_length[bond]) : radius_sum;
   }
+
+ private:
+  std::uint64_t ends_version_ = 0;
 };
 
 }  // namespace demdfn

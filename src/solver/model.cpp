@@ -246,9 +246,12 @@ const PairBlockTable* Model::bond_block_table() {
   const std::size_t disks = particles.size();
   if (lanes == 0 || disks < static_cast<std::size_t>(lanes)) return nullptr;
   if (bond_blocks_.lanes != lanes || bond_blocks_.disks != static_cast<std::int32_t>(disks) ||
-      bond_blocks_.blocks.size() != bonds.size() / static_cast<std::size_t>(lanes))
+      bond_blocks_.ends_version != bonds.ends_version() ||
+      bond_blocks_.blocks.size() != bonds.size() / static_cast<std::size_t>(lanes)) {
     bond_blocks_ = pair_block_table(bonds.i.data(), bonds.j.data(), bonds.size(),
                                     static_cast<std::int32_t>(disks), lanes);
+    bond_blocks_.ends_version = bonds.ends_version();
+  }
   return &bond_blocks_;
 }
 

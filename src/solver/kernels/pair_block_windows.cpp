@@ -57,7 +57,7 @@ PairBlockTable pair_block_table(const std::int32_t* i, const std::int32_t* j, st
   if ((lanes != 4 && lanes != 8) || disks < lanes)
     throw Error("pair_block_table: blocks of 4 or 8 pairs among at least as many disks");
   const auto n = static_cast<std::size_t>(lanes);
-  PairBlockTable table{lanes, disks, std::vector<PairBlockWindows>(pairs / n)};
+  PairBlockTable table{lanes, disks, 0, std::vector<PairBlockWindows>(pairs / n)};
   for (std::size_t b = 0; b < table.blocks.size(); ++b) {
     PairBlockWindows& e = table.blocks[b];
     int i_slot[8], j_slot[8];

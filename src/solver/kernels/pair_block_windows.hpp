@@ -36,6 +36,7 @@ constexpr std::uint8_t block_kind(int i_windows, int j_windows) {
 struct PairBlockTable {
   int lanes = 0;  // 0: no table
   std::int32_t disks = 0;
+  std::uint64_t ends_version = 0;  // of the bond list it was built from (BondStore)
   std::vector<PairBlockWindows> blocks;
 };
 PairBlockTable pair_block_table(const std::int32_t* i, const std::int32_t* j, std::size_t pairs,
