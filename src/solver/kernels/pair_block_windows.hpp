@@ -4,7 +4,8 @@
 // Why: bonds never change their ends (bonds/bond_store.hpp), yet finding a block's windows
 // (offsets, range tests, permute positions) took about a third of the AVX2 bond loop's
 // instructions, every step. The table is built where the model's other derived constants are
-// (solver/model.cpp, constant masks) and dropped with them on a rebuild request or a load.
+// (solver/model.cpp, constant masks), dropped with them on a rebuild request or a load, and
+// built again when the bonds' ends change (BondStore::ends_version).
 #pragma once
 #include <cstddef>
 #include <cstdint>
