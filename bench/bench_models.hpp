@@ -5,6 +5,7 @@
 #pragma once
 #include <map>
 #include <memory>
+#include <tuple>
 #include <utility>
 
 #include "config/config.hpp"
@@ -22,38 +23,37 @@ inline Config sample_config(double side) {
   return c;
 }
 
-// Built once per (side, variant); runs copy it.
-inline const Model& prototype(double side, bool contacts) {
-  static std::map<std::pair<double, bool>, std::unique_ptr<Model>> cache;
-  auto& slot = cache[{side, contacts}];
-  if (!slot) {
-    slot = std::make_unique<Model>(build_model(sample_config(side)));
-    if (contacts) {
-      for (auto& s : slot->bonds.state) s = BondState::broken_tension;
-      // Shrink the lattice by 0.001 % so that every neighbour pair overlaps slightly (the
-      // sample stays near equilibrium: no rebuilds while it is timed).
-      for (std::size_t p = 0; p < slot->particles.size(); ++p) {
-        slot->particles.x[p] *= 0.99999;
-        slot->particles.y[p] *= 0.99999;
-      }
-      slot->rebuild_contacts();
+// Built once per (side, variant, packing); runs copy it.
+inline const Model& built_once(double side, bool contacts, PackingParams::Kind kind) {
+  static std::map<std::tuple<double, bool, PackingParams::Kind>, std::unique_ptr<Model>> cache;
+  auto& slot = cache[{side, contacts, kind}];
+  if (slot) return *slot;
+  Config c = sample_config(side);
+  c.packing.kind = kind;
+  slot = std::make_unique<Model>(build_model(c));
+  if (contacts) {
+    for (auto& s : slot->bonds.state) s = BondState::broken_tension;
+    // Shrink the lattice by 0.001 % so that every neighbour pair overlaps slightly (the
+    // sample stays near equilibrium: no rebuilds while it is timed).
+    for (std::size_t p = 0; p < slot->particles.size(); ++p) {
+      slot->particles.x[p] *= 0.99999;
+      slot->particles.y[p] *= 0.99999;
     }
+    slot->rebuild_contacts();
   }
   return *slot;
+}
+
+// The hexagonal lattice of a square sample of `side` m, bonded or with contacts.
+inline const Model& prototype(double side, bool contacts) {
+  return built_once(side, contacts, PackingParams::Kind::hexagonal);
 }
 
 // A bonded polydisperse packing (the packing's default radius ratio, mean radius 0.5 mm) of a
 // square sample of `side` m: its disks are numbered in no spatial order, so most bond blocks
 // read their far ends with gathers (solver/kernels/pair_block_windows.hpp).
 inline const Model& polydisperse_prototype(double side) {
-  static std::map<double, std::unique_ptr<Model>> cache;
-  auto& slot = cache[side];
-  if (!slot) {
-    Config c = sample_config(side);
-    c.packing.kind = PackingParams::Kind::polydisperse;
-    slot = std::make_unique<Model>(build_model(c));
-  }
-  return *slot;
+  return built_once(side, false, PackingParams::Kind::polydisperse);
 }
 
 inline constexpr double kPaperSide = 0.1;    // m

@@ -45,7 +45,7 @@ inline Traffic bond_traffic(const Model& m) {
   // written; the force record written; the rest length and the constants where they differ
   // between bonds.
   const int lanes = pair_block_lanes(kernel_instruction_set());
-  const double ends = lanes > 0 && m.particles.size() >= static_cast<std::size_t>(lanes)
+  const double ends = reads_block_table(lanes, m.particles.size())
                           ? static_cast<double>(sizeof(PairBlockWindows)) / lanes
                           : 8.0;
   double per_bond = ends + 1.0 + 8.0 + 16.0 + 16.0 + 32.0 + per_item(B.rest_length) +

@@ -1,5 +1,7 @@
 #include "bonds/bond_store.hpp"
 
+#include <atomic>
+
 namespace demdfn {
 
 const char* to_string(BondState state) {
@@ -25,7 +27,7 @@ std::size_t BondStore::intact_count() const {
 void BondStore::add(std::int32_t a, std::int32_t b, double rest, double kn_link, double ks_link,
                     double kb_link, double area_value, double radius_value,
                     double second_moment_value, double sigma_c, double c) {
-  ++ends_version_;
+  renew_ends_version();
   i.push_back(a);
   j.push_back(b);
   rest_length.push_back(rest);
@@ -47,8 +49,15 @@ void BondStore::add(std::int32_t a, std::int32_t b, double rest, double kn_link,
   force.emplace_back();
 }
 
+void BondStore::renew_ends_version() {
+  // One counter for every store: two stores never share a version unless one is a copy of
+  // the other (and then they hold the same bonds).
+  static std::atomic<std::uint64_t> versions{0};
+  ends_version_ = versions.fetch_add(1, std::memory_order_relaxed) + 1;
+}
+
 void BondStore::build_incidence(std::size_t particle_count) {
-  ++ends_version_;
+  renew_ends_version();
   incidence.build(particle_count, i, j);
 }
 

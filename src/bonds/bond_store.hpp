@@ -60,10 +60,13 @@ struct BondStore {
   // Rebuilds the particle -> bond table (after creation, after loading a state, or after
   // changing the ends i, j in place), and so renews ends_version.
   void build_incidence(std::size_t particle_count);
-  // Changes whenever the bonds' ends may have changed (add, build_incidence): tables derived
-  // from the ends (the bond loop's block windows, solver/kernels/pair_block_windows.hpp)
-  // compare it with the version they were built from.
+  // Changes whenever the bonds' ends may have changed (add, build_incidence,
+  // renew_ends_version), to a number no other change in the process had: tables derived from
+  // the ends (the bond loop's block windows, solver/kernels/pair_block_windows.hpp) compare it
+  // with the version they were built from.
   std::uint64_t ends_version() const { return ends_version_; }
+  // For code that replaces the bonds by other means (Model::load).
+  void renew_ends_version();
   // Index of the bond between a and b in any state, -1 when none (needs the incidence).
   std::int64_t bond_between(std::int32_t a, std::int32_t b) const {
     for (std::uint32_t e = incidence.offsets[a]; e < incidence.offsets[a + 1]; ++e) {

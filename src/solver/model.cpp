@@ -220,7 +220,6 @@ const Model::ConstantMasks& Model::constant_masks() {
         masks_.grip_disks.push_back(static_cast<std::uint32_t>(p));
     }
     masks_.grips = grips.size();
-    bond_blocks_ = {};
     masks_.valid = true;
     masks_.contacts_valid = false;
   }
@@ -244,7 +243,7 @@ DiskMotion Model::disk_motion() const {
 const PairBlockTable* Model::bond_block_table() {
   const int lanes = pair_block_lanes(kernel_instruction_set());
   const std::size_t disks = particles.size();
-  if (lanes == 0 || disks < static_cast<std::size_t>(lanes)) return nullptr;
+  if (!reads_block_table(lanes, disks)) return nullptr;
   if (bond_blocks_.lanes != lanes || bond_blocks_.disks != static_cast<std::int32_t>(disks) ||
       bond_blocks_.ends_version != bonds.ends_version() ||
       bond_blocks_.blocks.size() != bonds.size() / static_cast<std::size_t>(lanes)) {

@@ -189,7 +189,7 @@ class Model {
   const ConstantMasks& constant_masks();
   ConstantMasks masks_;
   // The windows of the bond loop's blocks for the kernel path in use (pair_block_windows.hpp),
-  // dropped with the constant masks.
+  // built again when the bonds' ends version changes (BondStore::ends_version).
   const PairBlockTable* bond_block_table();
   PairBlockTable bond_blocks_;
 

@@ -116,6 +116,7 @@ void Model::load(BinaryReader& in) {
   masks_.valid = false;  // the per-item constants are read again
   particles_io(in, particles);
   bonds_io(in, bonds);
+  bonds.renew_ends_version();  // tables built from the bonds this model had are stale
   contacts_io(in, contacts);
   wall_contacts_io(in, wall_contacts);
   // A wall takes at least 8 + 7 * 16 bytes, a grip 8 + 5 * 8: counts beyond what the rest

@@ -3,9 +3,9 @@
 //
 // Why: bonds never change their ends (bonds/bond_store.hpp), yet finding a block's windows
 // (offsets, range tests, permute positions) took about a third of the AVX2 bond loop's
-// instructions, every step. The table is built where the model's other derived constants are
-// (solver/model.cpp, constant masks), dropped with them on a rebuild request or a load, and
-// built again when the bonds' ends change (BondStore::ends_version).
+// instructions, every step. The model keeps the table (solver/model.cpp) and builds it again
+// when the bonds' ends may have changed (BondStore::ends_version: new bonds, a rebuilt
+// incidence table, a load).
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -42,5 +42,11 @@ struct PairBlockTable {
 };
 PairBlockTable pair_block_table(const std::int32_t* i, const std::int32_t* j, std::size_t pairs,
                                 std::int32_t disks, int lanes);
+
+// Whether the bond loop of a path with `lanes` lanes (0: no blocks) reads its blocks' windows
+// from a table among `disks` disks: the windows of consecutive disks must fit.
+constexpr bool reads_block_table(int lanes, std::size_t disks) {
+  return lanes > 0 && disks >= static_cast<std::size_t>(lanes);
+}
 
 }  // namespace demdfn
