@@ -1,8 +1,9 @@
 // The bond loop's table of block windows (solver/kernels/pair_block_windows.hpp) against a
 // brute-force reading: every entry reads back each lane's end, its windows lie in the disk
 // arrays, a side has one window where one holds its ends, and a side is left to a gather
-// only where no two windows hold its ends. And the model drops the table when its bonds
-// are replaced by a load, so a step never reads the ends of bonds it no longer has.
+// only where no two windows hold its ends. And the model builds the table again when its
+// bonds' ends change (a load, ends changed in place), so a step never reads the ends of bonds
+// it no longer has.
 #include <gtest/gtest.h>
 
 #include <algorithm>
